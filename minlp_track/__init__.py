@@ -1,0 +1,15 @@
+"""minlp-track: decentralized UAV tracking among buildings, and the exact MINLP (1)–(30) behind it."""
+
+from .errors import ScenarioError
+from .geometry import line_of_sight
+from .scenario import Scenario, default_scenario, load_scenario, scenario_from_dict
+
+__all__ = [
+    "Scenario",
+    "ScenarioError",
+    "default_scenario",
+    "line_of_sight",
+    "load_scenario",
+    "scenario_from_dict",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,523 @@
+"""Scenarios: the urban world of the paper as frozen, validated data, loaded from TOML.
+
+Every dataclass field mirrors a TOML key of the same name (``docs/scenario.md`` lists them all), and
+every name carries its unit: ``_m`` metres, ``_mps`` metres per second, ``_deg`` degrees, ``_s``
+seconds. Loading validates the whole file and raises one :class:`~minlp_track.errors.ScenarioError`
+naming the key, the value and the rule at the first problem found.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import geometry
+from .errors import ScenarioError
+
+MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
+
+Point = tuple[float, float]
+
+IMPORTANCE_FORMS = ("pdf", "literal")
+DETERMINANT_OF = ("position", "full")
+FUSION_RULES = ("information", "covariance_intersection")
+
+
+@dataclass(frozen=True)
+class World:
+    """The rectangle the scenario lives in (plots, random launches, target routes)."""
+
+    extent_m: tuple[Point, Point]  # ((x_min, y_min), (x_max, y_max))
+
+
+@dataclass(frozen=True)
+class Time:
+    """Discrete time: a UAV control is held for ``dt_s``; a planning window has ``horizon_steps``."""
+
+    dt_s: float
+    horizon_steps: int
+    run_steps: int
+
+
+@dataclass(frozen=True)
+class Building:
+    """A convex prism on the ground: counter-clockwise footprint and height."""
+
+    name: str
+    footprint_m: tuple[Point, ...]
+    height_m: float
+
+
+@dataclass(frozen=True)
+class TargetLimits:
+    """Speed range every target leg must respect (the paper: 0–30 mph)."""
+
+    speed_min_mps: float
+    speed_max_mps: float
+
+
+@dataclass(frozen=True)
+class Target:
+    """A ground target with a known identity moving along a polyline at a constant speed per leg.
+
+    ``speed_mps`` has one entry per leg (``len(waypoints_m) - 1``); in TOML a single number means
+    the same speed on every leg. After the last waypoint the target waits there (speed 0) unless
+    ``loop`` is true, in which case it drives back to the first waypoint and starts again.
+    """
+
+    name: str
+    waypoints_m: tuple[Point, ...]
+    speed_mps: tuple[float, ...]
+    loop: bool = False
+
+
+@dataclass(frozen=True)
+class Radar:
+    """Omni-directional radar: range, azimuth and elevation with independent Gaussian noise."""
+
+    range_std_m: float
+    azimuth_std_deg: float
+    elevation_std_deg: float
+    range_max_m: float | None = None  # None: unlimited range (the paper states none)
+
+    @property
+    def azimuth_std_rad(self) -> float:
+        return math.radians(self.azimuth_std_deg)
+
+    @property
+    def elevation_std_rad(self) -> float:
+        return math.radians(self.elevation_std_deg)
+
+
+@dataclass(frozen=True)
+class Uav:
+    """One UAV: a Dubins vehicle (3)–(6) at fixed altitude with a radar and a comms radius C_i.
+
+    ``heading_change_max_deg`` bounds the heading change over one step of ``dt_s`` (the paper's
+    "turning radius was limited to 30 degrees", read as 30° per step; Ω_i = this / dt_s in (5)).
+    ``start_*`` fix the initial state; when absent, runs draw it at random (see
+    :func:`minlp_track.dynamics.random_uav_starts`).
+    """
+
+    name: str
+    speed_min_mps: float
+    speed_max_mps: float
+    heading_change_max_deg: float
+    altitude_m: float
+    comm_radius_m: float
+    radar: Radar
+    start_xy_m: Point | None = None
+    start_heading_deg: float | None = None
+    start_speed_mps: float | None = None
+
+    @property
+    def heading_change_max_rad(self) -> float:
+        return math.radians(self.heading_change_max_deg)
+
+
+@dataclass(frozen=True)
+class Team:
+    """Team-wide settings: the minimum separation ε₁ of (7)."""
+
+    separation_min_m: float
+
+
+@dataclass(frozen=True)
+class Importance:
+    """Importance function γ (31): a sum of circular Gaussians with means ``means_m``.
+
+    ``form = "pdf"`` uses the bivariate normal density (exponent −½ d²/σ²), as the text describes;
+    ``form = "literal"`` uses (31) exactly as printed, whose exponent lacks the ½.
+    """
+
+    means_m: tuple[Point, ...]
+    sigma_m: float
+    form: str = "pdf"
+
+
+@dataclass(frozen=True)
+class Tracking:
+    """Target model, filters and fusion.
+
+    ``process_noise_psd`` is the continuous white-noise acceleration spectral density q in
+    m²/s³ of the constant-velocity model. ``determinant`` chooses what |Σ| in (1) measures:
+    the 2×2 position block (default; the paper speaks of positional accuracy) or the full 4×4
+    state covariance.
+    """
+
+    process_noise_psd: float
+    initial_velocity_std_mps: float
+    drop_after_steps: int
+    determinant: str = "position"
+    fusion: str = "information"
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A whole scenario. Build it with :func:`load_scenario` or :func:`scenario_from_dict`."""
+
+    name: str
+    description: str
+    world: World
+    time: Time
+    team: Team
+    buildings: tuple[Building, ...]
+    target_limits: TargetLimits
+    targets: tuple[Target, ...]
+    uavs: tuple[Uav, ...]
+    importance: Importance
+    tracking: Tracking
+
+    def uav_names(self) -> list[str]:
+        return [u.name for u in self.uavs]
+
+    def target_names(self) -> list[str]:
+        return [t.name for t in self.targets]
+
+
+# ----------------------------------------------------------------------------------------------
+# Reading: one small typed reader per table, so each error names its full key path
+# ----------------------------------------------------------------------------------------------
+
+
+class _Table:
+    """Typed access to one TOML table; remembers which keys were read to reject unknown ones."""
+
+    def __init__(self, data: Any, path: str, source: str) -> None:
+        if not isinstance(data, Mapping):
+            raise ScenarioError(path or "<top>", data, "must be a table", source)
+        self.data = data
+        self.path = path
+        self.source = source
+        self.used: set[str] = set()
+
+    def key(self, name: str) -> str:
+        return f"{self.path}.{name}" if self.path else name
+
+    def fail(self, name: str, value: Any, rule: str) -> ScenarioError:
+        return ScenarioError(self.key(name), value, rule, self.source)
+
+    def raw(self, name: str, default: Any = ..., required: bool = True) -> Any:
+        self.used.add(name)
+        if name not in self.data:
+            if default is not ...:
+                return default
+            if required:
+                raise self.fail(name, None, "is required but missing")
+            return None
+        return self.data[name]
+
+    def number(self, name: str, check: Callable[[float], bool] | None = None, rule: str = "",
+               default: Any = ...) -> float:
+        value = self.raw(name, default)
+        if value is None and default is None:
+            return None  # type: ignore[return-value]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(name, value, "must be a number")
+        if not math.isfinite(value):
+            raise self.fail(name, value, "must be finite")
+        if check is not None and not check(float(value)):
+            raise self.fail(name, value, rule)
+        return float(value)
+
+    def integer(self, name: str, minimum: int, default: Any = ...) -> int:
+        value = self.raw(name, default)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(name, value, "must be an integer")
+        if value < minimum:
+            raise self.fail(name, value, f"must be >= {minimum}")
+        return int(value)
+
+    def string(self, name: str, choices: tuple[str, ...] | None = None, default: Any = ...) -> str:
+        value = self.raw(name, default)
+        if not isinstance(value, str):
+            raise self.fail(name, value, "must be a string")
+        if choices is not None and value not in choices:
+            raise self.fail(name, value, f"must be one of {', '.join(choices)}")
+        return value
+
+    def boolean(self, name: str, default: Any = ...) -> bool:
+        value = self.raw(name, default)
+        if not isinstance(value, bool):
+            raise self.fail(name, value, "must be true or false")
+        return value
+
+    def point(self, name: str, default: Any = ...) -> Point:
+        value = self.raw(name, default)
+        if value is None and default is None:
+            return None  # type: ignore[return-value]
+        return _as_point(value, lambda rule: self.fail(name, value, rule))
+
+    def points(self, name: str, minimum: int) -> tuple[Point, ...]:
+        value = self.raw(name)
+        if not isinstance(value, list) or len(value) < minimum:
+            raise self.fail(name, value, f"must be a list of at least {minimum} [x, y] points")
+        return tuple(_as_point(p, lambda rule, i=i: self.fail(f"{name}[{i}]", p, rule))
+                     for i, p in enumerate(value))
+
+    def table(self, name: str) -> _Table:
+        return _Table(self.raw(name), self.key(name), self.source)
+
+    def tables(self, name: str, minimum: int) -> list[_Table]:
+        value = self.raw(name)
+        if not isinstance(value, list) or len(value) < minimum:
+            raise self.fail(name, value, f"must be an array of at least {minimum} tables")
+        return [_Table(v, f"{self.key(name)}[{i}]", self.source) for i, v in enumerate(value)]
+
+    def done(self) -> None:
+        unknown = sorted(set(self.data) - self.used)
+        if unknown:
+            raise self.fail(unknown[0], self.data[unknown[0]],
+                            "unknown key (check spelling and units suffix)")
+
+
+def _as_point(value: Any, fail: Callable[[str], ScenarioError]) -> Point:
+    if (not isinstance(value, list) or len(value) != 2
+            or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value)):
+        raise fail("must be a point [x, y] of two numbers in metres")
+    if not all(math.isfinite(c) for c in value):
+        raise fail("must be finite")
+    return (float(value[0]), float(value[1]))
+
+
+_POSITIVE = (lambda x: x > 0, "must be > 0")
+_NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
+
+
+def _read_radar(t: _Table) -> Radar:
+    radar = Radar(
+        range_std_m=t.number("range_std_m", *_POSITIVE),
+        azimuth_std_deg=t.number("azimuth_std_deg", *_POSITIVE),
+        elevation_std_deg=t.number("elevation_std_deg", *_NONNEGATIVE),
+        range_max_m=t.number("range_max_m", *_POSITIVE, default=None),
+    )
+    t.done()
+    return radar
+
+
+def _read_uav(t: _Table) -> Uav:
+    uav = Uav(
+        name=t.string("name"),
+        speed_min_mps=t.number("speed_min_mps", *_NONNEGATIVE),
+        speed_max_mps=t.number("speed_max_mps", *_POSITIVE),
+        heading_change_max_deg=t.number(
+            "heading_change_max_deg", lambda x: 0 < x <= 180, "must be in (0, 180] degrees per step"
+        ),
+        altitude_m=t.number("altitude_m", *_POSITIVE),
+        comm_radius_m=t.number("comm_radius_m", *_POSITIVE),
+        radar=_read_radar(t.table("radar")),
+        start_xy_m=t.point("start_xy_m", default=None),
+        start_heading_deg=t.number("start_heading_deg", default=None),
+        start_speed_mps=t.number("start_speed_mps", *_NONNEGATIVE, default=None),
+    )
+    if uav.speed_min_mps > uav.speed_max_mps:
+        raise t.fail("speed_min_mps", uav.speed_min_mps,
+                     f"must be <= speed_max_mps = {uav.speed_max_mps}")
+    if uav.start_speed_mps is not None and not (
+        uav.speed_min_mps <= uav.start_speed_mps <= uav.speed_max_mps
+    ):
+        raise t.fail("start_speed_mps", uav.start_speed_mps,
+                     f"must lie in [speed_min_mps, speed_max_mps] = "
+                     f"[{uav.speed_min_mps}, {uav.speed_max_mps}]")
+    t.done()
+    return uav
+
+
+def _read_target(t: _Table, limits: TargetLimits) -> Target:
+    name = t.string("name")
+    waypoints = t.points("waypoints_m", 2)
+    n_legs = len(waypoints) - 1
+    raw = t.raw("speed_mps")
+    speeds_raw = raw if isinstance(raw, list) else [raw] * n_legs
+    if len(speeds_raw) != n_legs:
+        raise t.fail("speed_mps", raw, f"must be one number or a list of {n_legs} (one per leg)")
+    speeds = []
+    for v in speeds_raw:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise t.fail("speed_mps", raw, "must be finite numbers in m/s")
+        if v < 0:
+            raise t.fail("speed_mps", raw, "speeds must be >= 0")
+        if not limits.speed_min_mps <= v <= limits.speed_max_mps:
+            raise t.fail("speed_mps", raw,
+                         f"must lie in target_limits [{limits.speed_min_mps}, "
+                         f"{limits.speed_max_mps}] m/s")
+        speeds.append(float(v))
+    for k in range(n_legs):
+        if waypoints[k] == waypoints[k + 1]:
+            raise t.fail("waypoints_m", [list(p) for p in waypoints],
+                         f"legs must have positive length (waypoints {k} and {k + 1} coincide)")
+    target = Target(name, waypoints, tuple(speeds), t.boolean("loop", default=False))
+    t.done()
+    return target
+
+
+def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
+    """Build and validate a :class:`Scenario` from the parsed contents of a TOML file."""
+    top = _Table(data, "", source)
+
+    world_t = top.table("world")
+    extent_raw = world_t.raw("extent_m")
+    if not isinstance(extent_raw, list) or len(extent_raw) != 2:
+        raise world_t.fail("extent_m", extent_raw, "must be [[x_min, y_min], [x_max, y_max]]")
+    lo = _as_point(extent_raw[0], lambda r: world_t.fail("extent_m", extent_raw, r))
+    hi = _as_point(extent_raw[1], lambda r: world_t.fail("extent_m", extent_raw, r))
+    if not (lo[0] < hi[0] and lo[1] < hi[1]):
+        raise world_t.fail("extent_m", extent_raw, "x_min < x_max and y_min < y_max are required")
+    world = World((lo, hi))
+    world_t.done()
+
+    time_t = top.table("time")
+    time = Time(time_t.number("dt_s", *_POSITIVE), time_t.integer("horizon_steps", 1),
+                time_t.integer("run_steps", 1))
+    time_t.done()
+
+    team_t = top.table("team")
+    team = Team(team_t.number("separation_min_m", *_NONNEGATIVE))
+    team_t.done()
+
+    buildings = []
+    for bt in top.tables("buildings", 0):
+        fp = bt.points("footprint_m", 3)
+        turns = geometry.polygon_turns(fp)
+        if np.all(turns < 0):
+            raise bt.fail("footprint_m", [list(p) for p in fp],
+                          "vertices must be counter-clockwise (they are clockwise)")
+        if not np.all(turns > 0):
+            raise bt.fail("footprint_m", [list(p) for p in fp],
+                          "footprint must be strictly convex (no reflex or collinear vertices)")
+        buildings.append(Building(bt.string("name"), fp, bt.number("height_m", *_POSITIVE)))
+        bt.done()
+    _check_unique(top, "buildings", [b.name for b in buildings])
+    for i, a in enumerate(buildings):
+        _check_inside_extent(top, f"buildings[{i}].footprint_m", a.footprint_m, world)
+        for j in range(i):
+            if geometry.polygons_overlap(a.footprint_m, buildings[j].footprint_m):
+                raise ScenarioError(f"buildings[{i}].footprint_m", [list(p) for p in a.footprint_m],
+                                    f"overlaps building {buildings[j].name!r} (buildings[{j}])",
+                                    source)
+
+    lim_t = top.table("target_limits")
+    limits = TargetLimits(lim_t.number("speed_min_mps", *_NONNEGATIVE),
+                          lim_t.number("speed_max_mps", *_POSITIVE))
+    if limits.speed_min_mps > limits.speed_max_mps:
+        raise lim_t.fail("speed_min_mps", limits.speed_min_mps, "must be <= speed_max_mps")
+    lim_t.done()
+
+    targets = [_read_target(tt, limits) for tt in top.tables("targets", 1)]
+    _check_unique(top, "targets", [t.name for t in targets])
+    for i, tgt in enumerate(targets):
+        key = f"targets[{i}].waypoints_m"
+        _check_inside_extent(top, key, tgt.waypoints_m, world)
+        route = np.asarray(tgt.waypoints_m + ((tgt.waypoints_m[0],) if tgt.loop else ()))
+        for b in buildings:
+            hits = geometry.segment_polygon_overlap(route[:-1], route[1:], b.footprint_m)
+            if np.any(hits):
+                leg = int(np.argmax(hits))
+                raise ScenarioError(key, [list(p) for p in tgt.waypoints_m],
+                                    f"leg {leg} (waypoint {leg} to {leg + 1}) passes through "
+                                    f"building {b.name!r}", source)
+
+    uavs = [_read_uav(ut) for ut in top.tables("uavs", 1)]
+    _check_unique(top, "uavs", [u.name for u in uavs])
+    for i, u in enumerate(uavs):
+        if u.comm_radius_m <= team.separation_min_m:
+            raise ScenarioError(f"uavs[{i}].comm_radius_m", u.comm_radius_m,
+                                f"must exceed team.separation_min_m = {team.separation_min_m} "
+                                "(UAVs out of contact must not be able to collide)", source)
+        if u.start_xy_m is None:
+            continue
+        key = f"uavs[{i}].start_xy_m"
+        _check_inside_extent(top, key, (u.start_xy_m,), world)
+        start = np.array([*u.start_xy_m, u.altitude_m])
+        for b in buildings:
+            if geometry.inside_buildings((b,), start, team.separation_min_m / 2):
+                raise ScenarioError(key, list(u.start_xy_m),
+                                    f"starts inside building {b.name!r} (or within "
+                                    f"separation_min_m/2 of it) at altitude {u.altitude_m} m",
+                                    source)
+        for j in range(i):
+            other = uavs[j].start_xy_m
+            if other is not None and math.dist(other, u.start_xy_m) < team.separation_min_m:
+                raise ScenarioError(key, list(u.start_xy_m),
+                                    f"closer than team.separation_min_m to uavs[{j}]", source)
+
+    imp_t = top.table("importance")
+    importance = Importance(imp_t.points("means_m", 1), imp_t.number("sigma_m", *_POSITIVE),
+                            imp_t.string("form", IMPORTANCE_FORMS, default="pdf"))
+    imp_t.done()
+
+    trk_t = top.table("tracking")
+    tracking = Tracking(
+        process_noise_psd=trk_t.number("process_noise_psd", *_POSITIVE),
+        initial_velocity_std_mps=trk_t.number("initial_velocity_std_mps", *_POSITIVE),
+        drop_after_steps=trk_t.integer("drop_after_steps", 0),
+        determinant=trk_t.string("determinant", DETERMINANT_OF, default="position"),
+        fusion=trk_t.string("fusion", FUSION_RULES, default="information"),
+    )
+    trk_t.done()
+
+    scenario = Scenario(
+        name=top.string("name"),
+        description=top.string("description", default=""),
+        world=world, time=time, team=team, buildings=tuple(buildings), target_limits=limits,
+        targets=tuple(targets), uavs=tuple(uavs), importance=importance, tracking=tracking,
+    )
+    top.done()
+    return scenario
+
+
+def _check_unique(top: _Table, name: str, names: list[str]) -> None:
+    seen: set[str] = set()
+    for i, n in enumerate(names):
+        if n in seen:
+            raise ScenarioError(f"{name}[{i}].name", n, "names must be unique", top.source)
+        seen.add(n)
+
+
+def _check_inside_extent(top: _Table, key: str, pts: tuple[Point, ...], world: World) -> None:
+    (x0, y0), (x1, y1) = world.extent_m
+    for p in pts:
+        if not (x0 <= p[0] <= x1 and y0 <= p[1] <= y1):
+            raise ScenarioError(key, list(p), f"lies outside world.extent_m {list(world.extent_m)}",
+                                top.source)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load and validate a scenario TOML file.
+
+    Raises
+    ------
+    ScenarioError
+        The file is missing, is not valid TOML, or breaks a rule (the message names the key).
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ScenarioError("<file>", str(p), f"cannot be read ({exc.strerror or exc})", str(p)) from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError("<file>", str(p), f"is not valid TOML: {exc}", str(p)) from None
+    return scenario_from_dict(data, source=str(p))
+
+
+DEFAULT_SCENARIO_FILE = "fig2.toml"
+
+
+def default_scenario_text() -> str:
+    """The TOML text of the built-in default scenario (the paper's Fig. 2, reconstructed)."""
+    return resources.files("minlp_track").joinpath("data", DEFAULT_SCENARIO_FILE).read_text("utf-8")
+
+
+def default_scenario() -> Scenario:
+    """The built-in default scenario: the paper's Fig. 2, reconstructed (see the file's header)."""
+    return scenario_from_dict(tomllib.loads(default_scenario_text()),
+                              source=f"<built-in {DEFAULT_SCENARIO_FILE}>")
