@@ -17,7 +17,8 @@ direction :math:`d = b - a` and moment :math:`m = a \times b`. The *side operato
 
 is zero when the lines meet and otherwise its sign tells how one winds around the other. A line
 pierces the interior of a convex polygon with consistently directed edges :math:`E_u` exactly when all
-:math:`G(\Lambda, E_u)` share one strict sign — the test that (15)–(17) encode with binaries.
+:math:`G(\Lambda, E_u)` share one strict sign — the test that (15)–(17) encode with binaries — and
+meets the closed polygon when none has the opposite sign.
 
 Two line-of-sight modes
 -----------------------
@@ -29,9 +30,16 @@ Two line-of-sight modes
     opposite sides of the face's plane, i.e. the segment itself crosses the face. The simulator's
     default.
 
-Boundary contact (a sight line grazing an edge or a wall) is measure-zero and counts as visible; a
-strictly positive ``margin_m`` inflates every building by that much, which is how the exact models make
-the strict inequality (16) robust (see ``docs/model.md``).
+The segment test is exact for every segment whose end points lie outside the (closed) buildings,
+which a valid world guarantees: UAVs fly outside buildings, targets drive outside them. (An end
+point inside a building may go unnoticed: the floor is no face.)
+
+Faces are closed: a sight line that crosses a face's plane on the face's boundary (through an
+edge or a corner) is blocked. This is the conservative reading, and it matters: with strict signs a
+line exactly through two opposite corner edges of a box would see straight through it (the exploit
+an exact solver finds, see DESIGN.md). A strictly positive ``margin_m`` inflates every building by
+that much, which is how the exact models make the strict inequality (16) robust
+(see ``docs/model.md``).
 """
 
 from __future__ import annotations
@@ -254,7 +262,10 @@ def side(
 
 
 def side_products(a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces) -> NDArray[np.float64]:
-    """:math:`G(\\Lambda_{ab}, \\hat\\Lambda_{h\\ell u,u+1})` for lines ``a→b`` ``(N, 3)``: shape ``(N, F, E)``."""
+    """:math:`G(\\Lambda_{ab}, \\hat\\Lambda_{h\\ell u,u+1})` of (15) for lines ``a→b`` ``(N, 3)``.
+
+    Returns shape ``(N, F, E)``: one side product per line, face and edge.
+    """
     d, m = plucker(a, b)
     de, me = plucker(faces.edge_a, faces.edge_b)
     return np.einsum("ni,fei->nfe", d, me) + np.einsum("fei,ni->nfe", de, m)
@@ -266,7 +277,9 @@ def faces_pierced(
     """Which faces ``(N, F)`` the lines (``"line"``) or segments (``"segment"``) ``a→b`` pierce."""
     g = side_products(a, b, faces)
     pad = ~faces.edge_mask
-    pierced = np.all((g > 0) | pad, axis=-1) | np.all((g < 0) | pad, axis=-1)
+    # closed test (>= / <=): a line through an edge of a face does meet it. With strict signs a
+    # sight line exactly through two opposite corner edges would see through the building.
+    pierced = np.all((g >= 0) | pad, axis=-1) | np.all((g <= 0) | pad, axis=-1)
     if mode == "segment":
         sa = a @ faces.normal.T + faces.offset
         sb = b @ faces.normal.T + faces.offset

@@ -67,9 +67,10 @@ class TargetLimits:
 class Target:
     """A ground target with a known identity moving along a polyline at a constant speed per leg.
 
-    ``speed_mps`` has one entry per leg (``len(waypoints_m) - 1``); in TOML a single number means
-    the same speed on every leg. After the last waypoint the target waits there (speed 0) unless
-    ``loop`` is true, in which case it drives back to the first waypoint and starts again.
+    ``speed_mps`` has one entry per leg; in TOML a single number means the same speed on every
+    leg. Without ``loop`` there are ``len(waypoints_m) - 1`` legs and after the last waypoint the
+    target waits there (speed 0); with ``loop`` a closing leg back to the first waypoint is added
+    and the route repeats. A leg of speed 0 parks the target at the leg's start for good.
     """
 
     name: str
@@ -120,6 +121,11 @@ class Uav:
     @property
     def heading_change_max_rad(self) -> float:
         return math.radians(self.heading_change_max_deg)
+
+    @property
+    def has_fixed_start(self) -> bool:
+        """Whether the file fixes the whole initial state (position, heading and speed)."""
+        return None not in (self.start_xy_m, self.start_heading_deg, self.start_speed_mps)
 
 
 @dataclass(frozen=True)
@@ -259,7 +265,7 @@ class _Table:
         value = self.raw(name)
         if not isinstance(value, list) or len(value) < minimum:
             raise self.fail(name, value, f"must be a list of at least {minimum} [x, y] points")
-        return tuple(_as_point(p, lambda rule, i=i: self.fail(f"{name}[{i}]", p, rule))
+        return tuple(_as_point(p, lambda rule, i=i, p=p: self.fail(f"{name}[{i}]", p, rule))
                      for i, p in enumerate(value))
 
     def table(self, name: str) -> _Table:
@@ -333,7 +339,8 @@ def _read_uav(t: _Table) -> Uav:
 def _read_target(t: _Table, limits: TargetLimits) -> Target:
     name = t.string("name")
     waypoints = t.points("waypoints_m", 2)
-    n_legs = len(waypoints) - 1
+    loop = t.boolean("loop", default=False)
+    n_legs = len(waypoints) if loop else len(waypoints) - 1  # a loop adds the closing leg
     raw = t.raw("speed_mps")
     speeds_raw = raw if isinstance(raw, list) else [raw] * n_legs
     if len(speeds_raw) != n_legs:
@@ -350,10 +357,10 @@ def _read_target(t: _Table, limits: TargetLimits) -> Target:
                          f"{limits.speed_max_mps}] m/s")
         speeds.append(float(v))
     for k in range(n_legs):
-        if waypoints[k] == waypoints[k + 1]:
+        if waypoints[k] == waypoints[(k + 1) % len(waypoints)]:
             raise t.fail("waypoints_m", [list(p) for p in waypoints],
-                         f"legs must have positive length (waypoints {k} and {k + 1} coincide)")
-    target = Target(name, waypoints, tuple(speeds), t.boolean("loop", default=False))
+                         f"legs must have positive length (leg {k} has coinciding ends)")
+    target = Target(name, waypoints, tuple(speeds), loop)
     t.done()
     return target
 

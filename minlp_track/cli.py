@@ -1,0 +1,121 @@
+"""The ``minlp-track`` command line."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .errors import ScenarioError
+from .scenario import Scenario, default_scenario, load_scenario
+
+
+class CliError(Exception):
+    """A user-facing error: printed as one line, exit status 2."""
+
+
+def _scenario(path: str | None) -> Scenario:
+    return default_scenario() if path is None else load_scenario(path)
+
+
+def _output_path(value: str, option: str) -> Path:
+    p = Path(value)
+    if not p.parent.exists():
+        raise CliError(f"{option} {value}: directory {p.parent} does not exist")
+    return p
+
+
+def scenario_summary(sc: Scenario) -> str:
+    """A human-readable summary of a scenario."""
+    from .dynamics import initial_uav_states
+
+    (x0, y0), (x1, y1) = sc.world.extent_m
+    lines = [
+        f"scenario   {sc.name}",
+        f"           {sc.description}" if sc.description else "",
+        f"world      x {x0:g}..{x1:g} m, y {y0:g}..{y1:g} m",
+        f"time       dt {sc.time.dt_s:g} s, horizon H = {sc.time.horizon_steps} steps, "
+        f"run {sc.time.run_steps} steps",
+        f"buildings  {len(sc.buildings)} convex prisms, heights "
+        f"{min(b.height_m for b in sc.buildings):g}..{max(b.height_m for b in sc.buildings):g} m"
+        if sc.buildings else "buildings  none",
+        f"targets    {len(sc.targets)}, speed limits {sc.target_limits.speed_min_mps:g}.."
+        f"{sc.target_limits.speed_max_mps:g} m/s",
+    ]
+    for t in sc.targets:
+        pts = np.asarray(t.waypoints_m)
+        length = float(np.sum(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
+        speeds = ", ".join(f"{v:g}" for v in t.speed_mps)
+        lines.append(f"  {t.name:<6} {len(pts)} waypoints, {length:7.1f} m, speed {speeds} m/s"
+                     f"{' (loop)' if t.loop else ''}, start ({pts[0, 0]:g}, {pts[0, 1]:g})")
+    lines.append(f"uavs       {len(sc.uavs)}, separation eps1 {sc.team.separation_min_m:g} m")
+    fixed = all(u.has_fixed_start for u in sc.uavs)
+    starts = initial_uav_states(sc, len(sc.uavs)) if fixed else None
+    for k, u in enumerate(sc.uavs):
+        start = (f"start ({starts[k].xy_m[0]:g}, {starts[k].xy_m[1]:g}) "
+                 f"heading {math.degrees(starts[k].heading_rad):g} deg" if starts else "random start")
+        rng = "unlimited" if u.radar.range_max_m is None else f"{u.radar.range_max_m:g} m"
+        lines.append(
+            f"  {u.name:<6} speed {u.speed_min_mps:g}..{u.speed_max_mps:g} m/s, turn <= "
+            f"{u.heading_change_max_deg:g} deg/step, alt {u.altitude_m:g} m, comms {u.comm_radius_m:g} m, "
+            f"radar sd ({u.radar.range_std_m:g} m, {u.radar.azimuth_std_deg:g} deg, "
+            f"{u.radar.elevation_std_deg:g} deg), range {rng}, {start}")
+    lines += [
+        f"importance {len(sc.importance.means_m)} Gaussians, sigma {sc.importance.sigma_m:g} m, "
+        f"form {sc.importance.form}",
+        f"tracking   CV model q = {sc.tracking.process_noise_psd:g} m^2/s^3, new-track velocity sd "
+        f"{sc.tracking.initial_velocity_std_mps:g} m/s, drop after {sc.tracking.drop_after_steps} "
+        f"steps, |Sigma| of {sc.tracking.determinant}, fusion {sc.tracking.fusion}",
+    ]
+    return "\n".join(line for line in lines if line)
+
+
+def cmd_scenario(args: argparse.Namespace) -> int:
+    sc = _scenario(args.scenario)
+    plot = _output_path(args.plot, "--plot") if args.plot else None
+    print(scenario_summary(sc))
+    if plot is not None:
+        from .dynamics import initial_uav_states
+        from .plots import save_scenario_plot
+
+        fixed = all(u.has_fixed_start for u in sc.uavs)
+        save_scenario_plot(sc, plot, initial_uav_states(sc, len(sc.uavs)) if fixed else None)
+        print(f"wrote {plot}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="minlp-track",
+        description="Decentralized UAV tracking among buildings and the exact MINLP behind it.",
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    p = sub.add_parser("scenario", help="summarise a scenario and draw it (the paper's Fig. 2)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--plot", metavar="FILE.png", help="write the scenario picture here")
+    p.set_defaults(func=cmd_scenario)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (ScenarioError, CliError) as exc:
+        print(f"minlp-track: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("minlp-track: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,198 @@
+r"""Motion: Dubins UAVs (3)–(6) and ground targets on their routes.
+
+UAV discretisation (a documented choice, see ``docs/model.md``)
+-----------------------------------------------------------------
+Over one step of length :math:`\Delta t` the control is held: speed :math:`S` and heading change
+:math:`\delta` (so the turn rate is :math:`\dot\theta = \delta/\Delta t`, and (5)
+:math:`|\dot\theta| \le \Omega` becomes :math:`|\delta| \le \Omega\Delta t`). Integrating (3)–(4)
+exactly along the resulting circular arc gives
+
+.. math::
+
+   x^+ = x + S\Delta t\,\mathrm{sinc}(\delta/2)\cos(\theta + \delta/2), \qquad
+   y^+ = y + S\Delta t\,\mathrm{sinc}(\delta/2)\sin(\theta + \delta/2), \qquad
+   \theta^+ = \theta + \delta,
+
+with :math:`\mathrm{sinc}(u) = \sin(u)/u`, which is smooth through :math:`\delta = 0` (a straight
+leg). The heading is *unwrapped* (not confined to :math:`[-\pi, \pi]`): the literal bound (28)
+combined with (5) would forbid turning through :math:`\pm\pi`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .geometry import inside_buildings
+from .scenario import Scenario, Target, Uav
+
+
+@dataclass(frozen=True)
+class UavState:
+    """Position at the UAV's fixed altitude, unwrapped heading and current speed."""
+
+    xy_m: tuple[float, float]
+    heading_rad: float
+    speed_mps: float
+
+    def xyz(self, altitude_m: float) -> NDArray[np.float64]:
+        return np.array([self.xy_m[0], self.xy_m[1], altitude_m])
+
+
+def sinc(u: ArrayLike) -> NDArray[np.float64]:
+    """:math:`\\sin(u)/u` with the removable singularity filled (``numpy.sinc`` is normalised)."""
+    return np.sinc(np.asarray(u, dtype=float) / np.pi)
+
+
+def dubins_step(
+    xy: ArrayLike, heading: ArrayLike, speed: ArrayLike, dheading: ArrayLike, dt_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """One exact-arc Dubins step, vectorised: returns ``(xy_next (..., 2), heading_next (...))``."""
+    xy = np.asarray(xy, dtype=float)
+    th = np.asarray(heading, dtype=float)
+    s = np.asarray(speed, dtype=float)
+    dh = np.asarray(dheading, dtype=float)
+    chord = s * dt_s * sinc(dh / 2)
+    mid = th + dh / 2
+    step = np.stack([chord * np.cos(mid), chord * np.sin(mid)], axis=-1)
+    return xy + step, th + dh
+
+
+def rollout(
+    state: UavState, speeds: ArrayLike, dheadings: ArrayLike, dt_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Positions ``(..., H+1, 2)`` and headings ``(..., H+1)`` from controls ``(..., H)``.
+
+    Batch dimensions in front of the last axis are candidate plans; index 0 is the start.
+    """
+    s = np.asarray(speeds, dtype=float)
+    d = np.asarray(dheadings, dtype=float)
+    s, d = np.broadcast_arrays(s, d)
+    batch, horizon = s.shape[:-1], s.shape[-1]
+    xy = np.empty((*batch, horizon + 1, 2))
+    th = np.empty((*batch, horizon + 1))
+    xy[..., 0, :] = state.xy_m
+    th[..., 0] = state.heading_rad
+    for k in range(horizon):
+        xy[..., k + 1, :], th[..., k + 1] = dubins_step(
+            xy[..., k, :], th[..., k], s[..., k], d[..., k], dt_s
+        )
+    return xy, th
+
+
+def control_violation(
+    uav: Uav, speeds: ArrayLike, dheadings: ArrayLike, dt_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Violation of (6) (speed, m/s) and of (5) (heading change, rad) per step; 0 where satisfied."""
+    del dt_s  # the heading bound is per step already (heading_change_max_deg)
+    s = np.asarray(speeds, dtype=float)
+    d = np.abs(np.asarray(dheadings, dtype=float))
+    speed_v = np.maximum(0.0, uav.speed_min_mps - s) + np.maximum(0.0, s - uav.speed_max_mps)
+    turn_v = np.maximum(0.0, d - uav.heading_change_max_rad)
+    return speed_v, turn_v
+
+
+# ----------------------------------------------------------------------------------------------
+# Targets
+# ----------------------------------------------------------------------------------------------
+
+
+def _legs(target: Target) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    pts = np.asarray(target.waypoints_m, dtype=float)
+    if target.loop:
+        pts = np.vstack([pts, pts[:1]])
+    starts, ends = pts[:-1], pts[1:]
+    return starts, ends, np.asarray(target.speed_mps, dtype=float)
+
+
+def target_state(target: Target, t_s: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Ground-truth position ``(..., 2)`` and velocity ``(..., 2)`` of a target at times ``t_s``.
+
+    The target starts at its first waypoint at ``t = 0`` and drives each leg at that leg's speed.
+    """
+    t = np.asarray(t_s, dtype=float)
+    starts, ends, speeds = _legs(target)
+    vec = ends - starts
+    length = np.linalg.norm(vec, axis=1)
+    unit = vec / length[:, None]
+    with np.errstate(divide="ignore"):
+        duration = np.where(speeds > 0, length / np.where(speeds > 0, speeds, 1.0), np.inf)
+    t_start = np.concatenate([[0.0], np.cumsum(duration)])
+    period = t_start[-1]
+    if target.loop and np.isfinite(period):
+        t = np.mod(t, period)
+    leg = np.clip(np.searchsorted(t_start, t, side="right") - 1, 0, len(speeds) - 1)
+    tau = np.clip(t - t_start[leg], 0.0, None)
+    travelled = np.minimum(speeds[leg] * tau, length[leg])
+    pos = starts[leg] + unit[leg] * travelled[..., None]
+    moving = (travelled < length[leg]) & (t >= 0)
+    vel = unit[leg] * (speeds[leg] * moving)[..., None]
+    return pos, vel
+
+
+def targets_at(scenario: Scenario, t_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """All targets' positions ``(J, 2)`` and velocities ``(J, 2)`` at time ``t_s``."""
+    states = [target_state(tg, t_s) for tg in scenario.targets]
+    return np.array([p for p, _ in states]), np.array([v for _, v in states])
+
+
+# ----------------------------------------------------------------------------------------------
+# UAV starts
+# ----------------------------------------------------------------------------------------------
+
+
+def random_uav_starts(
+    scenario: Scenario, n: int, rng: np.random.Generator, max_tries: int = 10_000
+) -> list[UavState]:
+    """Random initial states for the first ``n`` UAVs (the paper's random positions and velocities).
+
+    Positions are uniform over ``world.extent_m``, rejected when inside a building (grown by
+    ``separation_min_m``) or closer than ``separation_min_m`` to an earlier UAV; headings uniform
+    in :math:`[-\\pi, \\pi)`; speeds uniform within each UAV's bounds. Every draw comes from ``rng``.
+    """
+    if not 1 <= n <= len(scenario.uavs):
+        raise ValueError(f"n = {n!r}: the scenario defines {len(scenario.uavs)} UAVs (uavs[])")
+    (x0, y0), (x1, y1) = scenario.world.extent_m
+    sep = scenario.team.separation_min_m
+    out: list[UavState] = []
+    for uav in scenario.uavs[:n]:
+        for _ in range(max_tries):
+            xy = (float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1)))
+            p = np.array([xy[0], xy[1], uav.altitude_m])
+            if inside_buildings(scenario.buildings, p, sep):
+                continue
+            if any(math.dist(xy, o.xy_m) < sep for o in out):
+                continue
+            break
+        else:
+            raise RuntimeError(f"no free start found for UAV {uav.name!r} in {max_tries} draws")
+        heading = float(rng.uniform(-math.pi, math.pi))
+        speed = float(rng.uniform(uav.speed_min_mps, uav.speed_max_mps))
+        out.append(UavState(xy, heading, speed))
+    return out
+
+
+def initial_uav_states(
+    scenario: Scenario, n: int, rng: np.random.Generator | None = None
+) -> list[UavState]:
+    """Initial states of the first ``n`` UAVs: from the file's ``start_*`` fields, else random.
+
+    A UAV with a complete fixed start keeps it; the others are drawn with
+    :func:`random_uav_starts` (so ``rng`` is required as soon as one start is missing).
+    """
+    drawn: list[UavState] | None = None
+    out = []
+    for k, uav in enumerate(scenario.uavs[:n]):
+        if uav.has_fixed_start:
+            out.append(UavState(uav.start_xy_m, math.radians(uav.start_heading_deg),  # type: ignore[arg-type]
+                                uav.start_speed_mps))  # type: ignore[arg-type]
+            continue
+        if rng is None:
+            raise ValueError(f"uavs[{k}] ({uav.name!r}) has no complete start_*: pass an rng")
+        if drawn is None:
+            drawn = random_uav_starts(scenario, n, rng)
+        out.append(drawn[k])
+    return out

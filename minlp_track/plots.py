@@ -1,0 +1,77 @@
+"""Pictures of a scenario (the paper's Fig. 2) and, later, of runs."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .fileio import atomic_path
+from .importance import gamma
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from .dynamics import UavState
+    from .scenario import Scenario
+
+
+def draw_scenario(
+    scenario: Scenario, ax: Axes, uav_states: Sequence[UavState] | None = None,
+    contours: int = 12,
+) -> None:
+    """Buildings (grey), γ contours, target routes labelled T1…T6 at their starts, optional UAVs."""
+    from matplotlib.patches import Polygon
+
+    (x0, y0), (x1, y1) = scenario.world.extent_m
+    gx, gy = np.meshgrid(np.linspace(x0, x1, 181), np.linspace(y0, y1, 171))
+    g = gamma(scenario.importance, np.stack([gx, gy], axis=-1))
+    cs = ax.contour(gx, gy, g, levels=contours, cmap="viridis", linewidths=0.8)
+    ax.clabel(cs, fontsize=6, fmt="%.1e")
+    for b in scenario.buildings:
+        ax.add_patch(Polygon(b.footprint_m, closed=True, facecolor="0.6", edgecolor="0.3", zorder=2))
+        cx, cy = np.mean(b.footprint_m, axis=0)
+        ax.text(cx, cy, b.name, ha="center", va="center", fontsize=7, color="white", zorder=3)
+    colours = [f"C{k}" for k in range(10)]
+    for k, t in enumerate(scenario.targets):
+        pts = np.asarray(t.waypoints_m + ((t.waypoints_m[0],) if t.loop else ()))
+        c = colours[k % len(colours)]
+        ax.plot(pts[:, 0], pts[:, 1], "-", color=c, lw=1.8, zorder=4)
+        ax.annotate("", xy=pts[-1], xytext=pts[-2],
+                    arrowprops={"arrowstyle": "->", "color": c, "lw": 1.5}, zorder=4)
+        ax.plot(*pts[0], "o", color=c, ms=5, zorder=5)
+        ax.text(pts[0, 0] + 8, pts[0, 1] + 8, t.name, color=c, fontsize=9, weight="bold", zorder=5)
+    if uav_states:
+        for s, u in zip(uav_states, scenario.uavs, strict=False):
+            ax.plot(*s.xy_m, "k^", ms=7, zorder=6)
+            ax.arrow(s.xy_m[0], s.xy_m[1], 30 * np.cos(s.heading_rad), 30 * np.sin(s.heading_rad),
+                     head_width=10, color="k", zorder=6)
+            ax.text(s.xy_m[0] + 8, s.xy_m[1] - 18, u.name, fontsize=8, zorder=6)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+
+
+def save_scenario_plot(
+    scenario: Scenario, path: str | Path, uav_states: Sequence[UavState] | None = None
+) -> Path:
+    """Render :func:`draw_scenario` to an image file (format from the suffix), atomically."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 7.0), dpi=120)
+    try:
+        draw_scenario(scenario, ax, uav_states)
+        ax.set_title(f"{scenario.name}: buildings, γ contours, target routes")
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp)
+    finally:
+        plt.close(fig)
+    return Path(path)

@@ -1,0 +1,146 @@
+r"""Radar sensing: range, azimuth and elevation with Gaussian noise, and their Cartesian conversion.
+
+Measurement model
+-----------------
+A UAV at :math:`p_u` measures a target at :math:`p_t` (relative position :math:`\Delta = p_t - p_u`)
+as
+
+.. math:: r = \|\Delta\| + w_r,\quad \theta = \operatorname{atan2}(\Delta_y, \Delta_x) + w_\theta,\quad
+          \phi = \operatorname{asin}(\Delta_z / \|\Delta\|) + w_\phi,
+
+with independent zero-mean Gaussian :math:`w_r, w_\theta, w_\phi` (standard deviations from the
+scenario's ``radar``), and only when it has line of sight (and is within ``range_max_m``, if set).
+The elevation is negative here: the UAVs fly at 100 m, the targets drive on the ground.
+
+Conversion to Cartesian (the "standard transformation" the paper cites as [27])
+------------------------------------------------------------------------------
+We use the *unbiased converted measurement* of Longbin, Xiaoquan, Yiyu, Kang and Bar-Shalom,
+"Unbiased converted measurements for tracking", IEEE Trans. AES 34(3):1023–1027, 1998, in its
+3-D form (Suchomski, "Explicit expressions for debiased statistics of 3D converted measurements",
+IEEE Trans. AES 35(1):368–370, 1999). With :math:`\lambda_\theta = e^{-\sigma_\theta^2/2}` and
+:math:`\lambda_\phi = e^{-\sigma_\phi^2/2}`,
+
+.. math:: z_c = \frac{r}{\lambda_\theta\lambda_\phi}
+          \begin{bmatrix}\cos\phi\cos\theta\\ \cos\phi\sin\theta\\ \lambda_\theta\sin\phi\end{bmatrix},
+
+which satisfies :math:`\mathrm E[z_c \mid \Delta] = \Delta` exactly. Its covariance is the
+measurement-conditioned one, :math:`R = \mathrm E[(z_c - \Delta)(z_c - \Delta)^\top \mid r, \theta,
+\phi]` with the true polar values taken as Gaussian about the measured ones; every moment it needs
+is closed-form (:math:`\mathrm E\cos\theta = \lambda_\theta\cos\theta_m`,
+:math:`\mathrm E\cos^2\theta = \tfrac12(1 + \lambda_\theta^4\cos 2\theta_m)`, …). In 2-D
+(:math:`\sigma_\phi = 0`, :math:`\phi = 0`) it reduces to Longbin et al.'s eq. (9)–(11) — a test.
+
+The tracks live on the ground plane, so the filters use the :math:`(x, y)` block of
+:math:`(z_c, R)` (the marginal, a conservative choice: conditioning on the known target altitude
+would tighten it slightly).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .geometry import blocked, building_faces
+from .scenario import Radar, Scenario
+
+
+@dataclass(frozen=True, eq=False)
+class Polar:
+    """Range (m), azimuth (rad) and elevation (rad), arrays of one shape."""
+
+    range_m: NDArray[np.float64]
+    azimuth_rad: NDArray[np.float64]
+    elevation_rad: NDArray[np.float64]
+
+
+def to_polar(delta_xyz: ArrayLike) -> Polar:
+    """Exact polar coordinates of relative positions ``(..., 3)``."""
+    d = np.asarray(delta_xyz, dtype=float)
+    r = np.linalg.norm(d, axis=-1)
+    az = np.arctan2(d[..., 1], d[..., 0])
+    el = np.arcsin(np.clip(d[..., 2] / np.where(r > 0, r, 1.0), -1.0, 1.0))
+    return Polar(r, az, el)
+
+
+def measure(
+    uav_xyz: ArrayLike, target_xyz: ArrayLike, radar: Radar, rng: np.random.Generator
+) -> Polar:
+    """Noisy radar measurements of targets from UAVs (broadcast ``(..., 3)``); no visibility check."""
+    true = to_polar(np.asarray(target_xyz, dtype=float) - np.asarray(uav_xyz, dtype=float))
+    shape = true.range_m.shape
+    return Polar(
+        true.range_m + rng.normal(0.0, radar.range_std_m, shape),
+        true.azimuth_rad + rng.normal(0.0, radar.azimuth_std_rad, shape),
+        true.elevation_rad + rng.normal(0.0, radar.elevation_std_rad, shape),
+    )
+
+
+def detectable(
+    scenario: Scenario, uav_xyz: ArrayLike, target_xyz: ArrayLike, radar: Radar
+) -> NDArray[np.bool_]:
+    """Whether each UAV–target pair can be measured: exact (segment) line of sight and in range."""
+    u = np.asarray(uav_xyz, dtype=float)
+    t = np.asarray(target_xyz, dtype=float)
+    ok = ~blocked(u, t, building_faces(scenario.buildings), "segment")
+    if radar.range_max_m is not None:
+        ok &= np.linalg.norm(t - u, axis=-1) <= radar.range_max_m
+    return ok
+
+
+def _trig_moments(mean: NDArray[np.float64], std: float) -> dict[str, NDArray[np.float64]]:
+    """E[cos], E[sin], E[cos²], E[sin²], E[sin·cos] of an angle ~ N(mean, std²)."""
+    lam = np.exp(-(std**2) / 2)
+    lam4 = lam**4
+    c, s = np.cos(mean), np.sin(mean)
+    c2, s2 = np.cos(2 * mean), np.sin(2 * mean)
+    return {"c": lam * c, "s": lam * s, "cc": 0.5 * (1 + lam4 * c2), "ss": 0.5 * (1 - lam4 * c2),
+            "sc": 0.5 * lam4 * s2}
+
+
+def convert_unbiased(z: Polar, radar: Radar) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Unbiased converted measurement ``(..., 3)`` (relative to the UAV) and its covariance ``(..., 3, 3)``.
+
+    See the module docstring for the formulas and references.
+    """
+    st, sp, sr = radar.azimuth_std_rad, radar.elevation_std_rad, radar.range_std_m
+    lt, lp = np.exp(-(st**2) / 2), np.exp(-(sp**2) / 2)
+    r, th, ph = z.range_m, z.azimuth_rad, z.elevation_rad
+    zc = np.stack([r * np.cos(ph) * np.cos(th) / (lt * lp),
+                   r * np.cos(ph) * np.sin(th) / (lt * lp),
+                   r * np.sin(ph) / lp], axis=-1)
+    mt, mp = _trig_moments(th, st), _trig_moments(ph, sp)
+    # conditional mean and second moment of the true relative position given the measurement
+    mean = r[..., None] * np.stack([mp["c"] * mt["c"], mp["c"] * mt["s"], mp["s"]], axis=-1)
+    r2 = r**2 + sr**2
+    second = np.empty((*r.shape, 3, 3))
+    second[..., 0, 0] = r2 * mp["cc"] * mt["cc"]
+    second[..., 1, 1] = r2 * mp["cc"] * mt["ss"]
+    second[..., 2, 2] = r2 * mp["ss"]
+    second[..., 0, 1] = second[..., 1, 0] = r2 * mp["cc"] * mt["sc"]
+    second[..., 0, 2] = second[..., 2, 0] = r2 * mp["sc"] * mt["c"]
+    second[..., 1, 2] = second[..., 2, 1] = r2 * mp["sc"] * mt["s"]
+    cross = zc[..., :, None] * mean[..., None, :]
+    cov = zc[..., :, None] * zc[..., None, :] - cross - np.swapaxes(cross, -1, -2) + second
+    return zc, 0.5 * (cov + np.swapaxes(cov, -1, -2))
+
+
+def ground_observation(
+    uav_xyz: ArrayLike, z: Polar, radar: Radar
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Converted ground-plane position ``(..., 2)`` and its 2×2 covariance, in world coordinates."""
+    zc, cov = convert_unbiased(z, radar)
+    u = np.asarray(uav_xyz, dtype=float)
+    return u[..., :2] + zc[..., :2], cov[..., :2, :2]
+
+
+def expected_ground_covariance(
+    uav_xyz: ArrayLike, target_xyz: ArrayLike, radar: Radar
+) -> NDArray[np.float64]:
+    """The 2×2 measurement covariance a detection *would* have, evaluated at the noise-free polar
+    values. This is what a planning window uses: no future measurement value is known, only how well
+    it would be taken.
+    """
+    true = to_polar(np.asarray(target_xyz, dtype=float) - np.asarray(uav_xyz, dtype=float))
+    return convert_unbiased(true, radar)[1][..., :2, :2]

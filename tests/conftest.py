@@ -1,0 +1,37 @@
+from __future__ import annotations
+
+import copy
+import tomllib
+from collections.abc import Callable
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+from minlp_track import Scenario, default_scenario, scenario_from_dict
+from minlp_track.scenario import default_scenario_text
+
+settings.register_profile(
+    "ci", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.load_profile("ci")
+
+
+@pytest.fixture(scope="session")
+def scenario() -> Scenario:
+    return default_scenario()
+
+
+@pytest.fixture
+def scenario_dict() -> dict[str, Any]:
+    return tomllib.loads(default_scenario_text())
+
+
+def modified(mutate: Callable[[dict[str, Any]], None]) -> dict[str, Any]:
+    data = copy.deepcopy(tomllib.loads(default_scenario_text()))
+    mutate(data)
+    return data
+
+
+def build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
+    return scenario_from_dict(modified(mutate))
