@@ -268,7 +268,11 @@ def side_products(a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces) 
     """
     d, m = plucker(a, b)
     de, me = plucker(faces.edge_a, faces.edge_b)
-    return np.einsum("ni,fei->nfe", d, me) + np.einsum("fei,ni->nfe", de, m)
+    n_f, n_e = faces.edge_mask.shape
+    # one (N, 6) @ (6, F*E) product: [d, m] · [me, de] is the side operator for every pair
+    lines = np.concatenate([d, m], axis=-1)
+    edges = np.concatenate([me, de], axis=-1).reshape(n_f * n_e, 6)
+    return (lines @ edges.T).reshape(-1, n_f, n_e)
 
 
 def faces_pierced(

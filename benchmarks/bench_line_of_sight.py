@@ -1,0 +1,40 @@
+"""Line-of-sight throughput on the default scenario: vectorised vs one pair at a time.
+
+Run: ``python -m benchmarks.bench_line_of_sight``
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from minlp_track import default_scenario, line_of_sight
+from minlp_track.geometry import blocked, building_faces
+
+from .harness import Spec, print_table, run
+
+
+def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(0)
+    uav = np.column_stack([rng.uniform(0, 900, n), rng.uniform(0, 850, n), np.full(n, 100.0)])
+    tgt = np.column_stack([rng.uniform(0, 900, n), rng.uniform(0, 850, n), np.zeros(n)])
+    return uav, tgt
+
+
+def specs() -> list[Spec]:
+    sc = default_scenario()
+    out = []
+    for n in (100, 10_000):
+        uav, tgt = _pairs(n)
+        faces = building_faces(sc.buildings)
+        if n <= 100:
+            out.append(Spec(f"{n} pairs", "loop, one pair per call", lambda u=uav, t=tgt, f=faces: [
+                blocked(a, b, f) for a, b in zip(u, t, strict=True)], n, baseline=True))
+        out.append(Spec(f"{n} pairs", "vectorised segment", lambda u=uav, t=tgt: line_of_sight(sc, u, t), n,
+                        baseline=n > 100))
+        out.append(Spec(f"{n} pairs", "vectorised line (literal)",
+                        lambda u=uav, t=tgt: line_of_sight(sc, u, t, mode="line"), n))
+    return out
+
+
+if __name__ == "__main__":
+    print_table(run(specs()), "Line of sight, default scenario (8 buildings, 40 faces)")

@@ -1,0 +1,51 @@
+"""The command line: the scenario job, its picture, and clear errors without tracebacks."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from minlp_track.cli import main
+from minlp_track.scenario import default_scenario_text
+
+
+def test_scenario_summary(capsys):
+    assert main(["scenario"]) == 0
+    out = capsys.readouterr().out
+    assert "fig2-reconstruction" in out
+    assert "8 convex prisms" in out and "T6" in out and "U5" in out
+
+
+def test_scenario_plot_is_written(tmp_path: Path, capsys):
+    png = tmp_path / "fig2.png"
+    assert main(["scenario", "--plot", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert list(tmp_path.iterdir()) == [png]  # no temporary file left behind
+
+
+def test_bad_scenario_file_gives_one_clear_line(tmp_path: Path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(default_scenario_text().replace("height_m = 150.0", "height_m = -150.0", 1))
+    assert main(["scenario", "--scenario", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "buildings[0].height_m = -150.0: must be > 0" in err
+    assert "Traceback" not in err
+
+
+def test_plot_into_missing_directory_is_refused_before_work(tmp_path: Path, capsys):
+    assert main(["scenario", "--plot", str(tmp_path / "no" / "fig.png")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert not (tmp_path / "no").exists()
+
+
+def test_console_script_help_lists_subcommands():
+    out = subprocess.run([sys.executable, "-m", "minlp_track.cli", "--help"], capture_output=True,
+                         text=True, check=True).stdout
+    assert "scenario" in out
+
+
+def test_scenario_loads_from_models_directory(capsys):
+    path = Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml"
+    assert main(["scenario", "--scenario", str(path)]) == 0
+    assert "one-building" in capsys.readouterr().out
