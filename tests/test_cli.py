@@ -49,3 +49,22 @@ def test_scenario_loads_from_models_directory(capsys):
     path = Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml"
     assert main(["scenario", "--scenario", str(path)]) == 0
     assert "one-building" in capsys.readouterr().out
+
+
+def test_written_files_get_normal_permissions(tmp_path: Path):
+    import os
+
+    png = tmp_path / "fig.png"
+    assert main(["scenario", "--plot", str(png)]) == 0
+    umask = os.umask(0)
+    os.umask(umask)
+    assert png.stat().st_mode & 0o777 == 0o666 & ~umask
+
+
+def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path: Path):
+    # `head` exits after one line while the plot is still being drawn: the later writes hit a
+    # closed pipe
+    cmd = f"{sys.executable} -u -m minlp_track.cli scenario --plot {tmp_path / 'f.png'} | head -1"
+    proc = subprocess.run(cmd, shell=True, capture_output=True, text=True)
+    assert proc.returncode == 0
+    assert "Traceback" not in proc.stderr
