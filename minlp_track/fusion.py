@@ -119,7 +119,7 @@ def exchange(messages: Sequence[Message], nbrs: NDArray[np.bool_]) -> list[list[
     out = []
     for i in range(len(messages)):
         own = [messages[i]]
-        others = [messages[k] for k in np.flatnonzero(nbrs[i]) if k != i]
+        others = [messages[int(k)] for k in np.flatnonzero(nbrs[i]) if k != i]
         out.append(own + others)
     return out
 

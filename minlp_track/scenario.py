@@ -265,8 +265,13 @@ class _Table:
         value = self.raw(name)
         if not isinstance(value, list) or len(value) < minimum:
             raise self.fail(name, value, f"must be a list of at least {minimum} [x, y] points")
-        return tuple(_as_point(p, lambda rule, i=i, p=p: self.fail(f"{name}[{i}]", p, rule))
-                     for i, p in enumerate(value))
+        out = []
+        for i, p in enumerate(value):
+            def fail(rule: str, i: int = i, p: Any = p) -> ScenarioError:
+                return self.fail(f"{name}[{i}]", p, rule)
+
+            out.append(_as_point(p, fail))
+        return tuple(out)
 
     def table(self, name: str) -> _Table:
         return _Table(self.raw(name), self.key(name), self.source)

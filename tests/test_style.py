@@ -18,3 +18,11 @@ def test_ruff_check_passes():
     cmd = [sys.executable, "-m", "ruff", "check", "minlp_track", "tests", "benchmarks"]
     result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+@pytest.mark.skipif(importlib.util.find_spec("mypy") is None,
+                    reason="mypy not installed (pip install '.[test]')")
+def test_mypy_passes_on_the_library():
+    cmd = [sys.executable, "-m", "mypy", "minlp_track", "--ignore-missing-imports", "--no-incremental"]
+    result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
