@@ -6,7 +6,7 @@ import argparse
 import math
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -90,6 +90,81 @@ def cmd_scenario(args: argparse.Namespace) -> int:
     return 0
 
 
+def _positive_int(name: str) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be an integer") from None
+        if value < 1:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= 1")
+        return value
+
+    return parse
+
+
+def _nonnegative_int(name: str) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be an integer") from None
+        if value < 0:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= 0")
+        return value
+
+    return parse
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from .planning import NelderMeadPlanner
+    from .simulation import LoopOptions, check_contact_margin, simulate
+
+    sc = _scenario(args.scenario)
+    if args.uavs > len(sc.uavs):
+        raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
+    outputs = {opt: _output_path(v, opt) for opt, v in
+               (("--plot", args.plot), ("--animate", args.animate), ("--json", args.json)) if v}
+    steps = args.steps if args.steps is not None else sc.time.run_steps
+    for warning in check_contact_margin(sc, args.uavs):
+        print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
+    planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    options = LoopOptions(horizon_steps=args.horizon)
+    with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
+              disable=args.quiet or None) as bar:
+        run = simulate(sc, args.uavs, steps, args.seed, planner, options,
+                       random_starts=args.random_starts, progress=lambda k: bar.update(1))
+    infeasible = sum(s != "feasible" for row in run.plan_status for s in row)
+    plans = sum(len(row) for row in run.plan_status)
+    final = run.min_det[:, -1]
+    print(f"{sc.name}: {args.uavs} UAV(s), {steps} steps of {run.dt_s:g} s, seed {args.seed}")
+    print(f"plans: {plans}, infeasible {infeasible}, median planning time "
+          f"{np.median(run.plan_wall_s) * 1e3 if plans else 0.0:.0f} ms; "
+          f"building entries {run.building_entries}; min separation "
+          f"{run.min_separation_m if math.isfinite(run.min_separation_m) else float('nan'):.1f} m")
+    for j, name in enumerate(run.target_names):
+        held = np.flatnonzero(~np.isnan(run.min_det[j]))
+        first = f"first tracked at step {held[0]}" if held.size else "never tracked"
+        last = "untracked" if math.isnan(final[j]) else f"{final[j]:.4g} m^4"
+        print(f"  {name}: {first}; min |Sigma| at the end {last}")
+    if "--json" in outputs:
+        run.save_json(outputs["--json"])
+        print(f"wrote {outputs['--json']}")
+    if "--plot" in outputs:
+        from .plots import save_run_plot
+
+        save_run_plot(sc, run, outputs["--plot"])
+        print(f"wrote {outputs['--plot']}")
+    if "--animate" in outputs:
+        from .plots import save_run_animation
+
+        save_run_animation(sc, run, outputs["--animate"])
+        print(f"wrote {outputs['--animate']}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="minlp-track",
@@ -102,6 +177,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
     p.add_argument("--plot", metavar="FILE.png", help="write the scenario picture here")
     p.set_defaults(func=cmd_scenario)
+
+    p = sub.add_parser("simulate", help="run the decentralized receding-horizon closed loop")
+    p.add_argument("--uavs", type=_positive_int("--uavs"), default=1, help="number of UAVs (default 1)")
+    p.add_argument("--steps", type=_nonnegative_int("--steps"), help="steps (default: the scenario's run_steps)")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--horizon", type=_positive_int("--horizon"), help="planning horizon H (default: scenario)")
+    p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
+    p.add_argument("--starts", type=_positive_int("--starts"), default=8, help="Nelder-Mead starts per plan")
+    p.add_argument("--evaluations", type=_positive_int("--evaluations"), default=1200,
+                   help="evaluation budget per plan")
+    p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
+    p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
+    p.add_argument("--json", metavar="FILE", help="the run's numbers as JSON")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_simulate)
     return parser
 
 

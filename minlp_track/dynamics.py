@@ -47,40 +47,52 @@ def sinc(u: ArrayLike) -> NDArray[np.float64]:
     return np.sinc(np.asarray(u, dtype=float) / np.pi)
 
 
+def arc_displacement(
+    heading: ArrayLike, speed: ArrayLike, dheading: ArrayLike, dt_s: float, fraction: ArrayLike = 1.0
+) -> NDArray[np.float64]:
+    """Displacement ``(..., 2)`` after ``fraction`` of a step along the exact arc (broadcasts)."""
+    f = np.asarray(fraction, dtype=float)
+    dh = np.asarray(dheading, dtype=float) * f
+    chord = np.asarray(speed, dtype=float) * dt_s * f * sinc(dh / 2)
+    mid = np.asarray(heading, dtype=float) + dh / 2
+    return np.stack([chord * np.cos(mid), chord * np.sin(mid)], axis=-1)
+
+
 def dubins_step(
     xy: ArrayLike, heading: ArrayLike, speed: ArrayLike, dheading: ArrayLike, dt_s: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """One exact-arc Dubins step, vectorised: returns ``(xy_next (..., 2), heading_next (...))``."""
     xy = np.asarray(xy, dtype=float)
     th = np.asarray(heading, dtype=float)
-    s = np.asarray(speed, dtype=float)
-    dh = np.asarray(dheading, dtype=float)
-    chord = s * dt_s * sinc(dh / 2)
-    mid = th + dh / 2
-    step = np.stack([chord * np.cos(mid), chord * np.sin(mid)], axis=-1)
-    return xy + step, th + dh
+    return xy + arc_displacement(th, speed, dheading, dt_s), th + np.asarray(dheading, dtype=float)
+
+
+def rollout_arrays(
+    xy0: ArrayLike, heading0: ArrayLike, speeds: ArrayLike, dheadings: ArrayLike, dt_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Positions ``(..., H+1, 2)`` and headings ``(..., H+1)`` from controls ``(..., H)``.
+
+    ``xy0 (..., 2)`` and ``heading0 (...)`` broadcast against the controls' leading axes; index 0
+    of the result is the start. Vectorised: headings are a cumulative sum, positions a cumulative
+    sum of exact-arc displacements.
+    """
+    s = np.asarray(speeds, dtype=float)
+    d = np.asarray(dheadings, dtype=float)
+    s, d = np.broadcast_arrays(s, d)
+    th0 = np.asarray(heading0, dtype=float)[..., None]
+    th = np.concatenate([np.broadcast_to(th0, (*s.shape[:-1], 1)), th0 + np.cumsum(d, axis=-1)],
+                        axis=-1)
+    steps = arc_displacement(th[..., :-1], s, d, dt_s)
+    start = np.broadcast_to(np.asarray(xy0, dtype=float)[..., None, :], (*s.shape[:-1], 1, 2))
+    xy = np.concatenate([start, start + np.cumsum(steps, axis=-2)], axis=-2)
+    return xy, th
 
 
 def rollout(
     state: UavState, speeds: ArrayLike, dheadings: ArrayLike, dt_s: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Positions ``(..., H+1, 2)`` and headings ``(..., H+1)`` from controls ``(..., H)``.
-
-    Batch dimensions in front of the last axis are candidate plans; index 0 is the start.
-    """
-    s = np.asarray(speeds, dtype=float)
-    d = np.asarray(dheadings, dtype=float)
-    s, d = np.broadcast_arrays(s, d)
-    batch, horizon = s.shape[:-1], s.shape[-1]
-    xy = np.empty((*batch, horizon + 1, 2))
-    th = np.empty((*batch, horizon + 1))
-    xy[..., 0, :] = state.xy_m
-    th[..., 0] = state.heading_rad
-    for k in range(horizon):
-        xy[..., k + 1, :], th[..., k + 1] = dubins_step(
-            xy[..., k, :], th[..., k], s[..., k], d[..., k], dt_s
-        )
-    return xy, th
+    """:func:`rollout_arrays` from one :class:`UavState`; leading axes of the controls are plans."""
+    return rollout_arrays(state.xy_m, state.heading_rad, speeds, dheadings, dt_s)
 
 
 def control_violation(

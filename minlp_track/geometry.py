@@ -175,9 +175,13 @@ class Faces:
         ``(F, E, 3)`` directed edges :math:`a \\to b` of each face, counter-clockwise seen from
         outside; faces with fewer than ``E`` edges are padded (see ``edge_mask``).
     edge_mask:
-        ``(F, E)`` true for real edges.
+        ``(F, E)`` true for real edges. Padding repeats a real edge of the same face, so it never
+        changes the minimum or maximum of a face's side products.
     building:
         ``(F,)`` index of the building each face belongs to.
+    edge_lines:
+        ``(6, E*F)``: Plücker coordinates of every edge, edge-major, arranged so that
+        ``[d, m] @ edge_lines`` is the side operator of a line ``(d, m)`` with every edge.
     """
 
     normal: NDArray[np.float64]
@@ -186,6 +190,7 @@ class Faces:
     edge_b: NDArray[np.float64]
     edge_mask: NDArray[np.bool_]
     building: NDArray[np.int64]
+    edge_lines: NDArray[np.float64]
 
     @property
     def n_faces(self) -> int:
@@ -226,16 +231,19 @@ def _faces_cached(buildings: tuple[Building, ...], margin_m: float) -> Faces:
         k = len(loop)
         edge_a[f, :k] = loop
         edge_b[f, :k] = np.roll(loop, -1, axis=0)
+        edge_a[f, k:] = edge_a[f, k - 1]  # padding: repeat the last real edge
+        edge_b[f, k:] = edge_b[f, k - 1]
         mask[f, :k] = True
         nrm = np.cross(loop[1] - loop[0], loop[2] - loop[1])
         nrm /= np.linalg.norm(nrm)
         normal[f] = nrm
         offset[f] = -float(nrm @ loop[0])
-    for arr in (edge_a, edge_b, mask, normal, offset):
-        arr.setflags(write=False)
+    de, me = plucker(edge_a, edge_b)
+    edge_lines = np.ascontiguousarray(np.concatenate([me, de], axis=-1).swapaxes(0, 1).reshape(-1, 6).T)
     building = np.asarray(owner, dtype=np.int64)
-    building.setflags(write=False)
-    return Faces(normal, offset, edge_a, edge_b, mask, building)
+    for arr in (edge_a, edge_b, mask, normal, offset, building, edge_lines):
+        arr.setflags(write=False)
+    return Faces(normal, offset, edge_a, edge_b, mask, building, edge_lines)
 
 
 def building_faces(buildings: Sequence[Building], margin_m: float = 0.0) -> Faces:
@@ -249,7 +257,16 @@ def plucker(a: ArrayLike, b: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np
     """Plücker coordinates ``(d, m) = (b - a, a × b)`` of the lines through ``a`` and ``b``."""
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
-    return b - a, np.cross(a, b)
+    return b - a, cross(a, b)
+
+
+def cross(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Cross product over the last axis (``numpy.cross`` is several times slower on small arrays)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def side(
@@ -267,23 +284,27 @@ def side_products(a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces) 
     Returns shape ``(N, F, E)``: one side product per line, face and edge.
     """
     d, m = plucker(a, b)
-    de, me = plucker(faces.edge_a, faces.edge_b)
     n_f, n_e = faces.edge_mask.shape
-    # one (N, 6) @ (6, F*E) product: [d, m] · [me, de] is the side operator for every pair
-    lines = np.concatenate([d, m], axis=-1)
-    edges = np.concatenate([me, de], axis=-1).reshape(n_f * n_e, 6)
-    return (lines @ edges.T).reshape(-1, n_f, n_e)
+    # one (N, 6) @ (6, E*F) product: [d, m] · [me, de] is the side operator for every pair
+    g = (np.concatenate([d, m], axis=-1) @ faces.edge_lines).reshape(-1, n_e, n_f)
+    return g.swapaxes(1, 2)
 
 
 def faces_pierced(
     a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces, mode: LosMode
 ) -> NDArray[np.bool_]:
     """Which faces ``(N, F)`` the lines (``"line"``) or segments (``"segment"``) ``a→b`` pierce."""
-    g = side_products(a, b, faces)
-    pad = ~faces.edge_mask
+    g = side_products(a, b, faces)  # padded edges repeat real ones: min/max are unaffected
     # closed test (>= / <=): a line through an edge of a face does meet it. With strict signs a
     # sight line exactly through two opposite corner edges would see through the building.
-    pierced = np.all((g >= 0) | pad, axis=-1) | np.all((g <= 0) | pad, axis=-1)
+    # (min/max by elementwise passes over the few edges: much faster than a reduction over a
+    # short last axis)
+    lo = g[..., 0].copy()
+    hi = lo.copy()
+    for e in range(1, g.shape[-1]):
+        np.minimum(lo, g[..., e], out=lo)
+        np.maximum(hi, g[..., e], out=hi)
+    pierced = (lo >= 0) | (hi <= 0)
     if mode == "segment":
         sa = a @ faces.normal.T + faces.offset
         sb = b @ faces.normal.T + faces.offset

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
 
     from .dynamics import UavState
     from .scenario import Scenario
+    from .simulation import RunResult
 
 
 def draw_scenario(
@@ -72,6 +73,89 @@ def save_scenario_plot(
         fig.tight_layout()
         with atomic_path(path) as tmp:
             fig.savefig(tmp)
+    finally:
+        plt.close(fig)
+    return Path(path)
+
+
+def save_run_plot(scenario: Scenario, run: RunResult, path: str | Path) -> Path:
+    """Map (buildings, target paths, UAV paths) and, per target, min |Σ| of fused covariance."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 6), dpi=110)
+    try:
+        for b in scenario.buildings:
+            ax.add_patch(Polygon(b.footprint_m, closed=True, facecolor="0.6", edgecolor="0.3"))
+        for j, name in enumerate(run.target_names):
+            p = run.target_xy_m[j]
+            ax.plot(p[:, 0], p[:, 1], "--", color=f"C{j % 10}", lw=1.2)
+            ax.text(p[0, 0] + 6, p[0, 1] + 6, name, color=f"C{j % 10}", fontsize=8, weight="bold")
+        for u, name in enumerate(run.uav_names):
+            p = run.uav_xy_m[u]
+            ax.plot(p[:, 0], p[:, 1], "-", color="k", lw=1.0, alpha=0.4 + 0.6 * (u + 1) / len(run.uav_names))
+            ax.plot(*p[0], "k^", ms=6)
+            ax.text(p[-1, 0] + 6, p[-1, 1] - 14, name, fontsize=8)
+        (x0, y0), (x1, y1) = scenario.world.extent_m
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal")
+        ax.set_title(f"{len(run.uav_names)} UAV(s), seed {run.seed}: paths")
+        steps = np.arange(run.min_det.shape[1])
+        for j, name in enumerate(run.target_names):
+            bx.semilogy(steps, run.min_det[j], color=f"C{j % 10}", label=name)
+        bx.set_xlabel("time step")
+        bx.set_ylabel("min over UAVs of |Σ| of fused covariance [m⁴]")
+        bx.set_title("gaps: no UAV holds a track")
+        bx.legend(fontsize=8)
+        bx.grid(True, which="both", alpha=0.3)
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp)
+    finally:
+        plt.close(fig)
+    return Path(path)
+
+
+def save_run_animation(scenario: Scenario, run: RunResult, path: str | Path, fps: int = 5) -> Path:
+    """A GIF of the run: UAVs, targets, and the sight lines of this step's measurements."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    fig, ax = plt.subplots(figsize=(6.5, 6), dpi=80)
+    try:
+        draw_scenario(scenario, ax, contours=8)
+        uav_dots, = ax.plot([], [], "k^", ms=7, zorder=7)
+        tgt_dots, = ax.plot([], [], "ro", ms=5, zorder=7)
+        rays = [ax.plot([], [], "-", color="orange", lw=0.8, zorder=6)[0]
+                for _ in range(len(run.uav_names) * len(run.target_names))]
+        title = ax.set_title("")
+
+        def frame(k: int) -> list[object]:
+            uav_dots.set_data(run.uav_xy_m[:, k, 0], run.uav_xy_m[:, k, 1])
+            tgt_dots.set_data(run.target_xy_m[:, k, 0], run.target_xy_m[:, k, 1])
+            n = 0
+            for u in range(len(run.uav_names)):
+                for j in range(len(run.target_names)):
+                    line = rays[n]
+                    n += 1
+                    if run.measured[u, j, k]:
+                        line.set_data([run.uav_xy_m[u, k, 0], run.target_xy_m[j, k, 0]],
+                                      [run.uav_xy_m[u, k, 1], run.target_xy_m[j, k, 1]])
+                    else:
+                        line.set_data([], [])
+            title.set_text(f"step {k}")
+            return [uav_dots, tgt_dots, *rays, title]
+
+        anim = FuncAnimation(fig, frame, frames=run.uav_xy_m.shape[1], blit=False)
+        with atomic_path(path) as tmp:
+            anim.save(tmp, writer=PillowWriter(fps=fps))
     finally:
         plt.close(fig)
     return Path(path)

@@ -99,28 +99,38 @@ def _trig_moments(mean: NDArray[np.float64], std: float) -> dict[str, NDArray[np
             "sc": 0.5 * lam4 * s2}
 
 
-def convert_unbiased(z: Polar, radar: Radar) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def convert_unbiased(
+    z: Polar, radar: Radar, dims: int = 3
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Unbiased converted measurement ``(..., 3)`` (relative to the UAV) and its covariance ``(..., 3, 3)``.
 
-    See the module docstring for the formulas and references.
+    With ``dims=2`` only the ground-plane part is computed: ``(..., 2)`` and ``(..., 2, 2)``, the
+    same numbers as the leading blocks of the full result, in fewer operations (planning evaluates
+    it for every candidate plan). See the module docstring for the formulas and references.
     """
     st, sp, sr = radar.azimuth_std_rad, radar.elevation_std_rad, radar.range_std_m
     lt, lp = np.exp(-(st**2) / 2), np.exp(-(sp**2) / 2)
     r, th, ph = z.range_m, z.azimuth_rad, z.elevation_rad
-    zc = np.stack([r * np.cos(ph) * np.cos(th) / (lt * lp),
-                   r * np.cos(ph) * np.sin(th) / (lt * lp),
-                   r * np.sin(ph) / lp], axis=-1)
     mt, mp = _trig_moments(th, st), _trig_moments(ph, sp)
+    rc = r * np.cos(ph) / (lt * lp)
+    zc_rows = [rc * np.cos(th), rc * np.sin(th)]
     # conditional mean and second moment of the true relative position given the measurement
-    mean = r[..., None] * np.stack([mp["c"] * mt["c"], mp["c"] * mt["s"], mp["s"]], axis=-1)
+    mean_rows = [r * mp["c"] * mt["c"], r * mp["c"] * mt["s"]]
     r2 = r**2 + sr**2
-    second = np.empty((*r.shape, 3, 3))
+    second = np.empty((*r.shape, dims, dims))
     second[..., 0, 0] = r2 * mp["cc"] * mt["cc"]
     second[..., 1, 1] = r2 * mp["cc"] * mt["ss"]
-    second[..., 2, 2] = r2 * mp["ss"]
     second[..., 0, 1] = second[..., 1, 0] = r2 * mp["cc"] * mt["sc"]
-    second[..., 0, 2] = second[..., 2, 0] = r2 * mp["sc"] * mt["c"]
-    second[..., 1, 2] = second[..., 2, 1] = r2 * mp["sc"] * mt["s"]
+    if dims == 3:
+        zc_rows.append(r * np.sin(ph) / lp)
+        mean_rows.append(r * mp["s"])
+        second[..., 2, 2] = r2 * mp["ss"]
+        second[..., 0, 2] = second[..., 2, 0] = r2 * mp["sc"] * mt["c"]
+        second[..., 1, 2] = second[..., 2, 1] = r2 * mp["sc"] * mt["s"]
+    elif dims != 2:
+        raise ValueError(f"dims = {dims!r}: must be 2 or 3")
+    zc = np.stack(zc_rows, axis=-1)
+    mean = np.stack(mean_rows, axis=-1)
     cross = zc[..., :, None] * mean[..., None, :]
     cov = zc[..., :, None] * zc[..., None, :] - cross - np.swapaxes(cross, -1, -2) + second
     return zc, 0.5 * (cov + np.swapaxes(cov, -1, -2))
@@ -130,9 +140,9 @@ def ground_observation(
     uav_xyz: ArrayLike, z: Polar, radar: Radar
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Converted ground-plane position ``(..., 2)`` and its 2×2 covariance, in world coordinates."""
-    zc, cov = convert_unbiased(z, radar)
+    zc, cov = convert_unbiased(z, radar, dims=2)
     u = np.asarray(uav_xyz, dtype=float)
-    return u[..., :2] + zc[..., :2], cov[..., :2, :2]
+    return u[..., :2] + zc, cov
 
 
 def expected_ground_covariance(
@@ -143,4 +153,4 @@ def expected_ground_covariance(
     it would be taken.
     """
     true = to_polar(np.asarray(target_xyz, dtype=float) - np.asarray(uav_xyz, dtype=float))
-    return convert_unbiased(true, radar)[1][..., :2, :2]
+    return convert_unbiased(true, radar, dims=2)[1]

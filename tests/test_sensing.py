@@ -107,3 +107,13 @@ def test_converted_covariance_is_positive_definite(elev_std):
     d = np.column_stack([rng.uniform(-800, 800, 500), rng.uniform(-800, 800, 500), np.full(500, -100.0)])
     cov = expected_ground_covariance(np.zeros(3), d, radar)
     assert np.all(np.linalg.eigvalsh(cov) > 0)
+
+
+def test_ground_only_conversion_equals_the_leading_blocks():
+    rng = np.random.default_rng(9)
+    d = np.column_stack([rng.uniform(-500, 500, 50), rng.uniform(-500, 500, 50), np.full(50, -100.0)])
+    z = measure(np.zeros(3), d, RADAR, rng)
+    zc3, r3 = convert_unbiased(z, RADAR)
+    zc2, r2 = convert_unbiased(z, RADAR, dims=2)
+    np.testing.assert_allclose(zc2, zc3[:, :2], rtol=1e-13)
+    np.testing.assert_allclose(r2, r3[:, :2, :2], rtol=1e-12)

@@ -1,0 +1,253 @@
+r"""The numeric evaluator of a planning window: objective (1) and every constraint's violation.
+
+This is the single source of truth for a window. The heuristic optimises it; every exact
+formulation must reproduce its objective at fixed controls; every plan any method returns is
+re-checked by it before it is reported.
+
+For a batch of plans ``controls (B, U, H, 2)`` (see :mod:`minlp_track.window`):
+
+1. Kinematics (2)–(4): exact-arc rollout from each UAV's start, positions at ``t_c + k dt``.
+2. Line of sight (15)–(25) from each UAV to each target's predicted position at every step,
+   and — if ``window.comm_limited`` — the neighbour within the planning UAV's radius then
+   (:math:`N_i(t)` of (10)); within radar range if set. Together: :math:`\psi_{ujk} \in \{0,1\}`.
+3. Covariance (12)–(14), in its exact discrete equivalent (the integration rule): over each step
+   the Kalman–Bucy equation without measurements is integrated exactly,
+   :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`; the measurements of the step, taken at its end,
+   enter through the fusion (10) of their information,
+
+   .. math:: \Sigma^+_{jk} = \Big((\Sigma^-_{jk})^{-1} + H^\top S_{jk} H\Big)^{-1},\qquad
+             S_{jk} = \sum_u \psi_{ujk} R_{ujk}^{-1},
+
+   with :math:`R_{ujk}` the radar's converted covariance at the predicted geometry
+   (:func:`minlp_track.sensing.expected_ground_covariance`). Computed in the Woodbury form
+   :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top (I + S H\Sigma^- H^\top)^{-1} S H \Sigma^-`, valid
+   for singular :math:`S` (no line of sight). This is also what the simulator's filters do.
+4. Objective (1), right-endpoint rule: :math:`F = \sum_{k=1}^{H}\sum_j \Delta t\,
+   \gamma(\hat X_{jk})\,|\Sigma^+_{jk}|`.
+
+Constraint violations (each ``(B,)``, 0 when satisfied, in the constraint's own unit):
+
+- ``"(5) heading change"`` rad, ``"(6) speed"`` m/s: beyond the per-step bounds;
+- ``"fixed controls"``: distance from pinned (already committed) controls;
+- ``"(7) separation"`` m: how much closer than ε₁ two window UAVs come at a sample;
+- ``"(8)-(9) buildings"`` m: deepest penetration of a sample position into a building;
+- ``"arcs between samples"``: number of polyline chords (``arc_substeps`` per step) that cross a
+  building grown by ``arc_margin_m`` — stricter than the paper, which checks samples only;
+- ``"area of operations"`` m: how far a sample lies outside ``window.area_m`` (not in the paper).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .dynamics import arc_displacement, rollout_arrays
+from .geometry import blocked, building_faces
+from .sensing import expected_ground_covariance
+from .tracking import symmetrize
+from .window import Window
+
+CONSTRAINTS = (
+    "(5) heading change",
+    "(6) speed",
+    "fixed controls",
+    "(7) separation",
+    "(8)-(9) buildings",
+    "arcs between samples",
+    "area of operations",
+)
+FEASIBILITY_TOL = 1e-6
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    """The evaluator's verdict on a batch of ``B`` plans.
+
+    Attributes
+    ----------
+    objective:
+        ``(B,)`` objective (1).
+    violations:
+        Constraint name → ``(B,)`` violation (see the module docstring).
+    xy, heading:
+        ``(B, U, H+1, 2)`` and ``(B, U, H+1)`` trajectories.
+    psi:
+        ``(B, U, H, J)`` whether UAV u's measurement of target j at step k counts.
+    det:
+        ``(B, H, J)`` :math:`|\\Sigma^+_{jk}|` as chosen by ``window.determinant``.
+    cov:
+        ``(B, H, J, 4, 4)`` fused posterior covariances.
+    """
+
+    objective: NDArray[np.float64]
+    violations: dict[str, NDArray[np.float64]]
+    xy: NDArray[np.float64]
+    heading: NDArray[np.float64]
+    psi: NDArray[np.bool_]
+    det: NDArray[np.float64]
+    cov: NDArray[np.float64]
+
+    @property
+    def total_violation(self) -> NDArray[np.float64]:
+        return np.sum([v for v in self.violations.values()], axis=0)
+
+    @property
+    def feasible(self) -> NDArray[np.bool_]:
+        return np.all([v <= FEASIBILITY_TOL for v in self.violations.values()], axis=0)
+
+
+def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64], bool]:
+    c = np.asarray(controls, dtype=float)
+    single = c.ndim == 3
+    if single:
+        c = c[None]
+    want = (window.n_uavs, window.horizon_steps, 2)
+    if c.ndim != 4 or c.shape[1:] != want:
+        raise ValueError(f"controls shape {np.shape(controls)}: expected {want} or (B, *{want})")
+    return c, single
+
+
+def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Posterior covariances ``(B, H, J, 4, 4)`` given fused measurement information
+    ``info (B, H, J, 2, 2)`` (:math:`S_{jk}`; zeros where nothing is measured)."""
+    phi, qd = window.transition
+    n_b = info.shape[0]
+    p = np.broadcast_to(window.track_cov, (n_b, *window.track_cov.shape)).copy()
+    out = np.empty((n_b, window.horizon_steps, window.n_targets, 4, 4))
+    for k in range(window.horizon_steps):
+        p = phi @ p @ phi.T + qd
+        s = info[:, k]
+        m = s @ p[..., :2, :2]  # I + S A, inverted in closed form (2 x 2)
+        m[..., 0, 0] += 1.0
+        m[..., 1, 1] += 1.0
+        det = m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
+        m_inv = np.empty_like(m)
+        m_inv[..., 0, 0], m_inv[..., 1, 1] = m[..., 1, 1], m[..., 0, 0]
+        m_inv[..., 0, 1], m_inv[..., 1, 0] = -m[..., 0, 1], -m[..., 1, 0]
+        m_inv /= det[..., None, None]
+        gain = p[..., :, :2] @ (m_inv @ s)
+        p = symmetrize(p - gain @ p[..., :2, :])
+        out[:, k] = p
+    return out
+
+
+def _determinant(window: Window, cov: NDArray[np.float64]) -> NDArray[np.float64]:
+    if window.determinant == "position":
+        a = cov[..., :2, :2]
+        return a[..., 0, 0] * a[..., 1, 1] - a[..., 0, 1] * a[..., 1, 0]
+    return np.linalg.det(cov)
+
+
+def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64]]:
+    """Objective (1) ``(B,)`` and determinants ``(B, H, J)`` from posterior covariances."""
+    det = _determinant(window, cov)
+    return window.dt_s * np.einsum("bkj,jk->b", det, window.gamma), det
+
+
+def no_information_objective(window: Window) -> float:
+    """Objective (1) if nothing were measured: an upper bound on every plan's objective, because
+    information only shrinks covariances (Loewner order) and γ does not depend on the plan."""
+    zero = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
+    return float(objective_from_cov(window, propagate(window, zero))[0][0])
+
+
+def measurement_information(
+    window: Window, xy: NDArray[np.float64]
+) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+    """ψ ``(B, U, H, J)`` and fused information :math:`S` ``(B, H, J, 2, 2)`` for trajectories
+    ``xy (B, U, H+1, 2)``."""
+    n_b, n_u = xy.shape[:2]
+    n_h, n_j = window.horizon_steps, window.n_targets
+    alt = np.array([u.altitude_m for u in window.uavs])
+    uav_xyz = np.concatenate([xy[:, :, 1:], np.broadcast_to(alt[None, :, None, None], (n_b, n_u, n_h, 1))],
+                             axis=-1)  # (B, U, H, 3)
+    tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1)  # (H, J, 3)
+    a = uav_xyz[:, :, :, None, :]
+    faces = building_faces(window.buildings, window.los_margin_m)
+    psi = ~blocked(a, tgt[None, None], faces, window.los_mode)  # (B, U, H, J)
+    if window.comm_limited and n_u > 1:
+        gap = np.linalg.norm(xy[:, :, 1:] - xy[:, :1, 1:], axis=-1)  # (B, U, H)
+        psi &= (gap <= window.uavs[0].comm_radius_m)[..., None]
+    info = np.zeros((n_b, n_h, n_j, 2, 2))
+    for u, uav in enumerate(window.uavs):
+        if uav.radar.range_max_m is not None:
+            rng = np.linalg.norm(tgt[None] - uav_xyz[:, u, :, None, :], axis=-1)
+            psi[:, u] &= rng <= uav.radar.range_max_m
+        r = expected_ground_covariance(a[:, u], tgt[None], uav.radar)  # (B, H, J, 2, 2)
+        det = r[..., 0, 0] * r[..., 1, 1] - r[..., 0, 1] ** 2
+        r_inv = np.stack([np.stack([r[..., 1, 1], -r[..., 0, 1]], -1),
+                          np.stack([-r[..., 1, 0], r[..., 0, 0]], -1)], -2) / det[..., None, None]
+        info += psi[:, u, :, :, None, None] * r_inv
+    return psi, info
+
+
+def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
+                heading: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
+    n_b, n_u = c.shape[:2]
+    out: dict[str, NDArray[np.float64]] = {}
+    speed_lo = np.array([u.speed_min_mps for u in window.uavs])[None, :, None]
+    speed_hi = np.array([u.speed_max_mps for u in window.uavs])[None, :, None]
+    turn = np.array([u.heading_change_max_rad for u in window.uavs])[None, :, None]
+    out["(5) heading change"] = np.max(np.maximum(0.0, np.abs(c[..., 1]) - turn), axis=(1, 2))
+    out["(6) speed"] = np.max(np.maximum(0.0, np.maximum(speed_lo - c[..., 0], c[..., 0] - speed_hi)),
+                              axis=(1, 2))
+    fixed = np.zeros(n_b)
+    for a, u in enumerate(window.uavs):
+        if u.fixed_controls:
+            pinned = np.asarray(u.fixed_controls)
+            fixed = np.maximum(fixed, np.abs(c[:, a, : len(pinned)] - pinned).max(axis=(1, 2)))
+    out["fixed controls"] = fixed
+    sep = np.zeros(n_b)
+    if n_u > 1:
+        iu, ju = np.triu_indices(n_u, 1)
+        dist = np.linalg.norm(xy[:, iu, 1:] - xy[:, ju, 1:], axis=-1)  # (B, pairs, H)
+        sep = np.max(np.maximum(0.0, window.separation_min_m - dist), axis=(1, 2))
+    out["(7) separation"] = sep
+    alt = np.array([u.altitude_m for u in window.uavs])
+    p = np.concatenate([xy[:, :, 1:], np.broadcast_to(alt[None, :, None, None], (*xy[:, :, 1:].shape[:-1], 1))],
+                       axis=-1)
+    faces = building_faces(window.buildings)
+    depth = np.zeros(n_b)
+    if faces.n_faces:
+        s = p @ faces.normal.T + faces.offset  # (B, U, H, F): > 0 outside that face
+        starts = np.flatnonzero(np.r_[True, np.diff(faces.building) != 0])
+        outer = np.maximum.reduceat(s, starts, axis=-1)  # (B, U, H, buildings)
+        depth = np.max(np.maximum(0.0, -outer), axis=(1, 2, 3))
+    out["(8)-(9) buildings"] = depth
+    arcs = np.zeros(n_b)
+    if window.arc_substeps > 0 and window.buildings:
+        n = window.arc_substeps
+        frac = np.arange(n + 1) / n  # polyline through the arc of each step
+        pts = xy[:, :, :-1, None, :] + arc_displacement(
+            heading[:, :, :-1, None], c[..., 0, None], c[..., 1, None], window.dt_s, frac)
+        z = np.broadcast_to(alt[None, :, None, None, None], (*pts.shape[:-1], 1))
+        pts3 = np.concatenate([pts, z], axis=-1)  # (B, U, H, n+1, 3)
+        grown = building_faces(window.buildings, window.arc_margin_m)
+        hit = blocked(pts3[..., :-1, :], pts3[..., 1:, :], grown, "segment")
+        arcs = hit.sum(axis=(1, 2, 3)).astype(float)
+    out["arcs between samples"] = arcs
+    area = np.zeros(n_b)
+    if window.area_m is not None:
+        lo, hi = np.asarray(window.area_m[0]), np.asarray(window.area_m[1])
+        outside = np.maximum(np.maximum(lo - xy[:, :, 1:], xy[:, :, 1:] - hi), 0.0)
+        area = outside.max(axis=(1, 2, 3))
+    out["area of operations"] = area
+    return out
+
+
+def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
+    """Evaluate plans ``(U, H, 2)`` or a batch ``(B, U, H, 2)`` (the result always has a batch axis).
+
+    See the module docstring for the equations and the integration rule.
+    """
+    c, _ = _as_batch(window, controls)
+    x0 = np.array([u.xy_m for u in window.uavs])[None]
+    th0 = np.array([u.heading_rad for u in window.uavs])[None]
+    xy, heading = rollout_arrays(x0, th0, c[..., 0], c[..., 1], window.dt_s)
+    psi, info = measurement_information(window, xy)
+    cov = propagate(window, info)
+    obj, det = objective_from_cov(window, cov)
+    return Evaluation(obj, _violations(window, c, xy, heading), xy, heading, psi, det, cov)

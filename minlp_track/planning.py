@@ -1,0 +1,247 @@
+r"""Planners: the paper's multi-start Nelder–Mead heuristic (Section III), behind one interface.
+
+Every planner takes a :class:`~minlp_track.window.Window` and an explicit random generator and
+returns a :class:`PlanResult` whose numbers come from the window's evaluator
+(:func:`minlp_track.objective.evaluate`), never from the planner's own bookkeeping.
+
+Multi-start Nelder–Mead
+-----------------------
+*Solution.* One point of the search space is a complete plan for the window: the controls of UAV
+i and of all its neighbours (``n = 2·U·H`` numbers, less the pinned ones).
+
+*Constraint handling.* Feasible by construction for (5)–(6): each control is
+:math:`c = \ell + (u-\ell)\,(1 + \sin z)/2` of an unconstrained :math:`z`, so every simplex vertex
+respects the speed and heading-change bounds. The remaining constraints — separation (7), buildings
+(8)–(9) and the arcs between samples — by a feasibility-first penalty: an infeasible plan scores
+:math:`\bar F\,(1 + v)`, with :math:`v` its total violation and :math:`\bar F` the no-information
+objective, which every feasible plan's objective is below. So any feasible plan beats any
+infeasible one, and among infeasible plans less violation is better.
+
+*Starts.* Start 0 is the warm start when the window carries one (the neighbours' and i's last
+shared plans, shifted by one step), otherwise straight flight at the current speed; the other
+starts are uniform random plans. Around each start a random non-degenerate simplex is built: the
+start plus ``initial_step`` times the columns of a random orthogonal matrix. Each start runs one
+complete Nelder–Mead descent (adaptive coefficients of Gao & Han, 2012, for dimension n), all
+starts advancing in lockstep so that every step evaluates one batch; the best plan seen over all
+starts is kept. It is never worse than the warm start, which is evaluated first.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .objective import Evaluation, evaluate, no_information_objective
+from .window import Window
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """One planner's answer for one window, as re-checked by the evaluator.
+
+    ``status`` is ``"feasible"`` (every constraint within tolerance) or ``"infeasible"`` (the
+    least-violating plan found is returned, with its violations).
+    """
+
+    method: str
+    status: str
+    objective: float
+    violations: dict[str, float]
+    controls: NDArray[np.float64]  # (U, H, 2)
+    xy: NDArray[np.float64]  # (U, H+1, 2)
+    evaluations: int
+    wall_s: float
+    message: str = ""
+    extra: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def feasible(self) -> bool:
+        return self.status == "feasible"
+
+
+class Planner(Protocol):
+    """Anything that plans a window: the heuristic now, the exact solvers later."""
+
+    @property
+    def name(self) -> str: ...
+
+    def plan(self, window: Window, rng: np.random.Generator) -> PlanResult: ...
+
+
+def result_from_evaluation(method: str, window: Window, controls: NDArray[np.float64],
+                           evaluations: int, wall_s: float, message: str = "") -> PlanResult:
+    """Re-check ``controls`` with the evaluator and wrap the verdict (used by every planner)."""
+    ev = evaluate(window, controls)
+    viol = {k: float(v[0]) for k, v in ev.violations.items()}
+    status = "feasible" if bool(ev.feasible[0]) else "infeasible"
+    return PlanResult(method, status, float(ev.objective[0]), viol, np.array(controls, dtype=float),
+                      ev.xy[0], evaluations, wall_s, message)
+
+
+class _Encoding:
+    """Map between free variables z (unconstrained) and full control arrays (U, H, 2)."""
+
+    def __init__(self, window: Window) -> None:
+        lo, hi = window.control_bounds()
+        self.lo, self.hi = lo, hi
+        self.free = (hi - lo) > 0  # pinned (fixed) controls are not variables
+        self.n = int(self.free.sum())
+
+    def decode(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``z (..., n)`` → controls ``(..., U, H, 2)`` within bounds."""
+        out = np.broadcast_to(self.lo, (*z.shape[:-1], *self.lo.shape)).copy()
+        span = (self.hi - self.lo)[self.free]
+        out[..., self.free] = self.lo[self.free] + span * (1.0 + np.sin(z)) / 2.0
+        return out
+
+    def encode(self, controls: NDArray[np.float64]) -> NDArray[np.float64]:
+        c = np.asarray(controls, dtype=float)[..., self.free]
+        span = (self.hi - self.lo)[self.free]
+        return np.arcsin(np.clip(2.0 * (c - self.lo[self.free]) / span - 1.0, -1.0, 1.0))
+
+
+@dataclass(frozen=True)
+class NelderMeadPlanner:
+    """The paper's multi-start simplex downhill method (see the module docstring).
+
+    Parameters
+    ----------
+    starts:
+        Number of complete Nelder–Mead descents (the paper's multi-start iterations).
+    max_evaluations:
+        Evaluation budget over all starts together (the initial simplices included).
+    initial_step:
+        Size of each random initial simplex in z (radians of the sine map; π/2 spans a bound).
+    xatol, fatol:
+        A start stops when its simplex is smaller than ``xatol`` in z and its values differ by
+        less than ``fatol`` relative to the best.
+    warm_start:
+        Use the window's shifted shared plans as start 0 when available.
+    """
+
+    starts: int = 8
+    max_evaluations: int = 1200
+    initial_step: float = 0.6
+    xatol: float = 1e-3
+    fatol: float = 1e-6
+    warm_start: bool = True
+    name: str = "nelder-mead"
+
+    def __post_init__(self) -> None:
+        if self.starts < 1:
+            raise ValueError(f"starts = {self.starts!r}: must be >= 1")
+        if self.max_evaluations < 1:
+            raise ValueError(f"max_evaluations = {self.max_evaluations!r}: must be >= 1")
+        if not self.initial_step > 0:
+            raise ValueError(f"initial_step = {self.initial_step!r}: must be > 0")
+
+    def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
+        t0 = time.perf_counter()
+        enc = _Encoding(window)
+        cap = no_information_objective(window) * (1 + 1e-9) + 1e-300
+        counter = _Counter(window, enc, cap)
+        if enc.n == 0:  # everything pinned: nothing to choose
+            best = enc.decode(np.zeros(0))
+            return result_from_evaluation(self.name, window, best, 1, time.perf_counter() - t0)
+
+        x0 = self._start_points(window, enc, rng)
+        n = enc.n
+        # random non-degenerate simplices: start + step * columns of a random orthogonal matrix
+        q, _ = np.linalg.qr(rng.normal(size=(len(x0), n, n)))
+        simplex = np.concatenate([x0[:, None, :], x0[:, None, :] + self.initial_step * np.swapaxes(q, 1, 2)],
+                                 axis=1)  # (S, n+1, n)
+        fvals = counter(simplex.reshape(-1, n)).reshape(len(x0), n + 1)
+        _nelder_mead_lockstep(counter, simplex, fvals, self.max_evaluations, self.xatol, self.fatol)
+        best = enc.decode(counter.best_z)
+        res = result_from_evaluation(self.name, window, best, counter.evaluations,
+                                     time.perf_counter() - t0)
+        return PlanResult(res.method, res.status, res.objective, res.violations, res.controls, res.xy,
+                          res.evaluations, res.wall_s,
+                          "" if res.feasible else "no feasible plan found: least violation returned",
+                          {"starts": float(len(x0)), "no_information_objective": float(cap)})
+
+    def _start_points(self, window: Window, enc: _Encoding, rng: np.random.Generator) -> NDArray[np.float64]:
+        lo, hi = window.control_bounds()
+        first = window.prior_plan() if self.warm_start else None
+        if first is None:  # straight ahead at the current speed (clipped to the bounds)
+            first = np.zeros_like(lo)
+            first[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
+            first = np.clip(first, lo, hi)
+        rand = rng.uniform(lo, hi, size=(self.starts - 1, *lo.shape))
+        return np.concatenate([enc.encode(first)[None], enc.encode(rand)], axis=0)
+
+
+class _Counter:
+    """The penalised objective over z, batched; counts evaluations and keeps the best point seen."""
+
+    def __init__(self, window: Window, enc: _Encoding, cap: float) -> None:
+        self.window, self.enc, self.cap = window, enc, cap
+        self.evaluations = 0
+        self.best_f = np.inf
+        self.best_z = np.zeros(enc.n)
+
+    def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
+        ev: Evaluation = evaluate(self.window, self.enc.decode(z))
+        self.evaluations += len(z)
+        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + ev.total_violation))
+        k = int(np.argmin(f))
+        if f[k] < self.best_f:
+            self.best_f, self.best_z = float(f[k]), z[k].copy()
+        return f
+
+
+def _nelder_mead_lockstep(
+    fun: _Counter, x: NDArray[np.float64], f: NDArray[np.float64], budget: int,
+    xatol: float, fatol: float,
+) -> None:
+    """Run Nelder–Mead on every simplex ``x (S, n+1, n)`` at once, in place, within ``budget``."""
+    n_s, n1, n = x.shape
+    rho, chi = 1.0, 1.0 + 2.0 / n  # adaptive coefficients (Gao & Han 2012)
+    gam, sig = 0.75 - 1.0 / (2 * n), 1.0 - 1.0 / n
+    active = np.ones(n_s, dtype=bool)
+    rows = np.arange(n_s)
+    while fun.evaluations < budget and active.any():
+        order = np.argsort(f, axis=1)
+        x[:] = np.take_along_axis(x, order[..., None], axis=1)
+        f[:] = np.take_along_axis(f, order, axis=1)
+        size = np.max(np.abs(x[:, 1:] - x[:, :1]), axis=(1, 2))
+        spread = np.max(np.abs(f[:, 1:] - f[:, :1]), axis=1)
+        active &= ~((size <= xatol) & (spread <= fatol * np.maximum(1.0, np.abs(f[:, 0]))))
+        idx = rows[active]
+        if idx.size == 0:
+            break
+        xbar = x[idx, :-1].mean(axis=1)
+        xw = x[idx, -1]
+        xr = xbar + rho * (xbar - xw)
+        fr = fun(xr)
+        f0, fsw, fw = f[idx, 0], f[idx, -2], f[idx, -1]
+        expand = fr < f0
+        accept_r = (fr >= f0) & (fr < fsw)
+        outside = (fr >= fsw) & (fr < fw)
+        inside = fr >= fw
+        # second trial point per simplex: expansion, outside or inside contraction
+        trial = np.where(expand[:, None], xbar + rho * chi * (xbar - xw),
+                         np.where(outside[:, None], xbar + rho * gam * (xbar - xw),
+                                  xbar - gam * (xbar - xw)))
+        need = expand | outside | inside
+        ft = np.full(idx.size, np.inf)
+        if need.any() and fun.evaluations < budget:
+            ft[need] = fun(trial[need])
+        new_x = np.where(accept_r[:, None], xr, xw)
+        new_f = np.where(accept_r, fr, fw)
+        take_e = expand & (ft < fr)
+        new_x = np.where(take_e[:, None], trial, np.where((expand & ~take_e)[:, None], xr, new_x))
+        new_f = np.where(take_e, ft, np.where(expand & ~take_e, fr, new_f))
+        ok_out = outside & (ft <= fr)
+        ok_in = inside & (ft < fw)
+        new_x = np.where((ok_out | ok_in)[:, None], trial, new_x)
+        new_f = np.where(ok_out | ok_in, ft, new_f)
+        x[idx, -1], f[idx, -1] = new_x, new_f
+        shrink = idx[(outside & ~ok_out) | (inside & ~ok_in)]
+        if shrink.size and fun.evaluations < budget:
+            x[shrink, 1:] = x[shrink, :1] + sig * (x[shrink, 1:] - x[shrink, :1])
+            f[shrink, 1:] = fun(x[shrink, 1:].reshape(-1, n)).reshape(shrink.size, n1 - 1)

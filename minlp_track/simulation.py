@@ -1,0 +1,323 @@
+r"""The decentralized receding-horizon closed loop (Section II of the paper).
+
+One step at time :math:`t_k = k\,\Delta t` reads like the algorithm:
+
+1. **sense** — every UAV measures every target it can see (segment line of sight, range) and
+   updates its own Kalman filter of that target (predicting it from :math:`t_{k-1}` first);
+2. **exchange and fuse** — every UAV hears the messages of its neighbours :math:`N_i(t_k)` and
+   replaces its tracks by its fused picture (10)–(11) (:mod:`minlp_track.fusion`); tracks without
+   information for ``drop_after_steps`` steps are dropped;
+3. **plan** — every UAV builds its own :class:`~minlp_track.window.Window` from its own picture
+   (no UAV sees the whole) and plans for itself and its neighbours;
+4. **fly** — every UAV flies the first step of its own plan; the targets move on their routes.
+
+Separation between UAVs in contact (a stated rule; the paper leaves it open)
+---------------------------------------------------------------------------
+Every UAV plans for its neighbours too, but each flies only its own plan, so two plans made from
+two pictures need not agree. The UAVs therefore decide in a fixed priority order (their index):
+UAV i plans after its lower-indexed neighbours have broadcast this step's choice, and its window
+pins their first step to it (``WindowUav.fixed_controls``). Separation (7) between i and such a
+neighbour at the next sample is then a constraint of i's own plan. UAVs *not* in contact cannot
+come within ε₁ in one step when :math:`C_i > \varepsilon_1 + (S^{max}_i + S^{max}_j)\Delta t`,
+which :func:`check_contact_margin` verifies for the scenario (the paper's argument after (7)).
+
+All randomness comes from one seed: the measurement noise from one stream, the random starts from
+another, and each (step, UAV) planning call from its own keyed stream, so a run is reproducible
+exactly and independent of how many plans are evaluated elsewhere.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .dynamics import (
+    UavState,
+    arc_displacement,
+    dubins_step,
+    initial_uav_states,
+    random_uav_starts,
+    targets_at,
+)
+from .fileio import atomic_path
+from .fusion import Message, exchange, fuse_picture, neighbours
+from .geometry import blocked, building_faces, inside_buildings
+from .planning import NelderMeadPlanner, PlanResult, Planner
+from .scenario import Scenario
+from .sensing import detectable, ground_observation, measure
+from .tracking import Track, covariance_determinant, cv_discrete, init_track, predict_track, update_track
+from .window import Window, WindowUav
+
+STREAM_STARTS, STREAM_NOISE, STREAM_PLAN = 0, 1, 2
+
+
+def check_contact_margin(scenario: Scenario, n_uavs: int) -> list[str]:
+    """Pairs of UAVs for which out-of-contact does *not* imply no collision within one step."""
+    bad = []
+    uavs = scenario.uavs[:n_uavs]
+    dt, eps = scenario.time.dt_s, scenario.team.separation_min_m
+    for a in range(len(uavs)):
+        for b in range(a + 1, len(uavs)):
+            need = eps + (uavs[a].speed_max_mps + uavs[b].speed_max_mps) * dt
+            if min(uavs[a].comm_radius_m, uavs[b].comm_radius_m) <= need:
+                bad.append(f"{uavs[a].name}-{uavs[b].name}: comms {min(uavs[a].comm_radius_m, uavs[b].comm_radius_m):g} m "
+                           f"<= eps1 + 2 S_max dt = {need:g} m")
+    return bad
+
+
+def shift_plan(controls: NDArray[np.float64]) -> tuple[tuple[float, float], ...]:
+    """A plan shifted by one step (its first control flown), the last control repeated."""
+    c = np.asarray(controls, dtype=float)
+    shifted = np.concatenate([c[1:], c[-1:]], axis=0)
+    return tuple((float(s), float(d)) for s, d in shifted)
+
+
+@dataclass(frozen=True)
+class LoopOptions:
+    """Settings of the closed loop that are not part of the scenario."""
+
+    horizon_steps: int | None = None  # None: the scenario's time.horizon_steps
+    los_mode: str = "segment"
+    comm_limited: bool = True
+    arc_substeps: int = 4
+    arc_margin_m: float = 1.0
+    keep_in_area: bool = True
+
+
+def build_window(
+    scenario: Scenario, step: int, owner: int, members: list[int], states: list[UavState],
+    tracks: dict[int, Track], shared: dict[int, NDArray[np.float64]],
+    committed: dict[int, NDArray[np.float64]], options: LoopOptions,
+) -> Window:
+    """UAV ``owner``'s planning window from what it knows at ``step``.
+
+    ``members`` are the window's UAVs (owner first); ``shared`` the plans they broadcast last
+    step; ``committed`` the plans already chosen this step by higher-priority neighbours.
+    """
+    horizon = options.horizon_steps or scenario.time.horizon_steps
+    wuavs = []
+    for u in members:
+        spec = scenario.uavs[u]
+        fixed: tuple[tuple[float, float], ...] = ()
+        prior: tuple[tuple[float, float], ...] | None = None
+        if u in committed:
+            c = committed[u]
+            fixed = ((float(c[0, 0]), float(c[0, 1])),)
+            prior = tuple((float(s), float(d)) for s, d in _fit(c, horizon))
+        elif u in shared:
+            prior = shift_plan(_fit(shared[u], horizon))
+        s = states[u]
+        wuavs.append(WindowUav(spec.name, s.xy_m, s.heading_rad, s.speed_mps, spec.speed_min_mps,
+                               spec.speed_max_mps, spec.heading_change_max_rad, spec.altitude_m,
+                               spec.comm_radius_m, spec.radar, fixed, prior))
+    ids = sorted(tracks)
+    mean = np.array([tracks[j].mean for j in ids]).reshape(len(ids), 4)
+    cov = np.array([tracks[j].cov for j in ids]).reshape(len(ids), 4, 4)
+    return Window(
+        step=step, dt_s=scenario.time.dt_s, horizon_steps=horizon, uavs=tuple(wuavs),
+        target_names=tuple(scenario.targets[j].name for j in ids), track_mean=mean, track_cov=cov,
+        process_noise_psd=scenario.tracking.process_noise_psd, buildings=scenario.buildings,
+        importance=scenario.importance, separation_min_m=scenario.team.separation_min_m,
+        determinant=scenario.tracking.determinant, los_mode=options.los_mode,  # type: ignore[arg-type]
+        comm_limited=options.comm_limited, arc_substeps=options.arc_substeps,
+        arc_margin_m=options.arc_margin_m,
+        area_m=scenario.world.extent_m if options.keep_in_area else None,
+        meta={"scenario": scenario.name, "owner": scenario.uavs[owner].name},
+    )
+
+
+def _fit(plan: NDArray[np.float64], horizon: int) -> NDArray[np.float64]:
+    """A plan cut or padded (last control repeated) to ``horizon`` steps."""
+    p = np.asarray(plan, dtype=float)
+    if len(p) >= horizon:
+        return p[:horizon]
+    return np.concatenate([p, np.repeat(p[-1:], horizon - len(p), axis=0)], axis=0)
+
+
+@dataclass(frozen=True, eq=False)
+class RunResult:
+    """Everything a closed-loop run produced (arrays indexed by step 0…K)."""
+
+    scenario: str
+    seed: int
+    dt_s: float
+    uav_names: tuple[str, ...]
+    target_names: tuple[str, ...]
+    uav_xy_m: NDArray[np.float64]  # (U, K+1, 2)
+    uav_heading_rad: NDArray[np.float64]  # (U, K+1)
+    target_xy_m: NDArray[np.float64]  # (J, K+1, 2)
+    det_uav: NDArray[np.float64]  # (U, J, K+1) |Σ| of each UAV's track after fusion, NaN if none
+    measured: NDArray[np.bool_]  # (U, J, K+1) UAV measured target at step
+    plan_status: tuple[tuple[str, ...], ...]  # (K, U)
+    plan_objective: NDArray[np.float64]  # (K, U)
+    plan_wall_s: NDArray[np.float64]  # (K, U)
+    plan_window_uavs: NDArray[np.int64]  # (K, U) size of each window
+    building_entries: int  # samples or arcs of flown steps inside a building
+    min_separation_m: float
+    settings: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def min_det(self) -> NDArray[np.float64]:
+        """``(J, K+1)``: per target and step, the minimum over UAVs of the determinant of their
+        fused covariance (NaN where no UAV holds a track)."""
+        d = self.det_uav
+        out = np.full(d.shape[1:], np.nan)
+        held = ~np.isnan(d)
+        any_held = held.any(axis=0)
+        out[any_held] = np.nanmin(np.where(held, d, np.inf), axis=0)[any_held]
+        return out
+
+    def to_json_dict(self) -> dict[str, Any]:
+        def clean(a: NDArray[np.float64]) -> Any:
+            return [clean(x) for x in a] if np.ndim(a) > 1 else [
+                None if not math.isfinite(v) else float(v) for v in a]
+
+        return {
+            "scenario": self.scenario, "seed": self.seed, "dt_s": self.dt_s,
+            "uav_names": list(self.uav_names), "target_names": list(self.target_names),
+            "uav_xy_m": self.uav_xy_m.tolist(), "target_xy_m": self.target_xy_m.tolist(),
+            "min_det_fused_cov": clean(self.min_det),
+            "det_fused_cov_per_uav": clean(self.det_uav),
+            "plan_status": [list(s) for s in self.plan_status],
+            "plan_objective": clean(self.plan_objective), "plan_wall_s": self.plan_wall_s.tolist(),
+            "building_entries": self.building_entries, "min_separation_m": self.min_separation_m,
+            "settings": self.settings,
+        }
+
+    def save_json(self, path: str | Path) -> Path:
+        with atomic_path(path) as tmp:
+            tmp.write_text(json.dumps(self.to_json_dict(), indent=1), encoding="utf-8")
+        return Path(path)
+
+
+def simulate(
+    scenario: Scenario, n_uavs: int, steps: int, seed: int, planner: Planner | None = None,
+    options: LoopOptions | None = None, random_starts: bool = False,
+    progress: Callable[[int], None] | None = None,
+) -> RunResult:
+    """Run the closed loop for ``steps`` steps with the first ``n_uavs`` UAVs of the scenario.
+
+    Starts come from the file unless ``random_starts`` (or a UAV has none), drawn from the
+    seed's start stream. ``progress(k)`` is called after each step.
+    """
+    if not 1 <= n_uavs <= len(scenario.uavs):
+        raise ValueError(f"n_uavs = {n_uavs!r}: the scenario defines {len(scenario.uavs)} UAVs")
+    if steps < 0:
+        raise ValueError(f"steps = {steps!r}: must be >= 0")
+    planner = planner or NelderMeadPlanner()
+    options = options or LoopOptions()
+    root = np.random.SeedSequence(seed)
+    start_rng = np.random.default_rng(root.spawn(3)[STREAM_STARTS])
+    noise_rng = np.random.default_rng(np.random.SeedSequence([seed, STREAM_NOISE]))
+    if random_starts:
+        states = random_uav_starts(scenario, n_uavs, start_rng)
+    else:
+        states = initial_uav_states(scenario, n_uavs, start_rng)
+    dt = scenario.time.dt_s
+    phi, qd = cv_discrete(dt, scenario.tracking.process_noise_psd)
+    n_j = len(scenario.targets)
+    uav_specs = scenario.uavs[:n_uavs]
+    radii = np.array([u.comm_radius_m for u in uav_specs])
+    faces = building_faces(scenario.buildings)
+
+    tracks: list[dict[int, Track]] = [{} for _ in range(n_uavs)]
+    shared: dict[int, NDArray[np.float64]] = {}
+    uav_xy = np.zeros((n_uavs, steps + 1, 2))
+    uav_th = np.zeros((n_uavs, steps + 1))
+    tgt_xy = np.zeros((n_j, steps + 1, 2))
+    det_uav = np.full((n_uavs, n_j, steps + 1), np.nan)
+    measured = np.zeros((n_uavs, n_j, steps + 1), dtype=bool)
+    status = []
+    plan_obj = np.full((steps, n_uavs), np.nan)
+    plan_wall = np.zeros((steps, n_uavs))
+    plan_size = np.zeros((steps, n_uavs), dtype=np.int64)
+    entries = 0
+    min_sep = math.inf
+
+    for k in range(steps + 1):
+        truth_xy, _ = targets_at(scenario, k * dt)
+        truth_xyz = np.column_stack([truth_xy, np.zeros(n_j)])
+        xy_now = np.array([s.xy_m for s in states])
+        uav_xy[:, k], uav_th[:, k], tgt_xy[:, k] = xy_now, [s.heading_rad for s in states], truth_xy
+        if n_uavs > 1:
+            d = np.linalg.norm(xy_now[:, None] - xy_now[None], axis=-1)
+            min_sep = min(min_sep, float(d[np.triu_indices(n_uavs, 1)].min()))
+
+        # 1. sense: predict own tracks to t_k, update with own measurements
+        msgs = []
+        for u, spec in enumerate(uav_specs):
+            own = {j: predict_track(t, phi, qd) for j, t in tracks[u].items()} if k > 0 else {}
+            pos = np.array([*states[u].xy_m, spec.altitude_m])
+            seen = detectable(scenario, pos, truth_xyz, spec.radar)
+            got = set()
+            for j in np.flatnonzero(seen):
+                z = measure(pos, truth_xyz[j], spec.radar, noise_rng)
+                z_xy, r_xy = ground_observation(pos, z, spec.radar)
+                jj = int(j)
+                own[jj] = (update_track(own[jj], z_xy, r_xy, k) if jj in own else
+                           init_track(jj, z_xy, r_xy, k, scenario.tracking.initial_velocity_std_mps))
+                got.add(jj)
+                measured[u, jj, k] = True
+            msgs.append(Message(u, k, states[u].xy_m, own, frozenset(got),
+                                shared.get(u)))
+        # 2. exchange and fuse
+        nbrs = neighbours(xy_now, radii)
+        received = exchange(msgs, nbrs)
+        tracks = [fuse_picture(received[u], k, scenario.tracking.fusion,
+                               scenario.tracking.drop_after_steps, scenario.tracking.determinant)
+                  for u in range(n_uavs)]
+        for u in range(n_uavs):
+            for j, t in tracks[u].items():
+                det_uav[u, j, k] = float(covariance_determinant(t.cov, scenario.tracking.determinant))
+        if k == steps:
+            break
+
+        # 3. plan, in priority order (see the module docstring)
+        committed: dict[int, NDArray[np.float64]] = {}
+        results: list[PlanResult] = []
+        row = []
+        for i in range(n_uavs):
+            members = [i] + [int(m) for m in np.flatnonzero(nbrs[i]) if m != i]
+            win = build_window(scenario, k, i, members, states, tracks[i], shared,
+                               {m: committed[m] for m in members if m in committed}, options)
+            rng = np.random.default_rng(np.random.SeedSequence([seed, STREAM_PLAN, k, i]))
+            res = planner.plan(win, rng)
+            committed[i] = res.controls[0]
+            results.append(res)
+            row.append(res.status)
+            plan_obj[k, i], plan_wall[k, i], plan_size[k, i] = res.objective, res.wall_s, len(members)
+        status.append(tuple(row))
+        shared = {i: committed[i] for i in range(n_uavs)}
+
+        # 4. fly the first step of the own plan; check the flown arc against the buildings
+        new_states = []
+        for i, spec in enumerate(uav_specs):
+            s, (speed, dh) = states[i], committed[i][0]
+            xy1, th1 = dubins_step(np.array(s.xy_m), s.heading_rad, speed, dh, dt)
+            frac = np.linspace(0.0, 1.0, max(options.arc_substeps, 1) + 1)
+            path = np.asarray(s.xy_m) + arc_displacement(s.heading_rad, speed, dh, dt, frac[:, None])[:, 0]
+            path3 = np.column_stack([path, np.full(len(path), spec.altitude_m)])
+            hit = blocked(path3[:-1], path3[1:], faces, "segment").any()
+            hit |= bool(inside_buildings(scenario.buildings, path3).any())
+            entries += int(hit)
+            new_states.append(UavState((float(xy1[0]), float(xy1[1])), float(th1), float(speed)))
+        states = new_states
+        if progress is not None:
+            progress(k)
+
+    return RunResult(
+        scenario=scenario.name, seed=seed, dt_s=dt, uav_names=tuple(u.name for u in uav_specs),
+        target_names=tuple(t.name for t in scenario.targets), uav_xy_m=uav_xy, uav_heading_rad=uav_th,
+        target_xy_m=tgt_xy, det_uav=det_uav, measured=measured, plan_status=tuple(status),
+        plan_objective=plan_obj, plan_wall_s=plan_wall, plan_window_uavs=plan_size,
+        building_entries=entries, min_separation_m=min_sep,
+        settings={"planner": repr(planner), "options": repr(options), "random_starts": random_starts},
+    )
+
