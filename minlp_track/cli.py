@@ -180,10 +180,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("simulate", help="run the decentralized receding-horizon closed loop")
     p.add_argument("--uavs", type=_positive_int("--uavs"), default=1, help="number of UAVs (default 1)")
-    p.add_argument("--steps", type=_nonnegative_int("--steps"), help="steps (default: the scenario's run_steps)")
+    p.add_argument("--steps", type=_nonnegative_int("--steps"),
+                   help="steps (default: the scenario's run_steps)")
     p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--horizon", type=_positive_int("--horizon"), help="planning horizon H (default: scenario)")
+    p.add_argument("--horizon", type=_positive_int("--horizon"),
+                   help="planning horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
     p.add_argument("--starts", type=_positive_int("--starts"), default=8, help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_positive_int("--evaluations"), default=1200,

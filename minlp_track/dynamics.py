@@ -21,13 +21,14 @@ combined with (5) would forbid turning through :math:`\pm\pi`.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .geometry import inside_buildings
-from .scenario import Scenario, Target, Uav
+from .geometry import blocked, building_faces, inside_buildings
+from .scenario import Building, Point, Scenario, Target, Uav
 
 
 @dataclass(frozen=True)
@@ -107,6 +108,56 @@ def control_violation(
     return speed_v, turn_v
 
 
+def loiter_polyline(
+    xy: ArrayLike, heading: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike, dt_s: float,
+    substeps: int = 4,
+) -> NDArray[np.float64]:
+    """The two full loiter circles (hard left, hard right) from states ``(...)``.
+
+    Returns points ``(..., 2, n*substeps + 1, 2)`` along ``n = ceil(2π / turn)`` steps of
+    ``speed_mps`` turning ``±turn_rad`` per step. A UAV whose loiter circle is clear can stay
+    clear for ever by flying it — the basis of the closed loop's recursive feasibility.
+    """
+    turn = np.asarray(turn_rad, dtype=float)
+    n = int(np.ceil(2 * np.pi / float(np.min(turn)) - 1e-9))
+    frac = np.arange(1, substeps + 1) / substeps
+    out = []
+    for sign in (1.0, -1.0):
+        d = sign * np.asarray(turn)[..., None]
+        th0 = np.asarray(heading, dtype=float)[..., None] + d * np.arange(n)  # (..., n)
+        s = np.asarray(speed_mps, dtype=float)[..., None, None]
+        steps = arc_displacement(th0[..., None], s, d[..., None], dt_s, frac)  # (..., n, sub, 2)
+        ends = np.cumsum(arc_displacement(th0, s[..., 0], d, dt_s), axis=-2)  # (..., n, 2)
+        starts = np.concatenate([np.zeros_like(ends[..., :1, :]), ends[..., :-1, :]], axis=-2)
+        pts = (starts[..., None, :] + steps).reshape(*steps.shape[:-3], n * substeps, 2)
+        origin = np.asarray(xy, dtype=float)[..., None, :]
+        out.append(np.concatenate([origin, origin + pts], axis=-2))
+    return np.stack(out, axis=-3)
+
+
+def loiter_violation(
+    buildings: Sequence[Building], area_m: tuple[Point, Point] | None, xy: ArrayLike,
+    heading: ArrayLike, altitude_m: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike,
+    dt_s: float, substeps: int = 4, margin_m: float = 1.0, per_direction: bool = False,
+) -> NDArray[np.float64]:
+    """How far from clear the better of the two loiter circles from states ``(...)`` is.
+
+    Per direction: the number of the circle's chords that cross a building grown by
+    ``margin_m``, plus the distance by which the circle leaves ``area_m``; the result is the
+    smaller of the two (0: at least one circle is clear), or both ``(..., 2)`` (left, right)
+    with ``per_direction``.
+    """
+    pts = loiter_polyline(xy, heading, speed_mps, turn_rad, dt_s, substeps)  # (..., 2, P, 2)
+    alt = np.broadcast_to(np.asarray(altitude_m, dtype=float)[..., None, None, None], (*pts.shape[:-1], 1))
+    p3 = np.concatenate([pts, alt], axis=-1)
+    cost = blocked(p3[..., :-1, :], p3[..., 1:, :], building_faces(buildings, margin_m), "segment")
+    out = cost.sum(axis=-1).astype(float)
+    if area_m is not None:
+        lo, hi = np.asarray(area_m[0]), np.asarray(area_m[1])
+        out += np.maximum(np.maximum(lo - pts, pts - hi), 0.0).max(axis=(-2, -1))
+    return out if per_direction else out.min(axis=-1)
+
+
 # ----------------------------------------------------------------------------------------------
 # Targets
 # ----------------------------------------------------------------------------------------------
@@ -161,9 +212,11 @@ def random_uav_starts(
 ) -> list[UavState]:
     """Random initial states for the first ``n`` UAVs (the paper's random positions and velocities).
 
-    Positions are uniform over ``world.extent_m``, rejected when inside a building (grown by
-    ``separation_min_m``) or closer than ``separation_min_m`` to an earlier UAV; headings uniform
-    in :math:`[-\\pi, \\pi)`; speeds uniform within each UAV's bounds. Every draw comes from ``rng``.
+    Positions are uniform over ``world.extent_m`` and headings uniform in :math:`[-\\pi, \\pi)`;
+    a draw is rejected when the position is inside a building (grown by ``separation_min_m``),
+    closer than ``separation_min_m`` to an earlier UAV, or when neither loiter circle from it is
+    clear of the buildings and inside the area (a UAV started 20 m in front of a wall at 22 m/s
+    cannot avoid it). Speeds are uniform within each UAV's bounds. Every draw comes from ``rng``.
     """
     if not 1 <= n <= len(scenario.uavs):
         raise ValueError(f"n = {n!r}: the scenario defines {len(scenario.uavs)} UAVs (uavs[])")
@@ -178,10 +231,13 @@ def random_uav_starts(
                 continue
             if any(math.dist(xy, o.xy_m) < sep for o in out):
                 continue
+            heading = float(rng.uniform(-math.pi, math.pi))
+            if loiter_violation(scenario.buildings, scenario.world.extent_m, xy, heading, uav.altitude_m,
+                                uav.speed_min_mps, uav.heading_change_max_rad, scenario.time.dt_s) > 0:
+                continue
             break
         else:
             raise RuntimeError(f"no free start found for UAV {uav.name!r} in {max_tries} draws")
-        heading = float(rng.uniform(-math.pi, math.pi))
         speed = float(rng.uniform(uav.speed_min_mps, uav.speed_max_mps))
         out.append(UavState(xy, heading, speed))
     return out

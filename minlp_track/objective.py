@@ -33,7 +33,9 @@ Constraint violations (each ``(B,)``, 0 when satisfied, in the constraint's own 
 - ``"(8)-(9) buildings"`` m: deepest penetration of a sample position into a building;
 - ``"arcs between samples"``: number of polyline chords (``arc_substeps`` per step) that cross a
   building grown by ``arc_margin_m`` — stricter than the paper, which checks samples only;
-- ``"area of operations"`` m: how far a sample lies outside ``window.area_m`` (not in the paper).
+- ``"area of operations"`` m: how far a sample lies outside ``window.area_m`` (not in the paper);
+- ``"terminal loiter circle"``: if ``window.terminal_loiter``, how far from clear the better loiter
+  circle from each UAV's final state is (not in the paper; it gives recursive feasibility).
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .dynamics import arc_displacement, rollout_arrays
+from .dynamics import arc_displacement, loiter_violation, rollout_arrays
 from .geometry import blocked, building_faces
 from .sensing import expected_ground_covariance
 from .tracking import symmetrize
@@ -57,6 +59,7 @@ CONSTRAINTS = (
     "(8)-(9) buildings",
     "arcs between samples",
     "area of operations",
+    "terminal loiter circle",
 )
 FEASIBILITY_TOL = 1e-6
 
@@ -154,6 +157,12 @@ def no_information_objective(window: Window) -> float:
     return float(objective_from_cov(window, propagate(window, zero))[0][0])
 
 
+def _with_altitude(window: Window, xy: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Append each UAV's altitude to ground positions ``(B, U, ..., 2)`` → ``(B, U, ..., 3)``."""
+    alt = np.array([u.altitude_m for u in window.uavs]).reshape(1, -1, *([1] * (xy.ndim - 3)))
+    return np.concatenate([xy, np.broadcast_to(alt[..., None], (*xy.shape[:-1], 1))], axis=-1)
+
+
 def measurement_information(
     window: Window, xy: NDArray[np.float64]
 ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
@@ -161,9 +170,7 @@ def measurement_information(
     ``xy (B, U, H+1, 2)``."""
     n_b, n_u = xy.shape[:2]
     n_h, n_j = window.horizon_steps, window.n_targets
-    alt = np.array([u.altitude_m for u in window.uavs])
-    uav_xyz = np.concatenate([xy[:, :, 1:], np.broadcast_to(alt[None, :, None, None], (n_b, n_u, n_h, 1))],
-                             axis=-1)  # (B, U, H, 3)
+    uav_xyz = _with_altitude(window, xy[:, :, 1:])  # (B, U, H, 3)
     tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1)  # (H, J, 3)
     a = uav_xyz[:, :, :, None, :]
     faces = building_faces(window.buildings, window.los_margin_m)
@@ -206,9 +213,7 @@ def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
         dist = np.linalg.norm(xy[:, iu, 1:] - xy[:, ju, 1:], axis=-1)  # (B, pairs, H)
         sep = np.max(np.maximum(0.0, window.separation_min_m - dist), axis=(1, 2))
     out["(7) separation"] = sep
-    alt = np.array([u.altitude_m for u in window.uavs])
-    p = np.concatenate([xy[:, :, 1:], np.broadcast_to(alt[None, :, None, None], (*xy[:, :, 1:].shape[:-1], 1))],
-                       axis=-1)
+    p = _with_altitude(window, xy[:, :, 1:])
     faces = building_faces(window.buildings)
     depth = np.zeros(n_b)
     if faces.n_faces:
@@ -223,8 +228,7 @@ def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
         frac = np.arange(n + 1) / n  # polyline through the arc of each step
         pts = xy[:, :, :-1, None, :] + arc_displacement(
             heading[:, :, :-1, None], c[..., 0, None], c[..., 1, None], window.dt_s, frac)
-        z = np.broadcast_to(alt[None, :, None, None, None], (*pts.shape[:-1], 1))
-        pts3 = np.concatenate([pts, z], axis=-1)  # (B, U, H, n+1, 3)
+        pts3 = _with_altitude(window, pts)  # (B, U, H, n+1, 3)
         grown = building_faces(window.buildings, window.arc_margin_m)
         hit = blocked(pts3[..., :-1, :], pts3[..., 1:, :], grown, "segment")
         arcs = hit.sum(axis=(1, 2, 3)).astype(float)
@@ -235,6 +239,16 @@ def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
         outside = np.maximum(np.maximum(lo - xy[:, :, 1:], xy[:, :, 1:] - hi), 0.0)
         area = outside.max(axis=(1, 2, 3))
     out["area of operations"] = area
+    loiter = np.zeros(n_b)
+    if window.terminal_loiter:
+        per_uav = loiter_violation(
+            window.buildings, window.area_m, xy[:, :, -1], heading[:, :, -1],
+            np.array([u.altitude_m for u in window.uavs]),
+            np.array([u.speed_min_mps for u in window.uavs]),
+            np.array([u.heading_change_max_rad for u in window.uavs]), window.dt_s,
+            max(window.arc_substeps, 1), window.arc_margin_m)
+        loiter = per_uav.max(axis=1)
+    out["terminal loiter circle"] = loiter
     return out
 
 

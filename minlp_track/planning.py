@@ -18,9 +18,11 @@ objective, which every feasible plan's objective is below. So any feasible plan 
 infeasible one, and among infeasible plans less violation is better.
 
 *Starts.* Start 0 is the warm start when the window carries one (the neighbours' and i's last
-shared plans, shifted by one step), otherwise straight flight at the current speed; the other
-starts are uniform random plans. Around each start a random non-degenerate simplex is built: the
-start plus ``initial_step`` times the columns of a random orthogonal matrix. Each start runs one
+shared plans, shifted by one step), otherwise straight flight at the current speed; starts 1 and
+2 are loiters at minimum speed, each UAV turning hard towards its clearer loiter circle, then the
+reverse (feasible from any state with a clear circle); the other starts are uniform random plans.
+Around each start a random non-degenerate simplex is built: the start plus ``initial_step``
+times the columns of a random orthogonal matrix. Each start runs one
 complete Nelder–Mead descent (adaptive coefficients of Gao & Han, 2012, for dimension n), all
 starts advancing in lockstep so that every step evaluates one batch; the best plan seen over all
 starts is kept. It is never worse than the warm start, which is evaluated first.
@@ -35,6 +37,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from .dynamics import loiter_violation
 from .objective import Evaluation, evaluate, no_information_objective
 from .window import Window
 
@@ -171,8 +174,22 @@ class NelderMeadPlanner:
             first = np.zeros_like(lo)
             first[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
             first = np.clip(first, lo, hi)
-        rand = rng.uniform(lo, hi, size=(self.starts - 1, *lo.shape))
-        return np.concatenate([enc.encode(first)[None], enc.encode(rand)], axis=0)
+        # loiter: minimum speed, hard turn, each UAV towards its clearer circle, then the reverse
+        # (pinned steps stay pinned)
+        uavs = window.uavs
+        per_dir = np.stack([loiter_violation(
+            window.buildings, window.area_m, np.array([u.xy_m for u in uavs]),
+            np.array([u.heading_rad for u in uavs]), np.array([u.altitude_m for u in uavs]),
+            np.array([u.speed_min_mps for u in uavs]), np.array([u.heading_change_max_rad for u in uavs]),
+            window.dt_s, max(window.arc_substeps, 1), window.arc_margin_m, per_direction=True)])[0]
+        sign = np.where(per_dir[:, 0] <= per_dir[:, 1], 1.0, -1.0)[:, None]  # (U, 1)
+        fixed = [first]
+        for s in (sign, -sign):
+            loiter = np.clip(np.stack([lo[..., 0], s * hi[..., 1]], axis=-1), lo, hi)
+            fixed.append(np.where(hi - lo > 0, loiter, lo))
+        fixed = fixed[: self.starts]
+        rand = rng.uniform(lo, hi, size=(self.starts - len(fixed), *lo.shape))
+        return np.concatenate([enc.encode(np.array(fixed)), enc.encode(rand)], axis=0)
 
 
 class _Counter:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -137,7 +137,7 @@ def save_run_animation(scenario: Scenario, run: RunResult, path: str | Path, fps
                 for _ in range(len(run.uav_names) * len(run.target_names))]
         title = ax.set_title("")
 
-        def frame(k: int) -> list[object]:
+        def frame(k: int) -> list[Any]:
             uav_dots.set_data(run.uav_xy_m[:, k, 0], run.uav_xy_m[:, k, 1])
             tgt_dots.set_data(run.target_xy_m[:, k, 0], run.target_xy_m[:, k, 1])
             n = 0

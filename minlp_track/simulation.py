@@ -43,13 +43,15 @@ from .dynamics import (
     arc_displacement,
     dubins_step,
     initial_uav_states,
+    loiter_violation,
     random_uav_starts,
+    rollout_arrays,
     targets_at,
 )
 from .fileio import atomic_path
 from .fusion import Message, exchange, fuse_picture, neighbours
 from .geometry import blocked, building_faces, inside_buildings
-from .planning import NelderMeadPlanner, PlanResult, Planner
+from .planning import NelderMeadPlanner, Planner, PlanResult
 from .scenario import Scenario
 from .sensing import detectable, ground_observation, measure
 from .tracking import Track, covariance_determinant, cv_discrete, init_track, predict_track, update_track
@@ -66,17 +68,41 @@ def check_contact_margin(scenario: Scenario, n_uavs: int) -> list[str]:
     for a in range(len(uavs)):
         for b in range(a + 1, len(uavs)):
             need = eps + (uavs[a].speed_max_mps + uavs[b].speed_max_mps) * dt
-            if min(uavs[a].comm_radius_m, uavs[b].comm_radius_m) <= need:
-                bad.append(f"{uavs[a].name}-{uavs[b].name}: comms {min(uavs[a].comm_radius_m, uavs[b].comm_radius_m):g} m "
-                           f"<= eps1 + 2 S_max dt = {need:g} m")
+            comms = min(uavs[a].comm_radius_m, uavs[b].comm_radius_m)
+            if comms <= need:
+                bad.append(f"{uavs[a].name}-{uavs[b].name}: comms {comms:g} m "
+                           f"<= eps1 + (S_max,a + S_max,b) dt = {need:g} m")
     return bad
 
 
-def shift_plan(controls: NDArray[np.float64]) -> tuple[tuple[float, float], ...]:
-    """A plan shifted by one step (its first control flown), the last control repeated."""
+def shift_plan(
+    controls: NDArray[np.float64], scenario: Scenario | None = None, uav: int = 0,
+    state: UavState | None = None, area: tuple[tuple[float, float], tuple[float, float]] | None = None,
+) -> tuple[tuple[float, float], ...]:
+    """A plan shifted by one step (its first control has been flown), one control appended.
+
+    Without ``scenario`` the last control is repeated. With it (and the UAV's current
+    ``state``), the appended step is the first step of the loiter circle — hard turn at minimum
+    speed — in whichever direction leaves a clear circle at the new final state: if the old plan
+    ended with a clear circle, this shifted plan ends on the same circle, so it is feasible again
+    (recursive feasibility of the receding horizon, as far as buildings and the area go).
+    """
     c = np.asarray(controls, dtype=float)
-    shifted = np.concatenate([c[1:], c[-1:]], axis=0)
-    return tuple((float(s), float(d)) for s, d in shifted)
+    options = [np.concatenate([c[1:], c[-1:]], axis=0)]
+    if scenario is not None and state is not None:
+        spec = scenario.uavs[uav]
+        best, best_v = options[0], np.inf
+        for sign in (1.0, -1.0):
+            cand = np.concatenate([c[1:], [[spec.speed_min_mps, sign * spec.heading_change_max_rad]]])
+            xy, th = rollout_arrays(np.array(state.xy_m), state.heading_rad, cand[:, 0], cand[:, 1],
+                                    scenario.time.dt_s)
+            v = float(loiter_violation(scenario.buildings, area, xy[-1], th[-1], spec.altitude_m,
+                                       spec.speed_min_mps, spec.heading_change_max_rad,
+                                       scenario.time.dt_s))
+            if v < best_v:
+                best, best_v = cand, v
+        options = [best]
+    return tuple((float(s), float(d)) for s, d in options[0])
 
 
 @dataclass(frozen=True)
@@ -112,7 +138,8 @@ def build_window(
             fixed = ((float(c[0, 0]), float(c[0, 1])),)
             prior = tuple((float(s), float(d)) for s, d in _fit(c, horizon))
         elif u in shared:
-            prior = shift_plan(_fit(shared[u], horizon))
+            area = scenario.world.extent_m if options.keep_in_area else None
+            prior = shift_plan(_fit(shared[u], horizon), scenario, u, states[u], area)
         s = states[u]
         wuavs.append(WindowUav(spec.name, s.xy_m, s.heading_rad, s.speed_mps, spec.speed_min_mps,
                                spec.speed_max_mps, spec.heading_change_max_rad, spec.altitude_m,
@@ -175,6 +202,7 @@ class RunResult:
         return out
 
     def to_json_dict(self) -> dict[str, Any]:
+        """Everything but the wall-clock timings, so that the same seed gives the same file."""
         def clean(a: NDArray[np.float64]) -> Any:
             return [clean(x) for x in a] if np.ndim(a) > 1 else [
                 None if not math.isfinite(v) else float(v) for v in a]
@@ -186,7 +214,7 @@ class RunResult:
             "min_det_fused_cov": clean(self.min_det),
             "det_fused_cov_per_uav": clean(self.det_uav),
             "plan_status": [list(s) for s in self.plan_status],
-            "plan_objective": clean(self.plan_objective), "plan_wall_s": self.plan_wall_s.tolist(),
+            "plan_objective": clean(self.plan_objective),
             "building_entries": self.building_entries, "min_separation_m": self.min_separation_m,
             "settings": self.settings,
         }
@@ -257,10 +285,10 @@ def simulate(
             pos = np.array([*states[u].xy_m, spec.altitude_m])
             seen = detectable(scenario, pos, truth_xyz, spec.radar)
             got = set()
-            for j in np.flatnonzero(seen):
-                z = measure(pos, truth_xyz[j], spec.radar, noise_rng)
+            for jn in np.flatnonzero(seen):
+                jj = int(jn)
+                z = measure(pos, truth_xyz[jj], spec.radar, noise_rng)
                 z_xy, r_xy = ground_observation(pos, z, spec.radar)
-                jj = int(j)
                 own[jj] = (update_track(own[jj], z_xy, r_xy, k) if jj in own else
                            init_track(jj, z_xy, r_xy, k, scenario.tracking.initial_velocity_std_mps))
                 got.add(jj)

@@ -85,6 +85,11 @@ class Window:
         ``((x_min, y_min), (x_max, y_max))``: the area of operations every sample must stay in
         (not in the paper; without it a UAV with nothing in its picture flies away for good).
         None switches it off.
+    terminal_loiter:
+        Every UAV's final state must have a clear loiter circle (hard turn at minimum speed, see
+        :func:`minlp_track.dynamics.loiter_violation`). Not in the paper: it makes the receding
+        horizon recursively feasible — the shifted plan followed by one loiter step is again
+        feasible — so a UAV never flies into a state from which no plan avoids the buildings.
     """
 
     step: int
@@ -105,6 +110,7 @@ class Window:
     arc_substeps: int = 4
     arc_margin_m: float = 1.0
     area_m: tuple[tuple[float, float], tuple[float, float]] | None = None
+    terminal_loiter: bool = True
     meta: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -206,6 +212,7 @@ class Window:
             "comm_limited": self.comm_limited, "arc_substeps": self.arc_substeps,
             "arc_margin_m": self.arc_margin_m,
             "area_m": None if self.area_m is None else [list(p) for p in self.area_m],
+            "terminal_loiter": self.terminal_loiter,
             "meta": self.meta,
         }
 
@@ -270,6 +277,7 @@ def window_from_dict(d: dict[str, Any], source: str = "<dict>") -> Window:
             area_m=None if d.get("area_m") is None else (
                 (float(d["area_m"][0][0]), float(d["area_m"][0][1])),
                 (float(d["area_m"][1][0]), float(d["area_m"][1][1]))),
+            terminal_loiter=bool(d.get("terminal_loiter", True)),
             meta=dict(d.get("meta", {})),
         )
     except KeyError as exc:

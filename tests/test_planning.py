@@ -1,0 +1,113 @@
+"""The multi-start Nelder–Mead planner: known optima, warm starts, feasibility, reproducibility."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from conftest import make_window
+
+from minlp_track.dynamics import rollout_arrays
+from minlp_track.objective import evaluate
+from minlp_track.planning import NelderMeadPlanner
+from minlp_track.scenario import Building
+from minlp_track.window import Window
+
+
+def _one_target_window(scenario, horizon: int = 1) -> Window:
+    w = make_window(scenario, 1, horizon=horizon)
+    open_sky = replace(w, buildings=(), area_m=None,
+                         target_names=w.target_names[:1], track_mean=w.track_mean[:1],
+                         track_cov=w.track_cov[:1])
+    return open_sky
+
+
+def test_finds_the_known_optimum_of_a_one_step_window(scenario):
+    """H = 1, one target, open sky: the optimum by exhaustive search over a fine control grid."""
+    w = _one_target_window(scenario)
+    lo, hi = w.control_bounds()
+    s, d = np.meshgrid(np.linspace(lo[0, 0, 0], hi[0, 0, 0], 301), np.linspace(lo[0, 0, 1], hi[0, 0, 1], 301))
+    grid = np.stack([s.ravel(), d.ravel()], axis=-1)[:, None, None, :]
+    best_grid = evaluate(w, grid).objective.min()
+    res = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
+    assert res.feasible
+    assert res.objective <= best_grid * (1 + 1e-6)
+    assert res.objective >= best_grid * (1 - 1e-3)  # the grid is fine: nothing much better exists
+
+
+def test_plans_respect_the_kinematics_and_are_re_checked(scenario):
+    w = make_window(scenario, 2)
+    res = NelderMeadPlanner(starts=3, max_evaluations=300).plan(w, np.random.default_rng(1))
+    lo, hi = w.control_bounds()
+    assert np.all(res.controls >= lo - 1e-12) and np.all(res.controls <= hi + 1e-12)
+    x0 = np.array([u.xy_m for u in w.uavs])
+    th0 = np.array([u.heading_rad for u in w.uavs])
+    xy, _ = rollout_arrays(x0, th0, res.controls[..., 0], res.controls[..., 1], w.dt_s)
+    np.testing.assert_allclose(res.xy, xy)
+    again = evaluate(w, res.controls)
+    assert res.objective == again.objective[0]
+    assert res.feasible == bool(again.feasible[0])
+    assert res.evaluations <= 300 + 3 * (w.n_controls + 1)
+
+
+@pytest.mark.parametrize("budget", [1, 40, 600])
+def test_warm_start_is_never_beaten_by_the_result(scenario, budget):
+    w = make_window(scenario, 1, step=10)
+    lo, hi = w.control_bounds()
+    rng = np.random.default_rng(3)
+    cands = rng.uniform(lo, hi, (50, *lo.shape))
+    ev = evaluate(w, cands)
+    prior = cands[np.flatnonzero(ev.feasible)[0]]
+    uav = replace(w.uavs[0], prior_controls=tuple(map(tuple, prior[0])))
+    warm = replace(w, uavs=(uav,))
+    res = NelderMeadPlanner(starts=4, max_evaluations=budget).plan(warm, np.random.default_rng(0))
+    assert res.feasible
+    assert res.objective <= evaluate(warm, prior).objective[0] + 1e-15
+
+
+def test_same_seed_same_plan(scenario):
+    w = make_window(scenario, 2)
+    p = NelderMeadPlanner(starts=3, max_evaluations=200)
+    a = p.plan(w, np.random.default_rng(5))
+    b = p.plan(w, np.random.default_rng(5))
+    np.testing.assert_array_equal(a.controls, b.controls)
+    c = p.plan(w, np.random.default_rng(6))
+    assert not np.array_equal(a.controls, c.controls)
+
+
+def test_an_unavoidable_wall_is_reported_infeasible(scenario):
+    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
+    w = make_window(scenario, 1)
+    uav = replace(w.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
+    w = replace(w, uavs=(uav,), buildings=box, area_m=None)
+    res = NelderMeadPlanner(starts=4, max_evaluations=300).plan(w, np.random.default_rng(0))
+    assert res.status == "infeasible"
+    assert res.violations["(8)-(9) buildings"] > 0
+    assert "no feasible plan" in res.message
+
+
+def test_beats_the_best_of_as_many_random_plans(scenario):
+    w = make_window(scenario, 1, step=12)
+    large = NelderMeadPlanner(starts=8, max_evaluations=1500).plan(w, np.random.default_rng(0))
+    lo, hi = w.control_bounds()
+    ev = evaluate(w, np.random.default_rng(1).uniform(lo, hi, (1500, *lo.shape)))
+    best_random = ev.objective[ev.feasible].min()
+    assert large.objective <= best_random
+
+
+def test_a_window_without_targets_is_planned_feasibly(scenario):
+    w = make_window(scenario, 1)
+    empty = replace(w, target_names=(), track_mean=np.zeros((0, 4)),
+                      track_cov=np.zeros((0, 4, 4)))
+    res = NelderMeadPlanner(starts=2, max_evaluations=100).plan(empty, np.random.default_rng(0))
+    assert res.feasible and res.objective == 0.0
+
+
+def test_bad_planner_settings_are_refused():
+    with pytest.raises(ValueError, match="starts = 0"):
+        NelderMeadPlanner(starts=0)
+    with pytest.raises(ValueError, match="max_evaluations"):
+        NelderMeadPlanner(max_evaluations=0)
+    assert math.isfinite(NelderMeadPlanner().initial_step)
