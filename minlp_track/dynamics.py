@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .geometry import blocked, building_faces, inside_buildings
+from .geometry import footprint_distances, inside_buildings
 from .scenario import Building, Point, Scenario, Target, Uav
 
 
@@ -108,53 +108,46 @@ def control_violation(
     return speed_v, turn_v
 
 
-def loiter_polyline(
-    xy: ArrayLike, heading: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike, dt_s: float,
-    substeps: int = 4,
-) -> NDArray[np.float64]:
-    """The two full loiter circles (hard left, hard right) from states ``(...)``.
+def loiter_centres(
+    xy: ArrayLike, heading: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike, dt_s: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Centres ``(..., 2, 2)`` (left, right) and radius ``(...)`` of the two loiter circles.
 
-    Returns points ``(..., 2, n*substeps + 1, 2)`` along ``n = ceil(2π / turn)`` steps of
-    ``speed_mps`` turning ``±turn_rad`` per step. A UAV whose loiter circle is clear can stay
-    clear for ever by flying it — the basis of the closed loop's recursive feasibility.
+    Flying at ``speed_mps`` and turning ``±turn_rad`` per step is, with exact arcs, flying the
+    circle of radius :math:`\\rho = S\\,\\Delta t/\\delta` through the current position, tangent to
+    the heading: the loiter that keeps a UAV clear for ever if the circle is clear.
     """
-    turn = np.asarray(turn_rad, dtype=float)
-    n = int(np.ceil(2 * np.pi / float(np.min(turn)) - 1e-9))
-    frac = np.arange(1, substeps + 1) / substeps
-    out = []
-    for sign in (1.0, -1.0):
-        d = sign * np.asarray(turn)[..., None]
-        th0 = np.asarray(heading, dtype=float)[..., None] + d * np.arange(n)  # (..., n)
-        s = np.asarray(speed_mps, dtype=float)[..., None, None]
-        steps = arc_displacement(th0[..., None], s, d[..., None], dt_s, frac)  # (..., n, sub, 2)
-        ends = np.cumsum(arc_displacement(th0, s[..., 0], d, dt_s), axis=-2)  # (..., n, 2)
-        starts = np.concatenate([np.zeros_like(ends[..., :1, :]), ends[..., :-1, :]], axis=-2)
-        pts = (starts[..., None, :] + steps).reshape(*steps.shape[:-3], n * substeps, 2)
-        origin = np.asarray(xy, dtype=float)[..., None, :]
-        out.append(np.concatenate([origin, origin + pts], axis=-2))
-    return np.stack(out, axis=-3)
+    th = np.asarray(heading, dtype=float)
+    rho = np.asarray(speed_mps, dtype=float) * dt_s / np.asarray(turn_rad, dtype=float)
+    left = np.stack([-np.sin(th), np.cos(th)], axis=-1) * np.asarray(rho)[..., None]
+    p = np.asarray(xy, dtype=float)
+    return np.stack([p + left, p - left], axis=-2), np.broadcast_to(rho, th.shape)
 
 
 def loiter_violation(
     buildings: Sequence[Building], area_m: tuple[Point, Point] | None, xy: ArrayLike,
     heading: ArrayLike, altitude_m: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike,
-    dt_s: float, substeps: int = 4, margin_m: float = 1.0, per_direction: bool = False,
+    dt_s: float, margin_m: float = 1.0, per_direction: bool = False,
 ) -> NDArray[np.float64]:
-    """How far from clear the better of the two loiter circles from states ``(...)`` is.
+    """How far from clear the better of the two loiter circles from states ``(...)`` is, in m.
 
-    Per direction: the number of the circle's chords that cross a building grown by
-    ``margin_m``, plus the distance by which the circle leaves ``area_m``; the result is the
-    smaller of the two (0: at least one circle is clear), or both ``(..., 2)`` (left, right)
-    with ``per_direction``.
+    Per direction: the sum over buildings taller than the flight altitude of how far the circle
+    reaches into the building grown by ``margin_m`` (exact circle–polygon distance), plus how
+    far the circle leaves ``area_m``. The result is the smaller of the two (0: at least one
+    circle is clear), or both ``(..., 2)`` (left, right) with ``per_direction``.
     """
-    pts = loiter_polyline(xy, heading, speed_mps, turn_rad, dt_s, substeps)  # (..., 2, P, 2)
-    alt = np.broadcast_to(np.asarray(altitude_m, dtype=float)[..., None, None, None], (*pts.shape[:-1], 1))
-    p3 = np.concatenate([pts, alt], axis=-1)
-    cost = blocked(p3[..., :-1, :], p3[..., 1:, :], building_faces(buildings, margin_m), "segment")
-    out = cost.sum(axis=-1).astype(float)
+    centres, rho = loiter_centres(xy, heading, speed_mps, turn_rad, dt_s)
+    rho2 = np.asarray(rho)[..., None]  # (..., 1) against the two directions
+    out = np.zeros(centres.shape[:-1])
+    if buildings:
+        dist = footprint_distances(centres, buildings)  # (..., 2, n_buildings)
+        heights = np.array([b.height_m for b in buildings])
+        tall = heights > np.asarray(altitude_m, dtype=float)[..., None, None] - margin_m
+        out += np.where(tall, np.maximum(0.0, rho2[..., None] + margin_m - dist), 0.0).sum(axis=-1)
     if area_m is not None:
         lo, hi = np.asarray(area_m[0]), np.asarray(area_m[1])
-        out += np.maximum(np.maximum(lo - pts, pts - hi), 0.0).max(axis=(-2, -1))
+        r = rho2[..., None]
+        out += np.maximum(np.maximum(lo - (centres - r), (centres + r) - hi), 0.0).max(axis=-1)
     return out if per_direction else out.min(axis=-1)
 
 

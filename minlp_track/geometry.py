@@ -128,6 +128,24 @@ def segment_polygon_overlap(
     return (t_lo < t_hi) & ~np.any(parallel_out, axis=-1)
 
 
+def footprint_distances(xy: ArrayLike, buildings: Sequence[Building]) -> NDArray[np.float64]:
+    """Signed distance ``(..., n_buildings)`` from ground points ``(..., 2)`` to each footprint:
+    positive outside (Euclidean distance to the polygon), negative inside (minus the distance to
+    the nearest edge)."""
+    p = np.asarray(xy, dtype=float)
+    out = np.empty((*p.shape[:-1], len(buildings)))
+    for h, b in enumerate(buildings):
+        v = np.asarray(b.footprint_m, dtype=float)
+        e = np.roll(v, -1, axis=0) - v  # (n, 2)
+        rel = p[..., None, :] - v  # (..., n, 2)
+        t = np.clip(np.einsum("...ni,ni->...n", rel, e) / np.einsum("ni,ni->n", e, e), 0.0, 1.0)
+        d = np.linalg.norm(rel - t[..., None] * e, axis=-1).min(axis=-1)
+        normals, offsets = edge_halfplanes(v)
+        inside = np.all(p @ normals.T + offsets < 0, axis=-1)
+        out[..., h] = np.where(inside, -d, d)
+    return out
+
+
 def polygons_overlap(a: ArrayLike, b: ArrayLike, tol_m: float = 1e-9) -> bool:
     """Whether two convex polygons' interiors intersect (separating-axis test; touching is not)."""
     pa = np.asarray(a, dtype=float)

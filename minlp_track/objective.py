@@ -246,7 +246,7 @@ def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
             np.array([u.altitude_m for u in window.uavs]),
             np.array([u.speed_min_mps for u in window.uavs]),
             np.array([u.heading_change_max_rad for u in window.uavs]), window.dt_s,
-            max(window.arc_substeps, 1), window.arc_margin_m)
+            window.arc_margin_m)
         loiter = per_uav.max(axis=1)
     out["terminal loiter circle"] = loiter
     return out

@@ -181,7 +181,7 @@ class NelderMeadPlanner:
             window.buildings, window.area_m, np.array([u.xy_m for u in uavs]),
             np.array([u.heading_rad for u in uavs]), np.array([u.altitude_m for u in uavs]),
             np.array([u.speed_min_mps for u in uavs]), np.array([u.heading_change_max_rad for u in uavs]),
-            window.dt_s, max(window.arc_substeps, 1), window.arc_margin_m, per_direction=True)])[0]
+            window.dt_s, window.arc_margin_m, per_direction=True)])[0]
         sign = np.where(per_dir[:, 0] <= per_dir[:, 1], 1.0, -1.0)[:, None]  # (U, 1)
         fixed = [first]
         for s in (sign, -sign):

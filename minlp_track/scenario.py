@@ -459,6 +459,18 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
             if other is not None and math.dist(other, u.start_xy_m) < team.separation_min_m:
                 raise ScenarioError(key, list(u.start_xy_m),
                                     f"closer than team.separation_min_m to uavs[{j}]", source)
+        if u.has_fixed_start:
+            from .dynamics import loiter_violation  # dynamics imports this module
+
+            v = loiter_violation(buildings, world.extent_m, u.start_xy_m,
+                                 math.radians(u.start_heading_deg),  # type: ignore[arg-type]
+                                 u.altitude_m, u.speed_min_mps, u.heading_change_max_rad, time.dt_s)
+            if v > 0:
+                raise ScenarioError(
+                    f"uavs[{i}].start_heading_deg", u.start_heading_deg,
+                    f"from start {list(u.start_xy_m)} neither loiter circle (hard turn at "
+                    f"speed_min_mps) is clear of the buildings and inside the world: no plan can "
+                    f"be guaranteed to avoid them (short by {float(v):.1f} m)", source)
 
     imp_t = top.table("importance")
     importance = Importance(imp_t.points("means_m", 1), imp_t.number("sigma_m", *_POSITIVE),

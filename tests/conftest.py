@@ -37,18 +37,10 @@ def build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
     return scenario_from_dict(modified(mutate))
 
 
+
 def make_window(scenario: Scenario, n_uavs: int = 1, step: int = 5, horizon: int | None = None,
                 **options: Any):
     """A window of the first n UAVs (all in it), every target tracked near its true state."""
-    import numpy as np
+    from minlp_track.simulation import LoopOptions, synthetic_window
 
-    from minlp_track.dynamics import initial_uav_states, targets_at
-    from minlp_track.simulation import LoopOptions, build_window
-    from minlp_track.tracking import Track
-
-    states = initial_uav_states(scenario, n_uavs)
-    pos, vel = targets_at(scenario, step * scenario.time.dt_s)
-    tracks = {j: Track(j, np.concatenate([pos[j], vel[j]]), np.diag([400.0, 300.0, 30.0, 20.0]), step)
-              for j in range(len(scenario.targets))}
-    return build_window(scenario, step, 0, list(range(n_uavs)), states, tracks, {}, {},
-                        LoopOptions(horizon_steps=horizon, **options))
+    return synthetic_window(scenario, n_uavs, step, LoopOptions(horizon_steps=horizon, **options))

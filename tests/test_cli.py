@@ -68,3 +68,32 @@ def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path: Path):
     proc = subprocess.run(cmd, shell=True, capture_output=True, text=True)
     assert proc.returncode == 0
     assert "Traceback" not in proc.stderr
+
+
+def test_simulate_writes_json_plot_and_animation(tmp_path: Path, capsys):
+    import json
+
+    args = ["simulate", "--uavs", "2", "--steps", "3", "--seed", "4", "--starts", "3",
+            "--evaluations", "120", "--quiet", "--json", str(tmp_path / "r.json"),
+            "--plot", str(tmp_path / "r.png"), "--animate", str(tmp_path / "r.gif")]
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "2 UAV(s), 3 steps" in out and "building entries 0" in out
+    data = json.loads((tmp_path / "r.json").read_text())
+    assert {"dt_s", "uav_xy_m", "target_xy_m", "min_det_fused_cov"} <= set(data)
+    assert (tmp_path / "r.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "r.gif").read_bytes()[:4] == b"GIF8"
+    first = (tmp_path / "r.json").read_text()
+    assert main(args) == 0  # the same seed gives the same file
+    assert (tmp_path / "r.json").read_text() == first
+
+
+def test_simulate_refuses_bad_arguments(capsys):
+    assert main(["simulate", "--uavs", "9", "--steps", "1"]) == 2
+    assert "--uavs 9: the scenario defines only 5 UAVs" in capsys.readouterr().err
+    import pytest
+
+    with pytest.raises(SystemExit) as info:
+        main(["simulate", "--uavs", "0"])
+    assert info.value.code == 2
+    assert "--uavs '0': must be >= 1" in capsys.readouterr().err

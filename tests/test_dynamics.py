@@ -113,6 +113,38 @@ def test_random_starts_are_reproducible_free_and_separated(scenario):
 
 def test_fixed_starts_come_from_the_file(scenario):
     starts = initial_uav_states(scenario, 2)
-    assert starts[0] == UavState((30.0, 30.0), math.radians(45.0), 30.0)
+    assert starts[0] == UavState((60.0, 40.0), 0.0, 30.0)
     with pytest.raises(ValueError, match="the scenario defines 5 UAVs"):
         random_uav_starts(scenario, 6, np.random.default_rng(0))
+
+
+def test_loiter_circle_test_agrees_with_flying_the_loiter(scenario):
+    """The closed-form circle test against densely sampled loiter flights (hard turn, min speed)."""
+    from minlp_track.dynamics import arc_displacement, loiter_violation
+
+    rng = np.random.default_rng(5)
+    uav = scenario.uavs[0]
+    n = 400
+    xy = np.column_stack([rng.uniform(0, 900, n), rng.uniform(0, 850, n)])
+    th = rng.uniform(-np.pi, np.pi, n)
+    per_dir = loiter_violation(scenario.buildings, None, xy, th, uav.altitude_m, uav.speed_min_mps,
+                               uav.heading_change_max_rad, scenario.time.dt_s, margin_m=1.0,
+                               per_direction=True)
+    steps = int(np.ceil(2 * np.pi / uav.heading_change_max_rad))
+    frac = np.linspace(0, 1, 121)
+    agree = 0
+    for d, sign in enumerate((1.0, -1.0)):
+        dh = sign * uav.heading_change_max_rad
+        for i in range(n):
+            pts = [xy[i] + arc_displacement(th[i], uav.speed_min_mps, dh * steps, scenario.time.dt_s * steps,
+                                            frac)]
+            path = np.column_stack([pts[0], np.full(len(frac), uav.altitude_m)])
+            hit_dense = inside_buildings(scenario.buildings, path, 1.0).any()
+            near = inside_buildings(scenario.buildings, path, 1.5).any() != inside_buildings(
+                scenario.buildings, path, 0.5).any()
+            if near:
+                continue  # within half a metre of the margin: sampling resolution
+            assert hit_dense == (per_dir[i, d] > 0), (i, d)
+            agree += 1
+    assert agree > 0.9 * 2 * n
+    assert 0.1 < np.mean(per_dir > 0) < 0.9  # both outcomes well represented

@@ -108,8 +108,9 @@ def test_building_separation_and_arc_violations():
 
     sc = default_scenario()
     w = make_window(sc, 1)
-    # U1 starts at (30, 30) heading 45 deg; B1 spans x 60..190, y 130..290: flying straight at
-    # 30 m/s for 5 s ends at (136, 136): inside B1
+    # from (100, 40) heading north, B1 (x 60..190, y 130..290) is 90 m ahead: flying straight at
+    # 30 m/s for 5 s ends at (100, 190), inside B1
+    w = replace(w, uavs=(replace(w.uavs[0], xy_m=(100.0, 40.0), heading_rad=math.pi / 2),))
     straight = np.zeros((1, 5, 2))
     straight[..., 0] = 30.0
     ev = evaluate(w, straight)
@@ -117,7 +118,8 @@ def test_building_separation_and_arc_violations():
     # two UAVs driven to the same point
     box = (Building("B", ((1000.0, 1000.0), (1010.0, 1000.0), (1010.0, 1010.0), (1000.0, 1010.0)), 50.0),)
     w2 = make_window(sc, 2)
-    uavs = (w2.uavs[0], replace(w2.uavs[1], xy_m=(31.0, 31.0), heading_rad=w2.uavs[0].heading_rad))
+    x0, y0 = w2.uavs[0].xy_m
+    uavs = (w2.uavs[0], replace(w2.uavs[1], xy_m=(x0 + 1.0, y0 + 1.0), heading_rad=w2.uavs[0].heading_rad))
     w2 = replace(w2, uavs=uavs, buildings=box)
     ev2 = evaluate(w2, np.repeat(straight, 2, axis=0)[None].reshape(1, 2, 5, 2))
     assert ev2.violations["(7) separation"][0] == pytest.approx(w2.separation_min_m - math.sqrt(2))
