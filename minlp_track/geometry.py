@@ -128,22 +128,47 @@ def segment_polygon_overlap(
     return (t_lo < t_hi) & ~np.any(parallel_out, axis=-1)
 
 
+@lru_cache(maxsize=64)
+def _packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.float64], ...]:
+    """Vertices, edges, squared edge lengths, outward normals and offsets of all footprints,
+    padded to one vertex count by repeating the last vertex (a zero-length edge, which changes
+    no distance) and the last half-plane (which changes no inside test)."""
+    n_max = max(len(b.footprint_m) for b in buildings)
+    shape = (len(buildings), n_max)
+    v, e, nrm = np.zeros((*shape, 2)), np.zeros((*shape, 2)), np.zeros((*shape, 2))
+    off = np.zeros(shape)
+    for h, b in enumerate(buildings):
+        fp = np.asarray(b.footprint_m, dtype=float)
+        k = len(fp)
+        normals, offsets = edge_halfplanes(fp)
+        v[h, :k], v[h, k:] = fp, fp[-1]
+        e[h, :k] = np.roll(fp, -1, axis=0) - fp
+        e[h, k:] = 0.0
+        nrm[h, :k], nrm[h, k:] = normals, normals[-1]
+        off[h, :k], off[h, k:] = offsets, offsets[-1]
+    len2 = np.einsum("hni,hni->hn", e, e)
+    out = (v, e, np.where(len2 > 0, len2, 1.0), nrm, off)
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def footprint_distances(xy: ArrayLike, buildings: Sequence[Building]) -> NDArray[np.float64]:
     """Signed distance ``(..., n_buildings)`` from ground points ``(..., 2)`` to each footprint:
     positive outside (Euclidean distance to the polygon), negative inside (minus the distance to
-    the nearest edge)."""
+    the nearest edge). Vectorised over points and buildings."""
     p = np.asarray(xy, dtype=float)
-    out = np.empty((*p.shape[:-1], len(buildings)))
-    for h, b in enumerate(buildings):
-        v = np.asarray(b.footprint_m, dtype=float)
-        e = np.roll(v, -1, axis=0) - v  # (n, 2)
-        rel = p[..., None, :] - v  # (..., n, 2)
-        t = np.clip(np.einsum("...ni,ni->...n", rel, e) / np.einsum("ni,ni->n", e, e), 0.0, 1.0)
-        d = np.linalg.norm(rel - t[..., None] * e, axis=-1).min(axis=-1)
-        normals, offsets = edge_halfplanes(v)
-        inside = np.all(p @ normals.T + offsets < 0, axis=-1)
-        out[..., h] = np.where(inside, -d, d)
-    return out
+    if not buildings:
+        return np.zeros((*p.shape[:-1], 0))
+    v, e, len2, nrm, off = _packed_footprints(tuple(buildings))
+    rel = p[..., None, None, :] - v  # (..., H, n, 2)
+    t = np.clip((rel[..., 0] * e[..., 0] + rel[..., 1] * e[..., 1]) / len2, 0.0, 1.0)
+    dx = rel[..., 0] - t * e[..., 0]
+    dy = rel[..., 1] - t * e[..., 1]
+    d = np.sqrt((dx * dx + dy * dy).min(axis=-1))
+    side = p[..., None, None, 0] * nrm[..., 0] + p[..., None, None, 1] * nrm[..., 1] + off
+    inside = side.max(axis=-1) < 0
+    return np.where(inside, -d, d)
 
 
 def polygons_overlap(a: ArrayLike, b: ArrayLike, tol_m: float = 1e-9) -> bool:

@@ -259,3 +259,19 @@ def test_a_sight_line_exactly_through_two_corner_edges_is_blocked():
     faces = building_faces([box_building(np.array([2.0, 2.0, 0.0]), np.array([4.0, 4.0, 5.0]))])
     assert blocked(np.array([1.0, 1.0, 0.0]), np.array([5.0, 5.0, 1.0]), faces, "segment")
     assert blocked(np.array([1.0, 1.0, 0.0]), np.array([5.0, 5.0, 1.0]), faces, "line")
+
+
+def test_footprint_distances_against_dense_boundary_sampling(scenario):
+    from minlp_track.geometry import footprint_distances
+
+    rng = np.random.default_rng(2)
+    q = np.column_stack([rng.uniform(-50, 950, 3000), rng.uniform(-50, 900, 3000)])
+    d = footprint_distances(q, scenario.buildings)
+    s = np.linspace(0, 1, 400)[:, None]
+    for h, b in enumerate(scenario.buildings):
+        fp = np.asarray(b.footprint_m)
+        boundary = np.vstack([fp[k] + s * (fp[(k + 1) % len(fp)] - fp[k]) for k in range(len(fp))])
+        ref = np.linalg.norm(q[:, None] - boundary[None], axis=-1).min(axis=1)
+        inside = points_in_polygon(q, fp)
+        np.testing.assert_allclose(np.abs(d[:, h]), ref, atol=0.5)
+        np.testing.assert_array_equal(d[:, h] < 0, inside)
