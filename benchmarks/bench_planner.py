@@ -43,22 +43,31 @@ def evaluator_specs() -> list[Spec]:
 
 def latency(repeats: int) -> None:
     sc = default_scenario()
-    planner = NelderMeadPlanner()
-    print("\n## Planner latency, H = 5, default scenario (6 targets, 8 buildings), default settings\n")
-    print(f"machine: {machine()}; {repeats} seeds per row\n")
-    print("| UAVs in window | variables | median | min | max | evaluations | feasible |")
-    print("|---|---|---|---|---|---|---|")
-    for n in range(1, 6):
-        w = synthetic_window(sc, n, step=10)
-        times, evals, feas = [], [], 0
-        for seed in range(repeats):
-            t0 = time.perf_counter()
-            res = planner.plan(w, np.random.default_rng(seed))
-            times.append(time.perf_counter() - t0)
-            evals.append(res.evaluations)
-            feas += res.feasible
-        print(f"| {n} | {w.n_controls} | {statistics.median(times) * 1e3:.0f} ms | {min(times) * 1e3:.0f} ms "
-              f"| {max(times) * 1e3:.0f} ms | {int(statistics.median(evals))} | {feas}/{repeats} |")
+    settings = {"default (8 starts, 1200 evaluations)": NelderMeadPlanner(),
+                "fast (4 starts, 500 evaluations)": NelderMeadPlanner(starts=4, max_evaluations=500)}
+    print("\n## Planner latency, H = 5, default scenario (6 targets, 8 buildings)\n")
+    print(f"machine: {machine()}; {repeats} seeds per row; objective relative to the default setting's "
+          "median on the same window\n")
+    print("| setting | UAVs in window | variables | median | min | max | evaluations | feasible "
+          "| objective |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    reference: dict[int, float] = {}
+    for label, planner in settings.items():
+        for n in range(1, 6):
+            w = synthetic_window(sc, n, step=10)
+            times, evals, objs, feas = [], [], [], 0
+            for seed in range(repeats):
+                t0 = time.perf_counter()
+                res = planner.plan(w, np.random.default_rng(seed))
+                times.append(time.perf_counter() - t0)
+                evals.append(res.evaluations)
+                objs.append(res.objective)
+                feas += res.feasible
+            med = statistics.median(objs)
+            reference.setdefault(n, med)
+            print(f"| {label} | {n} | {w.n_controls} | {statistics.median(times) * 1e3:.0f} ms "
+                  f"| {min(times) * 1e3:.0f} ms | {max(times) * 1e3:.0f} ms "
+                  f"| {int(statistics.median(evals))} | {feas}/{repeats} | {med / reference[n]:.4f} |")
 
 
 def scipy_multistart(w, starts_z: np.ndarray, budget: int) -> tuple[float, float, int]:
