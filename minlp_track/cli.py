@@ -90,27 +90,16 @@ def cmd_scenario(args: argparse.Namespace) -> int:
     return 0
 
 
-def _positive_int(name: str) -> Callable[[str], int]:
+def _int_at_least(name: str, minimum: int) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum``; the error names the option and the value."""
+
     def parse(text: str) -> int:
         try:
             value = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} {text!r}: must be an integer") from None
-        if value < 1:
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= 1")
-        return value
-
-    return parse
-
-
-def _nonnegative_int(name: str) -> Callable[[str], int]:
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be an integer") from None
-        if value < 0:
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= 0")
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= {minimum}")
         return value
 
     return parse
@@ -179,16 +168,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_scenario)
 
     p = sub.add_parser("simulate", help="run the decentralized receding-horizon closed loop")
-    p.add_argument("--uavs", type=_positive_int("--uavs"), default=1, help="number of UAVs (default 1)")
-    p.add_argument("--steps", type=_nonnegative_int("--steps"),
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="number of UAVs (default 1)")
+    p.add_argument("--steps", type=_int_at_least("--steps", 0),
                    help="steps (default: the scenario's run_steps)")
     p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--horizon", type=_positive_int("--horizon"),
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1),
                    help="planning horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
-    p.add_argument("--starts", type=_positive_int("--starts"), default=8, help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_positive_int("--evaluations"), default=1200,
+    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8, help="Nelder-Mead starts per plan")
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")

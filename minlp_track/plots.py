@@ -13,6 +13,7 @@ from .importance import gamma
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
     from .dynamics import UavState
     from .scenario import Scenario
@@ -70,11 +71,16 @@ def save_scenario_plot(
     try:
         draw_scenario(scenario, ax, uav_states)
         ax.set_title(f"{scenario.name}: buildings, γ contours, target routes")
-        fig.tight_layout()
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp)
+        return _save(fig, path)
     finally:
         plt.close(fig)
+
+
+def _save(fig: Figure, path: str | Path) -> Path:
+    """Lay out and write a figure atomically (format from the suffix)."""
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp)
     return Path(path)
 
 
@@ -112,12 +118,9 @@ def save_run_plot(scenario: Scenario, run: RunResult, path: str | Path) -> Path:
         bx.set_title("gaps: no UAV holds a track")
         bx.legend(fontsize=8)
         bx.grid(True, which="both", alpha=0.3)
-        fig.tight_layout()
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp)
+        return _save(fig, path)
     finally:
         plt.close(fig)
-    return Path(path)
 
 
 def save_run_animation(scenario: Scenario, run: RunResult, path: str | Path, fps: int = 5) -> Path:
