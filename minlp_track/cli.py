@@ -176,7 +176,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--horizon", type=_int_at_least("--horizon", 1),
                    help="planning horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8, help="Nelder-Mead starts per plan")
+    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+                   help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
