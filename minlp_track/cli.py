@@ -14,6 +14,7 @@ import numpy as np
 from . import __version__
 from .errors import ScenarioError
 from .scenario import Scenario, default_scenario, load_scenario
+from .window import WindowFileError
 
 
 class CliError(Exception):
@@ -154,6 +155,25 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_window(args: argparse.Namespace) -> int:
+    from .planning import NelderMeadPlanner
+    from .simulation import LoopOptions, window_at
+
+    sc = _scenario(args.scenario)
+    if args.uavs > len(sc.uavs):
+        raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
+    if args.uav > args.uavs:
+        raise CliError(f"--uav {args.uav}: must be <= --uavs {args.uavs}")
+    out = _output_path(args.out, "--out")
+    planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    win = window_at(sc, args.uavs, args.step, args.seed, args.uav - 1, planner,
+                    LoopOptions(horizon_steps=args.horizon), args.random_starts)
+    win.save(out)
+    print(f"window of {win.uavs[0].name} at step {args.step}: {win.n_uavs} UAV(s), "
+          f"{win.n_targets} target(s) in its picture, H = {win.horizon_steps}; wrote {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="minlp-track",
@@ -185,6 +205,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", metavar="FILE", help="the run's numbers as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("window", help="run the loop to a step and save one UAV's planning window (JSON)")
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
+    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
+                   help="step of the window (default 5)")
+    p.add_argument("--uav", type=_int_at_least("--uav", 1), default=1,
+                   help="whose window, 1-based (default 1)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the run (default 0)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
+    p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
+    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+                   help="Nelder-Mead starts of the plans before it")
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
+                   help="evaluation budget of the plans before it")
+    p.add_argument("--out", metavar="FILE.json", required=True, help="where to write the window")
+    p.set_defaults(func=cmd_window)
     return parser
 
 
@@ -193,7 +230,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.func(args))
-    except (ScenarioError, CliError) as exc:
+    except (ScenarioError, CliError, WindowFileError) as exc:
         print(f"minlp-track: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

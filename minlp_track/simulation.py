@@ -179,6 +179,34 @@ def synthetic_window(
                         options or LoopOptions())
 
 
+class _Captured(Exception):
+    def __init__(self, window: Window) -> None:
+        self.window = window
+
+
+def window_at(
+    scenario: Scenario, n_uavs: int, step: int, seed: int, uav: int = 0,
+    planner: Planner | None = None, options: LoopOptions | None = None, random_starts: bool = False,
+) -> Window:
+    """UAV ``uav``'s planning window at ``step`` of a closed-loop run (the run stops there).
+
+    This is the window a solver should be measured on: built from a real fused picture, with the
+    neighbours and shared plans the loop had at that moment.
+    """
+    if not 0 <= uav < n_uavs:
+        raise ValueError(f"uav = {uav!r}: must be in 0..{n_uavs - 1}")
+
+    def grab(k: int, i: int, window: Window) -> None:
+        if k == step and i == uav:
+            raise _Captured(window)
+
+    try:
+        simulate(scenario, n_uavs, step + 1, seed, planner, options, random_starts, on_window=grab)
+    except _Captured as got:
+        return got.window
+    raise AssertionError("unreachable: the run passes every (step, uav)")
+
+
 def _fit(plan: NDArray[np.float64], horizon: int) -> NDArray[np.float64]:
     """A plan cut or padded (last control repeated) to ``horizon`` steps."""
     p = np.asarray(plan, dtype=float)
@@ -248,11 +276,13 @@ def simulate(
     scenario: Scenario, n_uavs: int, steps: int, seed: int, planner: Planner | None = None,
     options: LoopOptions | None = None, random_starts: bool = False,
     progress: Callable[[int], None] | None = None,
+    on_window: Callable[[int, int, Window], None] | None = None,
 ) -> RunResult:
     """Run the closed loop for ``steps`` steps with the first ``n_uavs`` UAVs of the scenario.
 
     Starts come from the file unless ``random_starts`` (or a UAV has none), drawn from the
-    seed's start stream. ``progress(k)`` is called after each step.
+    seed's start stream. ``progress(k)`` is called after each step; ``on_window(k, i, window)``
+    with every window before it is planned.
     """
     if not 1 <= n_uavs <= len(scenario.uavs):
         raise ValueError(f"n_uavs = {n_uavs!r}: the scenario defines {len(scenario.uavs)} UAVs")
@@ -335,6 +365,8 @@ def simulate(
             win = build_window(scenario, k, i, members, states, tracks[i], shared,
                                {m: committed[m] for m in members if m in committed}, options)
             rng = np.random.default_rng(np.random.SeedSequence([seed, STREAM_PLAN, k, i]))
+            if on_window is not None:
+                on_window(k, i, win)
             res = planner.plan(win, rng)
             committed[i] = res.controls[0]
             results.append(res)

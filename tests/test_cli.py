@@ -97,3 +97,20 @@ def test_simulate_refuses_bad_arguments(capsys):
         main(["simulate", "--uavs", "0"])
     assert info.value.code == 2
     assert "--uavs '0': must be >= 1" in capsys.readouterr().err
+
+
+def test_window_command_saves_a_window_that_loads_and_evaluates(tmp_path: Path, capsys):
+    import numpy as np
+
+    from minlp_track.objective import evaluate
+    from minlp_track.window import load_window
+
+    out = tmp_path / "w.json"
+    assert main(["window", "--uavs", "2", "--step", "2", "--uav", "2", "--starts", "3",
+                 "--evaluations", "100", "--out", str(out)]) == 0
+    assert "window of U2 at step 2" in capsys.readouterr().out
+    w = load_window(out)
+    assert w.step == 2 and w.uavs[0].name == "U2" and w.n_targets > 0
+    lo, hi = w.control_bounds()
+    assert evaluate(w, (lo + hi) / 2).objective.shape == (1,)
+    assert np.all(np.isfinite(w.track_cov))
