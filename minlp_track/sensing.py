@@ -37,7 +37,9 @@ would tighten it slightly).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -145,12 +147,49 @@ def ground_observation(
     return u[..., :2] + zc, cov
 
 
+def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[Any, Any, Any]:
+    r"""Entries :math:`(R_{xx}, R_{xy}, R_{yy})` of the ground-plane converted covariance at the
+    noise-free geometry, as *rational* functions of the relative position
+    :math:`(\Delta x, \Delta y, \Delta z)` (target minus UAV).
+
+    The same numbers as :func:`convert_unbiased` at the exact polar values (a test), rewritten
+    with :math:`\rho^2 = \Delta x^2 + \Delta y^2`, :math:`r^2 = \rho^2 + \Delta z^2`,
+    :math:`\cos 2\theta = (\Delta x^2 - \Delta y^2)/\rho^2`, :math:`\sin 2\theta =
+    2\Delta x\Delta y/\rho^2`, :math:`\cos 2\phi = (\rho^2 - \Delta z^2)/r^2`:
+
+    .. math:: R = \Big(\frac{1}{L^2} - 2\Big)\begin{bmatrix}\Delta x^2 & \Delta x\Delta y\\
+              \Delta x\Delta y & \Delta y^2\end{bmatrix} + (r^2 + \sigma_r^2)\,
+              \mathrm E[\cos^2\phi]\begin{bmatrix}\mathrm E\cos^2\theta & \mathrm E\sin\theta
+              \cos\theta\\ \cdot & \mathrm E\sin^2\theta\end{bmatrix},\qquad
+              L = \lambda_\theta\lambda_\phi.
+
+    Only + − × ÷ appear, so the same function builds the exact models' expressions (Pyomo,
+    CasADi) from their variables: one source of truth for the measurement model. Undefined at
+    :math:`\rho = 0` (the UAV exactly above the target), where the azimuth is.
+    """
+    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
+    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
+    k = 1.0 / (lt * lp) ** 2 - 2.0
+    rho2 = dx * dx + dy * dy
+    r2 = rho2 + dz * dz
+    e_cc_phi = 0.5 * (1.0 + lp**4 * (rho2 - dz * dz) / r2)
+    scale = (r2 + radar.range_std_m**2) * e_cc_phi
+    c2t = (dx * dx - dy * dy) / rho2
+    s2t = 2.0 * dx * dy / rho2
+    l4 = lt**4
+    rxx = k * dx * dx + scale * 0.5 * (1.0 + l4 * c2t)
+    ryy = k * dy * dy + scale * 0.5 * (1.0 - l4 * c2t)
+    rxy = k * dx * dy + scale * 0.5 * l4 * s2t
+    return rxx, rxy, ryy
+
+
 def expected_ground_covariance(
     uav_xyz: ArrayLike, target_xyz: ArrayLike, radar: Radar
 ) -> NDArray[np.float64]:
     """The 2×2 measurement covariance a detection *would* have, evaluated at the noise-free polar
-    values. This is what a planning window uses: no future measurement value is known, only how well
-    it would be taken.
+    values (:func:`ground_covariance_entries`). This is what a planning window uses: no future
+    measurement value is known, only how well it would be taken.
     """
-    true = to_polar(np.asarray(target_xyz, dtype=float) - np.asarray(uav_xyz, dtype=float))
-    return convert_unbiased(true, radar, dims=2)[1]
+    d = np.asarray(target_xyz, dtype=float) - np.asarray(uav_xyz, dtype=float)
+    rxx, rxy, ryy = ground_covariance_entries(d[..., 0], d[..., 1], d[..., 2], radar)
+    return np.stack([np.stack([rxx, rxy], -1), np.stack([rxy, ryy], -1)], -2)

@@ -117,3 +117,11 @@ def test_ground_only_conversion_equals_the_leading_blocks():
     zc2, r2 = convert_unbiased(z, RADAR, dims=2)
     np.testing.assert_allclose(zc2, zc3[:, :2], rtol=1e-13)
     np.testing.assert_allclose(r2, r3[:, :2, :2], rtol=1e-12)
+
+
+def test_rational_ground_covariance_equals_the_polar_conversion():
+    rng = np.random.default_rng(10)
+    radar = Radar(8.0, 2.5, 1.7)
+    d = np.column_stack([rng.uniform(-600, 600, 200), rng.uniform(-600, 600, 200), np.full(200, -100.0)])
+    _, ref = convert_unbiased(to_polar(d), radar, dims=2)
+    np.testing.assert_allclose(expected_ground_covariance(np.zeros(3), d, radar), ref, rtol=1e-10)
