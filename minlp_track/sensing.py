@@ -147,6 +147,9 @@ def ground_observation(
     return u[..., :2] + zc, cov
 
 
+RHO2_FLOOR_M2 = 1e-9
+
+
 def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[Any, Any, Any]:
     r"""Entries :math:`(R_{xx}, R_{xy}, R_{yy})` of the ground-plane converted covariance at the
     noise-free geometry, as *rational* functions of the relative position
@@ -164,13 +167,14 @@ def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[
               L = \lambda_\theta\lambda_\phi.
 
     Only + − × ÷ appear, so the same function builds the exact models' expressions (Pyomo,
-    CasADi) from their variables: one source of truth for the measurement model. Undefined at
-    :math:`\rho = 0` (the UAV exactly above the target), where the azimuth is.
+    CasADi) from their variables: one source of truth for the measurement model. The azimuth is
+    undefined exactly overhead; the squared ground range carries a floor of ``RHO2_FLOOR_M2``
+    (1e-9 m²: a relative change below 1e-9 beyond 1 mm of ground range), so no model divides by 0.
     """
     lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
     lp = math.exp(-(radar.elevation_std_rad**2) / 2)
     k = 1.0 / (lt * lp) ** 2 - 2.0
-    rho2 = dx * dx + dy * dy
+    rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
     r2 = rho2 + dz * dz
     e_cc_phi = 0.5 * (1.0 + lp**4 * (rho2 - dz * dz) / r2)
     scale = (r2 + radar.range_std_m**2) * e_cc_phi

@@ -124,4 +124,5 @@ def test_rational_ground_covariance_equals_the_polar_conversion():
     radar = Radar(8.0, 2.5, 1.7)
     d = np.column_stack([rng.uniform(-600, 600, 200), rng.uniform(-600, 600, 200), np.full(200, -100.0)])
     _, ref = convert_unbiased(to_polar(d), radar, dims=2)
-    np.testing.assert_allclose(expected_ground_covariance(np.zeros(3), d, radar), ref, rtol=1e-10)
+    # equal up to the 1e-9 m² floor on the squared ground range (and rounding)
+    np.testing.assert_allclose(expected_ground_covariance(np.zeros(3), d, radar), ref, rtol=1e-9)

@@ -1,0 +1,1 @@
+"""Transcriptions of a planning window into optimisation models (Pyomo, CasADi)."""

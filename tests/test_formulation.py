@@ -1,0 +1,114 @@
+"""The literal Pyomo transcription agrees with the window's evaluator."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyomo.environ as pyo
+import pytest
+
+from minlp_track import load_scenario
+from minlp_track.formulations.pyomo_literal import (
+    FormulationOptions,
+    assign_solution,
+    build_model,
+    max_violation,
+    sinc_poly,
+)
+from minlp_track.objective import evaluate
+from minlp_track.simulation import LoopOptions, synthetic_window
+
+
+@pytest.fixture(scope="module")
+def small():
+    from pathlib import Path
+
+    return load_scenario(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
+
+
+def test_sinc_polynomial_is_exact_to_solver_precision():
+    u = np.linspace(-np.radians(15), np.radians(15), 1001)
+    assert np.max(np.abs(sinc_poly(u) - np.sinc(u / np.pi))) < 2e-10
+
+
+@pytest.mark.parametrize("los", ["segment", "line"])
+@pytest.mark.parametrize(("n_uavs", "step"), [(1, 3), (2, 6), (2, 11)])
+def test_model_admits_the_evaluators_solution_with_its_objective(small, los, n_uavs, step):
+    w = synthetic_window(small, n_uavs, step, LoopOptions(horizon_steps=3, los_mode=los))
+    lo, hi = w.control_bounds()
+    rng = np.random.default_rng(step)
+    opt = FormulationOptions(los=los)
+    m = build_model(w, opt)
+    for _ in range(4):
+        plan = rng.uniform(lo, hi)
+        assign_solution(m, w, plan, opt)
+        viol, where = max_violation(m)
+        ev = evaluate(w, plan)
+        if ev.feasible[0]:  # infeasible plans violate (7)/(8)/(9) in the model as well
+            assert viol < 1e-7, where
+        else:
+            assert viol > 0 or ev.violations["arcs between samples"][0] > 0 or \
+                ev.violations["terminal loiter circle"][0] > 0 or ev.violations["area of operations"][0] > 0
+        assert pyo.value(m.obj) == pytest.approx(ev.objective[0], rel=1e-7)
+
+
+def test_building_violation_shows_in_the_model(small):
+    w = synthetic_window(small, 1, 3, LoopOptions(horizon_steps=3))
+    from dataclasses import replace
+
+    uav = replace(w.uavs[0], xy_m=(120.0, 200.0), heading_rad=0.0)  # heading into B1 (150..250)
+    w = replace(w, uavs=(uav,))
+    m = build_model(w)
+    plan = np.zeros((1, 3, 2))
+    plan[..., 0] = 30.0
+    assign_solution(m, w, plan)
+    viol, where = max_violation(m)
+    assert viol > 0 and ("c08" in where or "c09" in where)
+
+
+@pytest.mark.parametrize("los", ["segment", "line"])
+def test_line_of_sight_encoding_matches_where_buildings_block(scenario, los):
+    """Default scenario, 8 buildings: the binaries (15)–(25) reproduce blocked and clear sight lines."""
+    from minlp_track.geometry import line_of_sight
+
+    w = synthetic_window(scenario, 1, 9, LoopOptions(horizon_steps=2, los_mode=los))
+    opt = FormulationOptions(los=los)
+    m = build_model(w, opt)
+    lo, hi = w.control_bounds()
+    rng = np.random.default_rng(1)
+    seen = []
+    for _ in range(6):
+        plan = rng.uniform(lo, hi)
+        assign_solution(m, w, plan, opt)
+        ev = evaluate(w, plan)
+        assert max_violation(m)[0] < 1e-7
+        assert pyo.value(m.obj) == pytest.approx(ev.objective[0], rel=1e-7)
+        for k in (1, 2):
+            p = np.array([*ev.xy[0, 0, k], w.uavs[0].altitude_m])
+            for j in range(w.n_targets):
+                expected = bool(line_of_sight(scenario, p, w.predicted_xyz[j, k], mode=los))
+                assert bool(round(pyo.value(m.psi[0, k, j]))) == expected
+                seen.append(expected)
+    assert any(seen) and not all(seen)  # both blocked and clear sight lines were checked
+
+
+def test_scip_at_fixed_positions_finds_exactly_the_evaluators_objective(scenario):
+    """Anti-cheating check of (15)–(25) and (10)–(14): with the trajectory fixed, SCIP's global
+    minimum over every binary and covariance variable is the evaluator's objective — the encoding
+    leaves no room to "see" through a building or to shrink a covariance."""
+    from pyomo.contrib.solver.common.factory import SolverFactory
+
+    w = synthetic_window(scenario, 1, 9, LoopOptions(horizon_steps=1))
+    lo, hi = w.control_bounds()
+    plan = np.random.default_rng(1).uniform(lo, hi)
+    ev = evaluate(w, plan)
+    assert 0 < ev.psi.sum() < ev.psi.size  # some targets hidden, some seen
+    m = build_model(w)
+    assign_solution(m, w, plan)
+    for comp in (m.S, m.delta, m.x, m.y, m.theta):
+        for v in comp.values():
+            v.fix()
+    res = SolverFactory("scip_direct").solve(
+        m, time_limit=30, solver_options={"display/verblevel": 0},
+        raise_exception_on_nonoptimal_result=False, load_solutions=False)
+    assert res.incumbent_objective == pytest.approx(ev.objective[0], rel=1e-6)
+    assert res.objective_bound == pytest.approx(ev.objective[0], rel=1e-4)
