@@ -174,6 +174,36 @@ def cmd_window(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_gap(args: argparse.Namespace) -> int:
+    from .exact import SolverMissingError
+    from .gap import run_gap
+    from .simulation import LoopOptions, window_at
+    from .window import load_window
+
+    json_out = _output_path(args.json, "--json") if args.json else None
+    if args.time_limit <= 0:
+        raise CliError(f"--time-limit {args.time_limit}: must be > 0")
+    if args.window:
+        win = load_window(args.window)
+    else:
+        sc = _scenario(args.scenario)
+        if args.uavs > len(sc.uavs):
+            raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
+        print(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
+              f"(seed {args.seed}) ...", file=sys.stderr)
+        win = window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon))
+    try:
+        report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
+                         progress=lambda what: print(f"running {what} ...", file=sys.stderr))
+    except SolverMissingError as exc:
+        raise CliError(str(exc)) from None
+    print(report.table())
+    if json_out is not None:
+        report.save_json(json_out)
+        print(f"wrote {json_out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="minlp-track",
@@ -222,6 +252,19 @@ def build_parser() -> argparse.ArgumentParser:
                    help="evaluation budget of the plans before it")
     p.add_argument("--out", metavar="FILE.json", required=True, help="where to write the window")
     p.set_defaults(func=cmd_window)
+
+    p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
+    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
+                   help="step of the window (default 5)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
+    p.add_argument("--time-limit", type=float, default=60.0, help="SCIP time limit in s (default 60)")
+    p.add_argument("--window", metavar="FILE.json", help="solve this saved window instead")
+    p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
+    p.add_argument("--json", metavar="FILE", help="the table as JSON")
+    p.set_defaults(func=cmd_gap)
     return parser
 
 

@@ -171,19 +171,31 @@ def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[
     undefined exactly overhead; the squared ground range carries a floor of ``RHO2_FLOOR_M2``
     (1e-9 m²: a relative change below 1e-9 beyond 1 mm of ground range), so no model divides by 0.
     """
+    lp4 = math.exp(-(radar.elevation_std_rad**2) / 2) ** 4
+    rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
+    r2 = rho2 + dz * dz
+    e_cc_phi = 0.5 * (1.0 + lp4 * (rho2 - dz * dz) / r2)
+    c2t = (dx * dx - dy * dy) / rho2
+    s2t = 2.0 * dx * dy / rho2
+    return ground_covariance_from_parts(dx, dy, dz, rho2, c2t, s2t, e_cc_phi, radar)
+
+
+def ground_covariance_from_parts(
+    dx: Any, dy: Any, dz: Any, rho2: Any, cos2theta: Any, sin2theta: Any, e_cos2_phi: Any,
+    radar: Radar,
+) -> tuple[Any, Any, Any]:
+    """:func:`ground_covariance_entries` from its divided parts — :math:`\\rho^2`,
+    :math:`\\cos 2\\theta`, :math:`\\sin 2\\theta` and :math:`\\mathrm E\\cos^2\\phi` — as a
+    polynomial. Exact models lift the parts into bounded variables defined by bilinear equations
+    (``cos2theta * rho2 == dx² - dy²``, …) instead of dividing."""
     lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
     lp = math.exp(-(radar.elevation_std_rad**2) / 2)
     k = 1.0 / (lt * lp) ** 2 - 2.0
-    rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
-    r2 = rho2 + dz * dz
-    e_cc_phi = 0.5 * (1.0 + lp**4 * (rho2 - dz * dz) / r2)
-    scale = (r2 + radar.range_std_m**2) * e_cc_phi
-    c2t = (dx * dx - dy * dy) / rho2
-    s2t = 2.0 * dx * dy / rho2
     l4 = lt**4
-    rxx = k * dx * dx + scale * 0.5 * (1.0 + l4 * c2t)
-    ryy = k * dy * dy + scale * 0.5 * (1.0 - l4 * c2t)
-    rxy = k * dx * dy + scale * 0.5 * l4 * s2t
+    scale = (rho2 + dz * dz + radar.range_std_m**2) * e_cos2_phi
+    rxx = k * dx * dx + scale * 0.5 * (1.0 + l4 * cos2theta)
+    ryy = k * dy * dy + scale * 0.5 * (1.0 - l4 * cos2theta)
+    rxy = k * dx * dy + scale * 0.5 * l4 * sin2theta
     return rxx, rxy, ryy
 
 

@@ -104,7 +104,7 @@ def test_scip_at_fixed_positions_finds_exactly_the_evaluators_objective(scenario
     assert 0 < ev.psi.sum() < ev.psi.size  # some targets hidden, some seen
     m = build_model(w)
     assign_solution(m, w, plan)
-    for comp in (m.S, m.delta, m.x, m.y, m.theta):
+    for comp in (m.S, m.delta, m.x, m.y, m.theta, m.q, m.c2t, m.s2t, m.ecc, m.W):
         for v in comp.values():
             v.fix()
     res = SolverFactory("scip_direct").solve(

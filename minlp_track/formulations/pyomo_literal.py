@@ -49,7 +49,7 @@ import pyomo.environ as pyo
 
 from ..geometry import building_faces, plucker
 from ..objective import no_information_objective, propagate
-from ..sensing import ground_covariance_entries
+from ..sensing import RHO2_FLOOR_M2, expected_ground_covariance, ground_covariance_from_parts
 from ..window import Window
 
 EPS_SIDE = 1e-6  # strictness of (16), relative to each side product's coefficient norm
@@ -314,18 +314,66 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     m.c13_prior_inverse = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: sum(
         mdl.Sm[j, k, r, a] * mdl.Ym[j, k, a, c] for a in range(4)) == (1.0 if r == c else 0.0))
 
-    # measurement information per (u, k, j): R⁻¹ of the rational covariance, counted if fused
-    def info(mdl: Any, j: int, k: int) -> list[list[Any]]:
+    # measurement information per (u, k, j): W = R⁻¹ of the measurement covariance, lifted:
+    # ρ², cos 2θ, sin 2θ, E cos²φ and W are bounded variables defined by bilinear equations, so
+    # the model never divides (dividing over a box that nears the nadir misled SCIP into a false
+    # "infeasible")
+    boxes = _reachable_boxes(window)
+    m.lift = pyo.ConstraintList()
+    keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
+            for j in range(window.n_targets)]
+    bounds: dict[str, dict[tuple[int, int, int], tuple[float, float]]] = {n: {} for n in ("q", "e", "w")}
+    for a, k, j in keys:
+        u = window.uavs[a]
         t = window.predicted_xyz[j, k]
+        dz = float(t[2] - u.altitude_m)
+        gap = np.maximum(np.maximum(boxes[a, k, :, 0] - t[:2], t[:2] - boxes[a, k, :, 1]), 0.0)
+        far = np.max(np.abs(boxes[a, k] - t[:2, None]), axis=1)
+        q_lo, q_hi = float(gap @ gap) + RHO2_FLOOR_M2, float(far @ far) + RHO2_FLOOR_M2
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        lt = math.exp(-(u.radar.azimuth_std_rad**2) / 2)
+        lp = lp4**0.25
+
+        def e_of(q: float, lp4: float = lp4, dz: float = dz) -> float:
+            return 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz))
+
+        bounds["q"][a, k, j] = (q_lo, q_hi)
+        bounds["e"][a, k, j] = (e_of(q_lo), e_of(q_hi))
+        # λ_min(R) ≥ min(σ_r² L² cos²φ, ρ² λ_φ² (1 − λ_θ⁴)/2): first-order (Hoeffding) terms of the
+        # range and azimuth noise, both increasing in ρ; so ‖W‖ ≤ 1/that at the nearest point
+        lam = min(u.radar.range_std_m**2 * (lt * lp) ** 2 * q_lo / (q_lo + dz * dz),
+                  q_lo * lp**2 * 0.5 * (1.0 - lt**4))
+        bounds["w"][a, k, j] = (0.0, 1.0 / lam)
+    m.q = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["q"][a, k, j])
+    m.c2t = pyo.Var(keys, bounds=(-1.0, 1.0))
+    m.s2t = pyo.Var(keys, bounds=(-1.0, 1.0))
+    m.ecc = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["e"][a, k, j])
+    m.W = pyo.Var(keys, pyo.RangeSet(0, 2), bounds=lambda _, a, k, j, i: (
+        bounds["w"][a, k, j] if i != 1 else (-bounds["w"][a, k, j][1], bounds["w"][a, k, j][1])))
+    for a, k, j in keys:
+        u = window.uavs[a]
+        t = window.predicted_xyz[j, k]
+        dx, dy, dz = t[0] - m.x[a, k], t[1] - m.y[a, k], float(t[2] - u.altitude_m)
+        q = m.q[a, k, j]
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
+        m.lift.add(m.c2t[a, k, j] * q == dx * dx - dy * dy)
+        m.lift.add(m.s2t[a, k, j] * q == 2.0 * dx * dy)
+        m.lift.add(m.ecc[a, k, j] * (q + dz * dz) == 0.5 * ((q + dz * dz) + lp4 * (q - dz * dz)))
+        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
+                                                     m.ecc[a, k, j], u.radar)
+        w11, w12, w22 = (m.W[a, k, j, i] for i in range(3))
+        m.lift.add(rxx * w11 + rxy * w12 == 1.0)  # R W = I
+        m.lift.add(rxx * w12 + rxy * w22 == 0.0)
+        m.lift.add(rxy * w12 + ryy * w22 == 1.0)
+
+    def info(mdl: Any, j: int, k: int) -> list[list[Any]]:
         total: list[list[Any]] = [[0.0, 0.0], [0.0, 0.0]]
-        for a, u in enumerate(window.uavs):
-            rxx, rxy, ryy = ground_covariance_entries(t[0] - mdl.x[a, k], t[1] - mdl.y[a, k],
-                                                      t[2] - u.altitude_m, u.radar)
-            det = rxx * ryy - rxy * rxy
+        for a in range(window.n_uavs):
             w = mdl.counts[a, k, j]
-            total[0][0] = total[0][0] + w * ryy / det
-            total[1][1] = total[1][1] + w * rxx / det
-            total[0][1] = total[0][1] - w * rxy / det
+            total[0][0] = total[0][0] + w * mdl.W[a, k, j, 0]
+            total[0][1] = total[0][1] + w * mdl.W[a, k, j, 1]
+            total[1][1] = total[1][1] + w * mdl.W[a, k, j, 2]
         total[1][0] = total[0][1]
         return total
 
@@ -407,6 +455,20 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
                     clear &= building_clear
                 _set(m.psi[a, k, j], float(clear))
                 _set(m.counts[a, k, j], float(bool(ev.psi[0, a, k - 1, j])))
+    for (a, k, j) in m.q.index_set():
+        u = window.uavs[a]
+        t = window.predicted_xyz[j, k]
+        dx, dy, dz = t[0] - ev.xy[0, a, k, 0], t[1] - ev.xy[0, a, k, 1], t[2] - u.altitude_m
+        q = dx * dx + dy * dy + RHO2_FLOOR_M2
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        _set(m.q[a, k, j], q)
+        _set(m.c2t[a, k, j], (dx * dx - dy * dy) / q)
+        _set(m.s2t[a, k, j], 2 * dx * dy / q)
+        _set(m.ecc[a, k, j], 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz)))
+        r_cov = expected_ground_covariance(np.array([*ev.xy[0, a, k], u.altitude_m]), t, u.radar)
+        w_inv = np.linalg.inv(r_cov)
+        for i, (rr, cc) in enumerate(((0, 0), (0, 1), (1, 1))):
+            _set(m.W[a, k, j, i], w_inv[rr, cc])
     cov = ev.cov[0]  # (H, J, 4, 4)
     for j in m.J:
         prev = np.asarray(window.track_cov[j])

@@ -1,0 +1,165 @@
+r"""A cheap lower bound on a window's optimum that is provably valid.
+
+Argument
+--------
+1. *Information per measurement is bounded.* The converted covariance is the measurement-
+   conditioned second moment :math:`R = \mathrm E[(z_c - p)(z_c - p)^\top] \succeq \mathrm{Cov}(p)`
+   with :math:`p = r(\cos\phi\cos\theta, \cos\phi\sin\theta)` of independent Gaussian
+   :math:`r, \theta, \phi`. By the Hoeffding (ANOVA) decomposition,
+   :math:`\mathrm{Cov}(p) \succeq \mathrm{Cov}(\mathrm E[p\mid r]) + \mathrm{Cov}(\mathrm E[p\mid\theta])`,
+   which in the radial/tangential basis is :math:`\mathrm{diag}(\sigma_r^2L^2\cos^2\phi + \ldots,\;
+   \rho^2\lambda_\phi^2(1-\lambda_\theta^4)/2)` with :math:`L = \lambda_\theta\lambda_\phi`. Hence
+   :math:`\lambda_{\min}(R) \ge \ell(\rho) = \min(\sigma_r^2L^2\rho^2/(\rho^2+\Delta z^2),\;
+   \rho^2\lambda_\phi^2(1-\lambda_\theta^4)/2)`, increasing in the ground range :math:`\rho`.
+2. *Where a UAV can be.* After k steps a UAV is within :math:`k\,S_{\max}\Delta t` of its start,
+   so its ground range to a predicted target position is at least
+   :math:`\rho_{\min} = \max(0, \|t - p_0\| - k S_{\max}\Delta t)`, and
+   :math:`R^{-1} \preceq I/\ell(\rho_{\min})`.
+3. *Monotonicity.* The Kalman prediction :math:`\Sigma \mapsto \Phi\Sigma\Phi^\top + Q_d` and the
+   update :math:`\Sigma \mapsto (\Sigma^{-1} + H^\top S H)^{-1}` are monotone in the Loewner order
+   in :math:`\Sigma` and antitone in :math:`S`; :math:`\psi \le 1` for every UAV, target and step.
+   So the covariances propagated with :math:`S_{jk} = \sum_u I/\ell_{ujk}` are below those of
+   every plan, and so are their position blocks and determinants (the determinant is monotone on
+   positive definite matrices), and :math:`\gamma \ge 0`.
+
+4. *Where no UAV can see.* If every point a UAV can reach at step k lies in the *shadow* of one
+   building as seen from a target's predicted position, :math:`\psi = 0` there for every plan.
+   For a building taller than the flight altitude the segment test is planar: a point p is in the
+   shadow of footprint P from t iff the ray t→p passes through P before reaching p. Sufficient,
+   and what we check: the reachable disc lies strictly inside the angular wedge that P subtends
+   at t, and keeps a positive distance from conv({t} ∪ P) (the points a ray from t reaches before
+   it leaves P's near side). Then that (UAV, step, target) contributes no information.
+
+5. *Who cannot talk.* A neighbour's information counts only within the planning UAV's radius; if
+   their reachable discs are farther apart than that, it contributes none.
+
+Buildings and communication enter only through 4 and 5 (otherwise every UAV sees every target at
+its best possible range), which is what makes the bound cheap.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .geometry import footprint_distances
+from .objective import objective_from_cov, propagate
+from .scenario import Radar
+from .window import Window
+
+
+def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float, dz: float) -> NDArray[np.float64]:
+    """:math:`\\ell(\\rho)`: a lower bound on the smallest eigenvalue of the ground covariance at
+    squared ground range ``rho2`` and height difference ``dz`` (see the module docstring)."""
+    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
+    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
+    r2 = np.asarray(rho2, dtype=float)
+    radial = radar.range_std_m**2 * (lt * lp) ** 2 * r2 / (r2 + dz * dz)
+    tangential = r2 * lp**2 * 0.5 * (1.0 - lt**4)
+    return np.minimum(radial, tangential)
+
+
+def reachable_discs(window: Window) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Centres ``(U, 2)`` and radii ``(U, H)``: after k steps UAV u is within ``k S_max dt`` of its start."""
+    centres = np.array([u.xy_m for u in window.uavs], dtype=float)
+    radii = np.array([[k * u.speed_max_mps * window.dt_s for k in range(1, window.horizon_steps + 1)]
+                      for u in window.uavs])
+    return centres, radii
+
+
+def disc_in_shadow(centre: NDArray[np.float64], radius: float, target_xy: NDArray[np.float64],
+                   footprint: NDArray[np.float64]) -> bool:
+    """Whether every point of the disc is hidden from the target by the footprint (planar; see the
+    module docstring, point 4). Conservative: False whenever it is not proved."""
+    t = np.asarray(target_xy, dtype=float)
+    rel = footprint - t
+    axis = rel.mean(axis=0)
+    if np.linalg.norm(axis) == 0:
+        return False
+    ang = np.arctan2(axis[0] * rel[:, 1] - axis[1] * rel[:, 0], rel @ axis)
+    lo, hi = float(ang.min()), float(ang.max())
+    d = centre - t
+    dist = float(np.linalg.norm(d))
+    if dist <= radius or hi - lo >= math.pi:
+        return False
+    a_c = math.atan2(axis[0] * d[1] - axis[1] * d[0], float(d @ axis))
+    half = math.asin(radius / dist)
+    if not (a_c - half > lo and a_c + half < hi):
+        return False
+    from scipy.spatial import ConvexHull
+
+    from .scenario import Building
+
+    pts = np.vstack([footprint, t])
+    hull = pts[ConvexHull(pts).vertices]
+    near = footprint_distances(centre, [Building("hull", tuple(map(tuple, hull)), 1.0)])[0]
+    return bool(near > radius)
+
+
+def sight_possible(window: Window) -> NDArray[np.bool_]:
+    """``(U, H, J)``: False where no plan can give UAV u line of sight to target j at step k."""
+    from .geometry import inflate_footprint
+
+    centres, radii = reachable_discs(window)
+    out = np.ones((window.n_uavs, window.horizon_steps, window.n_targets), dtype=bool)
+    for a, u in enumerate(window.uavs):
+        tall = [inflate_footprint(b.footprint_m, window.los_margin_m) for b in window.buildings
+                if b.height_m + window.los_margin_m > u.altitude_m]
+        for k in range(window.horizon_steps):
+            for j in range(window.n_targets):
+                t = window.predicted_xyz[j, k + 1, :2]
+                out[a, k, j] = not any(disc_in_shadow(centres[a], radii[a, k], t, fp) for fp in tall)
+            if a > 0 and window.comm_limited:  # a neighbour's information needs it within C_i
+                apart = np.linalg.norm(centres[a] - centres[0]) - radii[a, k] - radii[0, k]
+                if apart > window.uavs[0].comm_radius_m:
+                    out[a, k] = False
+    return out
+
+
+def min_ground_range2(window: Window) -> NDArray[np.float64]:
+    """``(U, H, J)``: squared ground range below which no UAV can come to a predicted target."""
+    out = np.empty((window.n_uavs, window.horizon_steps, window.n_targets))
+    for a, u in enumerate(window.uavs):
+        for k in range(1, window.horizon_steps + 1):
+            reach = k * u.speed_max_mps * window.dt_s
+            dist = np.linalg.norm(window.predicted_xyz[:, k, :2] - np.asarray(u.xy_m), axis=1)
+            out[a, k - 1] = np.maximum(0.0, dist - reach) ** 2
+    return out
+
+
+@dataclass(frozen=True)
+class BoundResult:
+    name: str
+    bound: float
+    certified: bool
+    wall_s: float
+    note: str
+
+
+def information_bound(window: Window) -> BoundResult:
+    """The cheap valid lower bound of the module docstring."""
+    t0 = time.perf_counter()
+    rho2 = min_ground_range2(window)
+    possible = sight_possible(window)
+    info = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
+    for a, u in enumerate(window.uavs):
+        dz = float(0.0 - u.altitude_m)
+        ell = min_eigenvalue_bound(u.radar, rho2[a], dz)  # (H, J)
+        with np.errstate(divide="ignore"):
+            inv = np.where(ell > 0, 1.0 / np.maximum(ell, 1e-300), np.inf)
+        inv = np.where(possible[a], inv, 0.0)
+        info[0, :, :, 0, 0] += inv
+        info[0, :, :, 1, 1] += inv
+    # an infinite bound on information means "perfect position knowledge" there: use a huge
+    # finite value (the posterior position block then rounds to 0, which is still a lower bound)
+    info = np.minimum(info, 1e12)
+    cov = propagate(window, info)
+    value = float(objective_from_cov(window, cov)[0][0])
+    hidden = int((~possible).sum())
+    return BoundResult("information bound", max(0.0, value), True, time.perf_counter() - t0,
+                       f"every UAV sees every target from its nearest reachable range, except the "
+                       f"{hidden} of {possible.size} (UAV, step, target) proved hidden by a building")

@@ -1,0 +1,131 @@
+"""Exact methods for one window, and the one result record every method reports in.
+
+Status reporting keeps *why it stopped* (``termination``: optimal, gap limit, time limit,
+infeasible, error, or, for the heuristic, budget) apart from *what came back* (``solution``:
+none, feasible, locally optimal, globally optimal). Every solution is re-evaluated by the window's
+evaluator before it is reported; a solution that fails the evaluator's check says so.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .objective import evaluate
+from .planning import PlanResult
+from .window import Window
+
+
+class SolverMissingError(RuntimeError):
+    """A solver is not installed; the message says how to install it."""
+
+
+@dataclass(frozen=True, eq=False)
+class MethodResult:
+    """One method's answer for one window (a row of ``minlp-track gap``).
+
+    ``objective`` is the evaluator's value of the returned plan (None: no plan); ``bound`` a lower
+    bound on the window's optimum, ``bound_certified`` true only for a proved bound (SCIP's global
+    dual bound, or a relaxation proved valid).
+    """
+
+    name: str
+    termination: str
+    solution: str
+    objective: float | None
+    bound: float | None
+    bound_certified: bool
+    wall_s: float
+    nodes: int | None = None
+    solver: str = ""
+    message: str = ""
+    controls: NDArray[np.float64] | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "status": self.termination, "solution": self.solution,
+                "objective": self.objective, "bound": self.bound,
+                "bound_certified": self.bound_certified, "wall_s": self.wall_s, "nodes": self.nodes,
+                "solver": self.solver, "message": self.message}
+
+
+def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
+    """The one gap formula: (incumbent − bound) / |incumbent| (None when either is missing)."""
+    if incumbent is None or bound is None:
+        return None
+    if incumbent == 0.0:
+        return 0.0 if bound >= 0.0 else math.inf
+    return (incumbent - bound) / abs(incumbent)
+
+
+def from_plan(result: PlanResult, name: str = "heuristic (multi-start Nelder-Mead)") -> MethodResult:
+    """The heuristic's result as a row: a plan, no bound."""
+    return MethodResult(name, "evaluation budget", result.status if result.feasible else "infeasible",
+                        result.objective, None, False, result.wall_s, None, "minlp-track",
+                        result.message or f"{result.evaluations} evaluations", result.controls)
+
+
+def _recheck(window: Window, controls: NDArray[np.float64]) -> tuple[float, bool, str]:
+    ev = evaluate(window, controls)
+    broken = [k for k, v in ev.violations.items() if v[0] > 1e-6]
+    return float(ev.objective[0]), bool(ev.feasible[0]), ", ".join(broken)
+
+
+def _scip_solver() -> Any:
+    """Pyomo's persistent SCIP interface (it exposes the PySCIPOpt model: status, node count)."""
+    from pyomo.contrib.solver.common.factory import SolverFactory
+
+    return SolverFactory("scip_persistent")
+
+
+def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e-4) -> MethodResult:
+    """Solve the window's literal MINLP (1)–(30) globally with SCIP (through Pyomo).
+
+    SCIP's log is silenced: through Pyomo's output capture a long log can hang the process
+    (see ``solvers/README.md``). The dual bound is SCIP's global bound for the literal model,
+    which leaves out the window's stricter additions (arcs, area, terminal loiter), so it is a
+    valid lower bound for the window too; the model's only approximation is the Taylor ``sinc``
+    (error below 2e-10).
+    """
+    from .formulations.pyomo_literal import FormulationOptions, build_model
+
+    solver = _scip_solver()
+    if not solver.available():
+        raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
+    t0 = time.perf_counter()
+    opt = FormulationOptions(los=window.los_mode)
+    model = build_model(window, opt)
+    build_s = time.perf_counter() - t0
+    res = solver.solve(model, time_limit=max(1.0, time_limit_s - build_s),
+                       solver_options={"display/verblevel": 0, "limits/gap": gap_limit},
+                       raise_exception_on_nonoptimal_result=False, load_solutions=False)
+    wall = time.perf_counter() - t0
+    scip = getattr(solver, "_solver_model", None)
+    status = scip.getStatus() if scip is not None else str(res.termination_condition)
+    nodes = int(scip.getNNodes()) if scip is not None else None
+    version = f"SCIP {'.'.join(map(str, res.solver_version))}" if res.solver_version else "SCIP"
+    termination = {"optimal": "optimal", "gaplimit": "gap limit", "timelimit": "time limit",
+                   "infeasible": "infeasible", "userinterrupt": "interrupted",
+                   "nodelimit": "node limit", "memlimit": "memory limit"}.get(status, f"error ({status})")
+    bound = res.objective_bound
+    bound = None if bound is None or not math.isfinite(bound) else float(bound)
+    if termination == "infeasible":
+        return MethodResult("SCIP (literal MINLP)", termination, "none", None, math.inf, True, wall, nodes,
+                            version, "no plan satisfies (2)-(30)")
+    if res.incumbent_objective is None:
+        return MethodResult("SCIP (literal MINLP)", termination, "none", None, bound, bound is not None,
+                            wall, nodes, version, "no solution found")
+    res.solution_loader.load_vars()
+    controls = np.array([[[model.S[a, k].value, model.delta[a, k].value] for k in model.K] for a in model.U])
+    objective, feasible, broken = _recheck(window, controls)
+    solution = "globally optimal" if termination == "optimal" else "feasible"
+    message = f"SCIP incumbent {res.incumbent_objective:.6g}; re-evaluated {objective:.6g}"
+    if not feasible:
+        solution = "fails the window's check"
+        message += f"; violates {broken}"
+    return MethodResult("SCIP (literal MINLP)", termination, solution, objective, bound, bound is not None,
+                        wall, nodes, version, message, controls)

@@ -1,0 +1,96 @@
+"""Measure the heuristic against certified bounds on one window: the ``minlp-track gap`` job."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .bounds import information_bound
+from .exact import MethodResult, from_plan, relative_gap, solve_scip
+from .fileio import atomic_path
+from .planning import NelderMeadPlanner
+from .window import Window
+
+
+@dataclass(frozen=True, eq=False)
+class GapReport:
+    """All methods' rows for one window, the best certified bound and the heuristic's gap."""
+
+    window: Window
+    methods: tuple[MethodResult, ...]
+
+    @property
+    def best_bound(self) -> float | None:
+        bounds = [m.bound for m in self.methods if m.bound_certified and m.bound is not None]
+        return max(bounds) if bounds else None
+
+    @property
+    def heuristic(self) -> MethodResult:
+        return self.methods[0]
+
+    @property
+    def gap(self) -> float | None:
+        """The heuristic's gap to the best certified bound."""
+        return relative_gap(self.heuristic.objective, self.best_bound)
+
+    def table(self) -> str:
+        best = self.best_bound
+        head = (f"window: {self.window.uavs[0].name} at step {self.window.step}, "
+                f"{self.window.n_uavs} UAV(s), {self.window.n_targets} target(s), "
+                f"H = {self.window.horizon_steps}, {len(self.window.buildings)} buildings")
+        rows = [("method", "status", "objective", "bound", "gap to best bound", "wall", "nodes")]
+        for m in self.methods:
+            bound = "-" if m.bound is None else (f"{m.bound:.6g}" + (" (certified)" if m.bound_certified
+                                                                       else " (not a bound)"))
+            g = relative_gap(m.objective, best)
+            rows.append((m.name, f"{m.termination}; {m.solution}",
+                         "-" if m.objective is None else f"{m.objective:.6g}", bound,
+                         "-" if g is None else f"{100 * g:.2f} %", f"{m.wall_s:.2f} s",
+                         "-" if m.nodes is None else str(m.nodes)))
+        widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+        lines = [head, ""] + ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+        gap = self.gap
+        lines.append("")
+        lines.append(f"best certified bound: {'-' if best is None else f'{best:.6g}'};  heuristic gap "
+                     f"(incumbent - bound) / |incumbent| = "
+                     f"{'-' if gap is None else f'{100 * gap:.2f} %'}")
+        notes = [f"  {m.name}: {m.message}" for m in self.methods if m.message]
+        return "\n".join([*lines, "", "notes:", *notes])
+
+    def to_json_dict(self) -> dict[str, Any]:
+        def clean(v: Any) -> Any:
+            return None if isinstance(v, float) and not math.isfinite(v) else v
+
+        return {"window": {"step": self.window.step, "owner": self.window.uavs[0].name,
+                           "uavs": self.window.n_uavs, "targets": self.window.n_targets,
+                           "horizon_steps": self.window.horizon_steps},
+                "methods": [{k: clean(v) for k, v in m.to_dict().items()} for m in self.methods],
+                "best_bound": clean(self.best_bound), "gap": clean(self.gap)}
+
+    def save_json(self, path: str | Path) -> Path:
+        with atomic_path(path) as tmp:
+            tmp.write_text(json.dumps(self.to_json_dict(), indent=1), encoding="utf-8")
+        return Path(path)
+
+
+def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
+            planner: NelderMeadPlanner | None = None, scip: bool = True,
+            progress: Callable[[str], None] | None = None) -> GapReport:
+    """Heuristic, information bound and (optionally) SCIP on one window."""
+    say = progress or (lambda _: None)
+    say("heuristic")
+    heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
+    say("information bound")
+    ib = information_bound(window)
+    rows = [heuristic, MethodResult(ib.name, "done", "none", None, ib.bound, ib.certified, ib.wall_s,
+                                    None, "minlp-track", ib.note)]
+    if scip:
+        say(f"SCIP (time limit {time_limit_s:g} s)")
+        rows.append(solve_scip(window, time_limit_s))
+    return GapReport(window, tuple(rows))

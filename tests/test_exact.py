@@ -1,0 +1,99 @@
+"""Exact methods and the gap: statuses that cannot mislead, bound <= incumbent <= heuristic."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from minlp_track import load_scenario
+from minlp_track.cli import main
+from minlp_track.exact import SolverMissingError, relative_gap, solve_scip
+from minlp_track.gap import run_gap
+from minlp_track.planning import NelderMeadPlanner
+from minlp_track.scenario import Building
+from minlp_track.simulation import LoopOptions, synthetic_window
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
+    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
+    return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1],
+                   track_cov=w.track_cov[:1])
+
+
+def test_one_gap_formula():
+    assert relative_gap(10.0, 8.0) == pytest.approx(0.2)
+    assert relative_gap(10.0, None) is None
+    assert relative_gap(0.0, 0.0) == 0.0
+
+
+def test_scip_under_a_time_limit_says_so_and_its_bound_is_below_the_heuristic(tiny):
+    res = solve_scip(tiny, time_limit_s=4.0)
+    assert res.termination in ("time limit", "optimal", "gap limit")
+    assert res.bound_certified and res.bound is not None
+    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(tiny, np.random.default_rng(0))
+    assert res.bound <= heur.objective + 1e-9
+    if res.objective is not None:  # a re-evaluated incumbent sits between the two
+        assert res.bound <= res.objective + 1e-6 * abs(res.objective)
+    assert res.wall_s < 30
+
+
+def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
+    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
+    uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
+    w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
+    res = solve_scip(w, time_limit_s=20.0)
+    assert res.termination == "infeasible" and res.solution == "none"
+    heur = NelderMeadPlanner(starts=4, max_evaluations=200).plan(w, np.random.default_rng(0))
+    assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0  # names the constraint
+
+
+def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path):
+    import minlp_track.exact as exact
+
+    class Missing:
+        def available(self) -> bool:
+            return False
+
+    monkeypatch.setattr(exact, "_scip_solver", lambda: Missing())
+    with pytest.raises(SolverMissingError, match="pip install pyscipopt"):
+        solve_scip(tiny)
+    path = tiny.save(tmp_path / "tiny.json")
+    assert main(["gap", "--window", str(path)]) == 2
+    assert "pip install pyscipopt" in capsys.readouterr().err
+
+
+def test_gap_report_orders_bound_incumbent_heuristic(tiny):
+    rep = run_gap(tiny, time_limit_s=3.0)
+    best = rep.best_bound
+    assert best is not None and best <= rep.heuristic.objective + 1e-12
+    for m in rep.methods:
+        if m.objective is not None and m.solution != "fails the window's check":
+            assert best <= m.objective + 1e-6 * abs(m.objective)
+    assert 0.0 <= rep.gap <= 1.0
+    assert "heuristic gap" in rep.table()
+
+
+def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
+    out = tmp_path / "gap.json"
+    assert main(["gap", "--horizon", "2", "--no-scip", "--json", str(out)]) == 0
+    data = json.loads(out.read_text())
+    assert {"methods", "best_bound", "gap"} <= set(data)
+    for m in data["methods"]:
+        assert {"name", "status", "objective", "bound", "bound_certified", "wall_s"} <= set(m)
+    assert data["best_bound"] is not None and 0 <= data["gap"] <= 1
+    assert "information bound" in capsys.readouterr().out
+
+
+def test_gap_refuses_bad_input(capsys, tmp_path):
+    assert main(["gap", "--time-limit", "0", "--no-scip"]) == 2
+    assert "--time-limit 0.0: must be > 0" in capsys.readouterr().err
+    assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
+    assert "cannot be read" in capsys.readouterr().err
