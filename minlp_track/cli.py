@@ -14,7 +14,7 @@ import numpy as np
 from . import __version__
 from .errors import ScenarioError
 from .scenario import Scenario, default_scenario, load_scenario
-from .window import WindowFileError
+from .window import Window, WindowFileError
 
 
 class CliError(Exception):
@@ -177,21 +177,11 @@ def cmd_window(args: argparse.Namespace) -> int:
 def cmd_gap(args: argparse.Namespace) -> int:
     from .exact import SolverMissingError
     from .gap import run_gap
-    from .simulation import LoopOptions, window_at
-    from .window import load_window
 
     json_out = _output_path(args.json, "--json") if args.json else None
     if args.time_limit <= 0:
         raise CliError(f"--time-limit {args.time_limit}: must be > 0")
-    if args.window:
-        win = load_window(args.window)
-    else:
-        sc = _scenario(args.scenario)
-        if args.uavs > len(sc.uavs):
-            raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
-        print(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
-              f"(seed {args.seed}) ...", file=sys.stderr)
-        win = window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon))
+    win = _window_from_args(args)
     try:
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
                          progress=lambda what: print(f"running {what} ...", file=sys.stderr))
@@ -201,6 +191,41 @@ def cmd_gap(args: argparse.Namespace) -> int:
     if json_out is not None:
         report.save_json(json_out)
         print(f"wrote {json_out}")
+    return 0
+
+
+def _window_from_args(args: argparse.Namespace) -> Window:
+    """The window a command works on: ``--window FILE``, or UAV 1's window of a closed-loop run."""
+    from .simulation import LoopOptions, window_at
+    from .window import load_window
+
+    if args.window:
+        return load_window(args.window)
+    sc = _scenario(args.scenario)
+    if args.uavs > len(sc.uavs):
+        raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
+    print(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
+          f"(seed {args.seed}) ...", file=sys.stderr)
+    return window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon))
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from .export import export_window
+
+    out = Path(args.out)
+    if not out.is_dir():
+        raise CliError(f"--out {args.out}: directory does not exist")
+    win = _window_from_args(args)
+    scen = win.meta.get("scenario", "window")
+    name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
+    try:
+        row = export_window(win, name, out, args.seed)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
+    print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "
+          f"constraints; primal {row['primal'] or '-'}, certified dual {row['dual']} "
+          f"(table: {out / 'bounds.csv'})")
     return 0
 
 
@@ -265,6 +290,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
     p.add_argument("--json", metavar="FILE", help="the table as JSON")
     p.set_defaults(func=cmd_gap)
+
+    p = sub.add_parser("export", help="write a window as .nl and .gms with a table of best known bounds")
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
+    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
+                   help="step of the window (default 5)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
+    p.add_argument("--window", metavar="FILE.json", help="export this saved window instead")
+    p.add_argument("--name", help="instance name (default: from the window)")
+    p.add_argument("--out", default="models/instances", help="directory (default models/instances)")
+    p.set_defaults(func=cmd_export)
     return parser
 
 

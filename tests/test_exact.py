@@ -97,3 +97,21 @@ def test_gap_refuses_bad_input(capsys, tmp_path):
     assert "--time-limit 0.0: must be > 0" in capsys.readouterr().err
     assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
     assert "cannot be read" in capsys.readouterr().err
+
+
+def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_path):
+    import csv
+
+    from minlp_track.export import export_window
+
+    row = export_window(tiny, "tiny", tmp_path)
+    for suffix in ("nl", "gms", "window.json"):
+        assert (tmp_path / f"tiny.{suffix}").stat().st_size > 0
+    assert "c15" in (tmp_path / "tiny.gms").read_text()  # constraints keep their equation names
+    export_window(tiny, "tiny", tmp_path)  # again: the row is replaced, not duplicated
+    rows = list(csv.DictReader((tmp_path / "bounds.csv").open()))
+    assert [r["instance"] for r in rows] == ["tiny"]
+    assert float(rows[0]["dual"]) <= float(rows[0]["primal"]) and row["sense"] == "min"
+    with pytest.raises(ValueError, match="name = 'a b'"):
+        export_window(tiny, "a b", tmp_path)
+    assert not list(tmp_path.glob(".*"))  # nothing half-written left behind
