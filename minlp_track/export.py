@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .bounds import information_bound
-from .fileio import atomic_path
+from .fileio import atomic_files, atomic_path
 from .formulations.pyomo_literal import FormulationOptions, build_model
 from .planning import NelderMeadPlanner
 from .window import Window
@@ -28,8 +28,9 @@ COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", 
 
 
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0) -> dict[str, str]:
-    """Write ``name.nl``, ``name.gms`` and ``name.window.json`` into ``out_dir`` and update its
-    ``bounds.csv`` row (replacing an older row of the same name). Returns the table row."""
+    """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms`` and
+    ``name.window.json`` into ``out_dir`` and update its ``bounds.csv`` row (replacing an older
+    row of the same name). Returns the table row."""
     import pyomo.environ as pyo
 
     out = Path(out_dir)
@@ -38,9 +39,10 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0)
     if not name or any(c in name for c in "/\\ ,"):
         raise ValueError(f"name = {name!r}: use letters, digits, '-', '_' and '.' only")
     model = build_model(window, FormulationOptions(los=window.los_mode))
-    for suffix, fmt in (("nl", "nl"), ("gms", "gams")):
-        with atomic_path(out / f"{name}.{suffix}") as tmp:
-            model.write(str(tmp), format=fmt, io_options={"symbolic_solver_labels": True})
+    with atomic_files(out) as tmp:  # the .nl writer adds .row/.col label files beside it
+        for suffix, fmt in (("nl", "nl"), ("gms", "gams")):
+            model.write(str(tmp / f"{name}.{suffix}"), format=fmt,
+                        io_options={"symbolic_solver_labels": True})
     window.save(out / f"{name}.window.json")
     plan = NelderMeadPlanner().plan(window, np.random.default_rng(seed))
     bound = information_bound(window)

@@ -31,3 +31,23 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     finally:
         if tmp_path.exists():
             tmp_path.unlink()
+
+
+@contextlib.contextmanager
+def atomic_files(directory: str | Path) -> Iterator[Path]:
+    """Yield a temporary directory inside ``directory``; on success every file written there is
+    moved into ``directory`` (each move atomic), on error the temporary directory is removed.
+
+    For writers that produce companion files named after their output (Pyomo's ``.nl`` writer
+    adds ``.row`` and ``.col``), which a single temporary file name would mislabel.
+    """
+    import shutil
+
+    target = Path(directory)
+    tmp = Path(tempfile.mkdtemp(prefix=".partial-", dir=target))
+    try:
+        yield tmp
+        for f in sorted(tmp.iterdir()):
+            os.replace(f, target / f.name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
