@@ -143,6 +143,21 @@ class BoundResult:
 def information_bound(window: Window) -> BoundResult:
     """The cheap valid lower bound of the module docstring."""
     t0 = time.perf_counter()
+    cov, possible = lower_covariances(window)
+    value = float(objective_from_cov(window, cov[None])[0][0])
+    hidden = int((~possible).sum())
+    return BoundResult("information bound", max(0.0, value), True, time.perf_counter() - t0,
+                       f"every UAV sees every target from its nearest reachable range, except the "
+                       f"{hidden} of {possible.size} (UAV, step, target) proved hidden by a building "
+                       "or out of comms reach")
+
+
+def lower_covariances(window: Window) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Covariances ``(H, J, 4, 4)`` below (Loewner) those of every plan, and ``sight_possible``.
+
+    An unbounded information bound (a reachable point right above a target) is capped at 1e12,
+    which changes the bound by less than 1e-12 relative (the posterior position block is ~0).
+    """
     rho2 = min_ground_range2(window)
     possible = sight_possible(window)
     info = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
@@ -154,12 +169,5 @@ def information_bound(window: Window) -> BoundResult:
         inv = np.where(possible[a], inv, 0.0)
         info[0, :, :, 0, 0] += inv
         info[0, :, :, 1, 1] += inv
-    # an infinite bound on information means "perfect position knowledge" there: use a huge
-    # finite value (the posterior position block then rounds to 0, which is still a lower bound)
     info = np.minimum(info, 1e12)
-    cov = propagate(window, info)
-    value = float(objective_from_cov(window, cov)[0][0])
-    hidden = int((~possible).sum())
-    return BoundResult("information bound", max(0.0, value), True, time.perf_counter() - t0,
-                       f"every UAV sees every target from its nearest reachable range, except the "
-                       f"{hidden} of {possible.size} (UAV, step, target) proved hidden by a building")
+    return propagate(window, info)[0], possible

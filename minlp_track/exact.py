@@ -82,23 +82,45 @@ def _scip_solver() -> Any:
     return SolverFactory("scip_persistent")
 
 
-def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e-4) -> MethodResult:
-    """Solve the window's literal MINLP (1)–(30) globally with SCIP (through Pyomo).
+def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e-4,
+               warm_start: NDArray[np.float64] | None = None, tight: bool = True) -> MethodResult:
+    """Solve the window's MINLP (1)–(30) globally with SCIP (through Pyomo).
+
+    ``tight`` uses the tightened formulation (same optimum, see
+    :func:`minlp_track.formulations.pyomo_literal.tighten`), otherwise the literal one.
+    ``warm_start`` (controls ``(U, H, 2)``, e.g. the heuristic's plan) is completed to a full
+    solution and handed to SCIP before it starts.
 
     SCIP's log is silenced: through Pyomo's output capture a long log can hang the process
-    (see ``solvers/README.md``). The dual bound is SCIP's global bound for the literal model,
-    which leaves out the window's stricter additions (arcs, area, terminal loiter), so it is a
-    valid lower bound for the window too; the model's only approximation is the Taylor ``sinc``
+    (see ``solvers/README.md``). The dual bound is SCIP's global bound for the model, which
+    leaves out the window's stricter additions (arcs, area, terminal loiter), so it is a valid
+    lower bound for the window too; the model's only approximation is the Taylor ``sinc``
     (error below 2e-10).
     """
-    from .formulations.pyomo_literal import FormulationOptions, build_model
+    import pyomo.environ as pyo
+
+    from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
     solver = _scip_solver()
     if not solver.available():
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
     t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode)
+    opt = FormulationOptions(los=window.los_mode, tight=tight)
     model = build_model(window, opt)
+    name = "SCIP (tightened MINLP)" if tight else "SCIP (literal MINLP)"
+    if warm_start is not None:  # a full solution, objective auxiliary included
+        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
+        solver.set_instance(model)
+        scip = solver._solver_model
+        sol = scip.createSol()
+        for var in model.component_data_objects(pyo.Var):
+            svar = solver._pyomo_var_to_solver_var_map.get(var)
+            if svar is not None and var.value is not None:  # fixed ones too: unset means 0
+                scip.setSolVal(sol, svar, float(var.value))
+        if solver._obj_var is not None:
+            active = next(model.component_data_objects(pyo.Objective, active=True))
+            scip.setSolVal(sol, solver._obj_var, float(pyo.value(active)))
+        scip.addSol(sol, free=True)
     build_s = time.perf_counter() - t0
     res = solver.solve(model, time_limit=max(1.0, time_limit_s - build_s),
                        solver_options={"display/verblevel": 0, "limits/gap": gap_limit},
@@ -114,10 +136,10 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e
     bound = res.objective_bound
     bound = None if bound is None or not math.isfinite(bound) else float(bound)
     if termination == "infeasible":
-        return MethodResult("SCIP (literal MINLP)", termination, "none", None, math.inf, True, wall, nodes,
+        return MethodResult(name, termination, "none", None, math.inf, True, wall, nodes,
                             version, "no plan satisfies (2)-(30)")
     if res.incumbent_objective is None:
-        return MethodResult("SCIP (literal MINLP)", termination, "none", None, bound, bound is not None,
+        return MethodResult(name, termination, "none", None, bound, bound is not None,
                             wall, nodes, version, "no solution found")
     res.solution_loader.load_vars()
     controls = np.array([[[model.S[a, k].value, model.delta[a, k].value] for k in model.K] for a in model.U])
@@ -127,5 +149,5 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e
     if not feasible:
         solution = "fails the window's check"
         message += f"; violates {broken}"
-    return MethodResult("SCIP (literal MINLP)", termination, solution, objective, bound, bound is not None,
+    return MethodResult(name, termination, solution, objective, bound, bound is not None,
                         wall, nodes, version, message, controls)

@@ -91,6 +91,7 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     rows = [heuristic, MethodResult(ib.name, "done", "none", None, ib.bound, ib.certified, ib.wall_s,
                                     None, "minlp-track", ib.note)]
     if scip:
-        say(f"SCIP (time limit {time_limit_s:g} s)")
-        rows.append(solve_scip(window, time_limit_s))
+        say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
+        start = heuristic.controls if heuristic.solution == "feasible" else None
+        rows.append(solve_scip(window, time_limit_s, warm_start=start))
     return GapReport(window, tuple(rows))

@@ -115,3 +115,19 @@ def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_p
     with pytest.raises(ValueError, match="name = 'a b'"):
         export_window(tiny, "a b", tmp_path)
     assert not list(tmp_path.glob(".*"))  # nothing half-written left behind
+
+
+def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
+    from minlp_track.simulation import window_at
+
+    w = window_at(scenario, 1, 5, 0, planner=NelderMeadPlanner(starts=3, max_evaluations=200),
+                  options=LoopOptions(horizon_steps=1))
+    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
+    for tight in (False, True):
+        res = solve_scip(w, 3.0, warm_start=heur.controls, tight=tight)
+        assert res.objective is not None and res.objective <= heur.objective * (1 + 1e-9)
+        assert res.bound <= res.objective + 1e-9
+    tight_bound = solve_scip(w, 3.0, tight=True).bound
+    from minlp_track.bounds import information_bound
+
+    assert tight_bound >= information_bound(w).bound * (1 - 1e-9)  # starts at the cheap bound

@@ -112,3 +112,22 @@ def test_scip_at_fixed_positions_finds_exactly_the_evaluators_objective(scenario
         raise_exception_on_nonoptimal_result=False, load_solutions=False)
     assert res.incumbent_objective == pytest.approx(ev.objective[0], rel=1e-6)
     assert res.objective_bound == pytest.approx(ev.objective[0], rel=1e-4)
+
+
+@pytest.mark.parametrize("step", [4, 9, 15])
+def test_tightened_model_admits_the_same_solutions_with_the_same_objective(scenario, step):
+    w = synthetic_window(scenario, 1, step, LoopOptions(horizon_steps=2))
+    opt = FormulationOptions(tight=True)
+    m = build_model(w, opt)
+    assert any(v.fixed for v in m.counts.values())  # some measurements proved impossible
+    lo, hi = w.control_bounds()
+    rng = np.random.default_rng(step)
+    for _ in range(5):
+        plan = rng.uniform(lo, hi)
+        assign_solution(m, w, plan, opt)
+        ev = evaluate(w, plan)
+        assert max_violation(m)[0] < 1e-7
+        assert pyo.value(m.obj_tight) == pytest.approx(ev.objective[0], rel=1e-7)
+        for v in m.component_data_objects(pyo.Var):
+            if v.value is not None and v.lb is not None:
+                assert v.value >= v.lb - 1e-6 * (1 + abs(v.lb)), v.name

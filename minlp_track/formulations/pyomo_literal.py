@@ -68,6 +68,7 @@ class FormulationOptions:
 
     los: Literal["segment", "line"] = "segment"
     heading: Literal["unwrapped", "literal"] = "unwrapped"
+    tight: bool = False  # add the valid tightenings of tighten() (same optimum)
 
 
 def _reachable_boxes(window: Window) -> np.ndarray:
@@ -265,7 +266,52 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
         dt * float(gam[j, k - 1]) * (m.Sp[j, k, 0, 0] * m.Sp[j, k, 1, 1] - m.Sp[j, k, 0, 1] ** 2)
         for j in m.J for k in m.T1), sense=pyo.minimize)
     m.no_information_objective = no_information_objective(window)
+    if opt.tight:
+        tighten(m, window)
     return m
+
+
+def tighten(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""Valid tightenings that keep the optimum (and every plan's objective):
+
+    - ``reach``: :math:`\|P_k - P_0\| \le k\,S_{\max}\Delta t` (a convex cut; the boxes are looser);
+    - hidden measurements fixed to 0 where :func:`minlp_track.bounds.sight_possible` proves that
+      no reachable point sees the target (or talks to the planning UAV);
+    - ``D``: the objective's determinants as variables, bounded below by those of the
+      information bound's covariances :math:`\Sigma^{lb} \preceq \Sigma^+` (Loewner, so their
+      diagonals also bound :math:`\Sigma^+`'s), with a linear objective
+      :math:`\sum \Delta t\,\gamma_{jk} D_{jk}`: SCIP's dual bound then starts at the
+      information bound instead of a negative McCormick value.
+    """
+    from ..bounds import lower_covariances, reachable_discs
+
+    cov_lb, possible = lower_covariances(window)
+    centres, radii = reachable_discs(window)
+    m.reach = pyo.ConstraintList()
+    for a in m.U:
+        for k in m.T1:
+            m.reach.add((m.x[a, k] - centres[a, 0]) ** 2 + (m.y[a, k] - centres[a, 1]) ** 2
+                        <= radii[a, k - 1] ** 2)
+            for j in m.J:
+                if not possible[a, k - 1, j]:
+                    m.counts[a, k, j].fix(0)
+    det_lb = cov_lb[..., 0, 0] * cov_lb[..., 1, 1] - cov_lb[..., 0, 1] ** 2  # (H, J)
+    m.D = pyo.Var(m.J, m.T1, bounds=lambda _, j, k: (max(0.0, float(det_lb[k - 1, j])), None))
+    m.D_def = pyo.Constraint(m.J, m.T1, rule=lambda mdl, j, k: mdl.D[j, k] == (
+        mdl.Sp[j, k, 0, 0] * mdl.Sp[j, k, 1, 1] - mdl.Sp[j, k, 0, 1] ** 2))
+    for j in m.J:
+        for k in m.T1:
+            for r in range(4):
+                var = m.Sp[j, k, r, r]
+                lo = float(cov_lb[k - 1, j, r, r])
+                if var.ub is not None:
+                    lo = min(lo, var.ub)
+                if var.lb is None or var.lb < lo:
+                    var.setlb(lo)
+    gam = window.gamma
+    m.obj.deactivate()
+    m.obj_tight = pyo.Objective(expr=sum(window.dt_s * float(gam[j, k - 1]) * m.D[j, k]
+                                         for j in m.J for k in m.T1), sense=pyo.minimize)
 
 
 def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
@@ -481,6 +527,11 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
                     _set(m.Ym[j, k, r, cc], ym[r, cc])
                     _set(m.Sp[j, k, r, cc], cov[k - 1, j, r, cc])
             prev = cov[k - 1, j]
+    if hasattr(m, "D"):
+        for j in m.J:
+            for k in m.T1:
+                c = cov[k - 1, j]
+                _set(m.D[j, k], c[0, 0] * c[1, 1] - c[0, 1] ** 2)
 
 
 def _set(var: Any, value: float) -> None:
