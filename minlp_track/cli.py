@@ -175,7 +175,7 @@ def cmd_window(args: argparse.Namespace) -> int:
 
 
 def cmd_gap(args: argparse.Namespace) -> int:
-    from .exact import SolverMissingError
+    from .exact import SolverMissingError, read_scip_settings
     from .gap import run_gap
 
     json_out = _output_path(args.json, "--json") if args.json else None
@@ -183,9 +183,11 @@ def cmd_gap(args: argparse.Namespace) -> int:
         raise CliError(f"--time-limit {args.time_limit}: must be > 0")
     win = _window_from_args(args)
     try:
+        settings = read_scip_settings(args.scip_settings)
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
-                         progress=lambda what: print(f"running {what} ...", file=sys.stderr))
-    except SolverMissingError as exc:
+                         progress=lambda what: print(f"running {what} ...", file=sys.stderr),
+                         scip_settings=settings)
+    except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(report.table())
     if json_out is not None:
@@ -288,6 +290,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=float, default=60.0, help="SCIP time limit in s (default 60)")
     p.add_argument("--window", metavar="FILE.json", help="solve this saved window instead")
     p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
+    p.add_argument("--scip-settings", metavar="FILE.set",
+                   help="SCIP parameters (default: the packaged minlp_track/data/scip.set)")
     p.add_argument("--json", metavar="FILE", help="the table as JSON")
     p.set_defaults(func=cmd_gap)
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -75,6 +76,44 @@ def _recheck(window: Window, controls: NDArray[np.float64]) -> tuple[float, bool
     return float(ev.objective[0]), bool(ev.feasible[0]), ", ".join(broken)
 
 
+def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
+    """Parameters from a SCIP ``.set`` file (``name = value`` lines, ``#`` comments); the packaged
+    defaults (``minlp_track/data/scip.set``) when ``path`` is None."""
+    from importlib import resources
+
+    if path is None:
+        text = resources.files("minlp_track").joinpath("data", "scip.set").read_text("utf-8")
+        source = "<built-in scip.set>"
+    else:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ValueError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        source = str(path)
+    out: dict[str, Any] = {}
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        if "=" not in line:
+            raise ValueError(f"{source}:{n}: {raw.strip()!r}: expected 'name = value'")
+        key, value = (part.strip() for part in line.split("=", 1))
+        low = value.lower()
+        parsed: Any
+        if low in ("true", "false"):
+            parsed = low == "true"
+        else:
+            try:
+                parsed = int(value)
+            except ValueError:
+                try:
+                    parsed = float(value)
+                except ValueError:
+                    parsed = value.strip('"')
+        out[key] = parsed
+    return out
+
+
 def _scip_solver() -> Any:
     """Pyomo's persistent SCIP interface (it exposes the PySCIPOpt model: status, node count)."""
     from pyomo.contrib.solver.common.factory import SolverFactory
@@ -82,14 +121,15 @@ def _scip_solver() -> Any:
     return SolverFactory("scip_persistent")
 
 
-def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e-4,
+def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
                warm_start: NDArray[np.float64] | None = None, tight: bool = True) -> MethodResult:
     """Solve the window's MINLP (1)–(30) globally with SCIP (through Pyomo).
 
     ``tight`` uses the tightened formulation (same optimum, see
     :func:`minlp_track.formulations.pyomo_literal.tighten`), otherwise the literal one.
     ``warm_start`` (controls ``(U, H, 2)``, e.g. the heuristic's plan) is completed to a full
-    solution and handed to SCIP before it starts.
+    solution and handed to SCIP before it starts. ``settings`` are SCIP parameters (default:
+    :func:`read_scip_settings`, i.e. the packaged ``scip.set``).
 
     SCIP's log is silenced: through Pyomo's output capture a long log can hang the process
     (see ``solvers/README.md``). The dual bound is SCIP's global bound for the model, which
@@ -123,7 +163,8 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, gap_limit: float = 1e
         scip.addSol(sol, free=True)
     build_s = time.perf_counter() - t0
     res = solver.solve(model, time_limit=max(1.0, time_limit_s - build_s),
-                       solver_options={"display/verblevel": 0, "limits/gap": gap_limit},
+                       solver_options={**(read_scip_settings() if settings is None else settings),
+                                       "display/verblevel": 0},
                        raise_exception_on_nonoptimal_result=False, load_solutions=False)
     wall = time.perf_counter() - t0
     scip = getattr(solver, "_solver_model", None)

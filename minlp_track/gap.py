@@ -81,7 +81,8 @@ class GapReport:
 
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             planner: NelderMeadPlanner | None = None, scip: bool = True,
-            progress: Callable[[str], None] | None = None) -> GapReport:
+            progress: Callable[[str], None] | None = None,
+            scip_settings: dict[str, Any] | None = None) -> GapReport:
     """Heuristic, information bound and (optionally) SCIP on one window."""
     say = progress or (lambda _: None)
     say("heuristic")
@@ -93,5 +94,5 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         start = heuristic.controls if heuristic.solution == "feasible" else None
-        rows.append(solve_scip(window, time_limit_s, warm_start=start))
+        rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
     return GapReport(window, tuple(rows))

@@ -131,3 +131,15 @@ def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
     from minlp_track.bounds import information_bound
 
     assert tight_bound >= information_bound(w).bound * (1 - 1e-9)  # starts at the cheap bound
+
+
+def test_scip_settings_files(tmp_path):
+    from minlp_track.exact import read_scip_settings
+
+    assert read_scip_settings()["display/verblevel"] == 0
+    f = tmp_path / "my.set"
+    f.write_text("# comment\nlimits/gap = 0.01\nlimits/nodes = 5\nnumerics/feastol = 1e-7\n")
+    assert read_scip_settings(f) == {"limits/gap": 0.01, "limits/nodes": 5, "numerics/feastol": 1e-7}
+    f.write_text("limits/gap 0.01\n")
+    with pytest.raises(ValueError, match=r"my\.set:1: 'limits/gap 0\.01': expected 'name = value'"):
+        read_scip_settings(f)
