@@ -186,7 +186,7 @@ def cmd_gap(args: argparse.Namespace) -> int:
         settings = read_scip_settings(args.scip_settings)
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
                          progress=lambda what: print(f"running {what} ...", file=sys.stderr),
-                         scip_settings=settings)
+                         scip_settings=settings, casadi=args.casadi)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(report.table())
@@ -290,6 +290,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=float, default=60.0, help="SCIP time limit in s (default 60)")
     p.add_argument("--window", metavar="FILE.json", help="solve this saved window instead")
     p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
+    p.add_argument("--casadi", action="store_true",
+                   help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
     p.add_argument("--scip-settings", metavar="FILE.set",
                    help="SCIP parameters (default: the packaged minlp_track/data/scip.set)")
     p.add_argument("--json", metavar="FILE", help="the table as JSON")

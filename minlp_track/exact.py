@@ -8,8 +8,10 @@ evaluator before it is reported; a solution that fails the evaluator's check say
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -114,6 +116,24 @@ def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
     return out
 
 
+@contextlib.contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Send the process's standard output (file descriptor 1) to /dev/null for a while."""
+    import os
+    import sys
+
+    sys.stdout.flush()
+    saved = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
 def _scip_solver() -> Any:
     """Pyomo's persistent SCIP interface (it exposes the PySCIPOpt model: status, node count)."""
     from pyomo.contrib.solver.common.factory import SolverFactory
@@ -192,3 +212,94 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
         message += f"; violates {broken}"
     return MethodResult(name, termination, solution, objective, bound, bound is not None,
                         wall, nodes, version, message, controls)
+
+
+def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30.0,
+                 warm_start: NDArray[np.float64] | None = None) -> MethodResult:
+    """Local solves through CasADi of the *same* model: the tightened Pyomo MINLP, written as AMPL
+    ``.nl`` and imported with ``casadi.NlpBuilder`` (one source of truth for the transcription).
+
+    ``method="ipopt"`` solves the continuous relaxation (binaries relaxed to [0, 1]) locally: its
+    value is reported as what it is — a local value of a relaxation, *not* a bound — and its
+    controls, which are valid controls, are re-evaluated as a plan. ``method="bonmin"`` runs
+    Bonmin's B-BB on the MINLP; on this nonconvex problem it is a local method too: an incumbent
+    at best, never a bound.
+    """
+    import tempfile
+
+    import casadi as ca
+    import pyomo.environ as pyo
+
+    from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
+
+    if method not in ("ipopt", "bonmin"):
+        raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
+    t0 = time.perf_counter()
+    opt = FormulationOptions(los=window.los_mode, tight=True)
+    model = build_model(window, opt)
+    if warm_start is not None:
+        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
+    with tempfile.TemporaryDirectory() as tmp:
+        # labels (.col) come from a labelled write; CasADi's importer rejects its comments, so it
+        # reads a second, unlabelled write of the same model (same variable order)
+        model.write(f"{tmp}/m.nl", format="nl", io_options={"symbolic_solver_labels": True})
+        names = (Path(tmp) / "m.col").read_text().split()
+        model.write(f"{tmp}/plain.nl", format="nl", io_options={"symbolic_solver_labels": False})
+        nl = ca.NlpBuilder()
+        nl.import_nl(f"{tmp}/plain.nl", {"verbose": False})
+    x = ca.vertcat(*nl.x)
+    prob = {"x": x, "f": nl.f, "g": ca.vertcat(*nl.g)}
+    if method == "ipopt":
+        solver = ca.nlpsol("relax", "ipopt", prob, {
+            "print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_cpu_time": time_limit_s,
+            "ipopt.max_iter": 3000})
+        label = "Ipopt (continuous relaxation, local)"
+    else:
+        solver = ca.nlpsol("minlp", "bonmin", prob, {
+            "print_time": 0, "discrete": nl.discrete, "bonmin.time_limit": time_limit_s,
+            "bonmin.honor_original_bounds": "yes", "bonmin.bb_log_level": 0, "bonmin.nlp_log_level": 0})
+        label = "Bonmin B-BB (local on this nonconvex MINLP)"
+    try:
+        with _quiet_stdout():  # the COIN-OR solvers print from C++ whatever their log levels
+            sol = solver(x0=nl.x_init, lbx=nl.x_lb, ubx=nl.x_ub, lbg=nl.g_lb, ubg=nl.g_ub)
+    except RuntimeError as exc:
+        return MethodResult(label, "error", "none", None, None, False, time.perf_counter() - t0, None,
+                            f"CasADi {ca.CasadiMeta.version()} / {method}",
+                            f"solver error: {str(exc).strip().splitlines()[-1]}")
+    stats = solver.stats()
+    wall = time.perf_counter() - t0
+    status = str(stats.get("return_status", "unknown"))
+    value = float(sol["f"])
+    xs = np.asarray(sol["x"]).ravel()
+    by_name = dict(zip(names, xs, strict=False))
+    version = f"CasADi {ca.CasadiMeta.version()} / {method}"
+    termination = {"Solve_Succeeded": "locally optimal", "SUCCESS": "locally optimal",
+                   "Maximum_CpuTime_Exceeded": "time limit", "LIMIT_EXCEEDED": "time limit",
+                   "Maximum_Iterations_Exceeded": "iteration limit",
+                   "Infeasible_Problem_Detected": "infeasible (locally)",
+                   "INFEASIBLE": "infeasible (locally)"}.get(status, f"stopped ({status})")
+    try:
+        controls = np.array([[[by_name[f"S[{a},{k}]"], by_name[f"delta[{a},{k}]"]] for k in model.K]
+                             for a in model.U])
+    except KeyError:
+        return MethodResult(label, termination, "none", None, None, False, wall, None, version,
+                            f"{status}; solution has no controls")
+    lo, hi = window.control_bounds()
+    controls = np.clip(controls, lo, hi)
+    found = math.isfinite(value) and abs(value) < 1e40
+    if not found:
+        return MethodResult(label, termination, "none", None, None, False, wall, None, version,
+                            f"{status}: no solution found")
+    objective, feasible, broken = _recheck(window, controls)
+    relax = method == "ipopt"
+    message = (f"{status}; relaxation value {value:.6g} (a local value, not a bound); its controls "
+               f"re-evaluated as a plan" if relax else f"{status}; Bonmin value {value:.6g}, re-evaluated")
+    if not feasible:
+        message += f"; the plan violates {broken}"
+    del pyo
+    local_value = value if relax and termination == "locally optimal" else None
+    if relax and local_value is None:
+        message = message.replace(f"relaxation value {value:.6g} (a local value, not a bound)",
+                                  "no relaxation value (the local solve did not converge)")
+    return MethodResult(label, termination, "feasible" if feasible else "fails the window's check",
+                        objective, local_value, False, wall, None, version, message, controls)

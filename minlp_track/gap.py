@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from .bounds import information_bound
-from .exact import MethodResult, from_plan, relative_gap, solve_scip
+from .exact import MethodResult, from_plan, relative_gap, solve_casadi, solve_scip
 from .fileio import atomic_path
 from .planning import NelderMeadPlanner
 from .window import Window
@@ -82,8 +82,8 @@ class GapReport:
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             planner: NelderMeadPlanner | None = None, scip: bool = True,
             progress: Callable[[str], None] | None = None,
-            scip_settings: dict[str, Any] | None = None) -> GapReport:
-    """Heuristic, information bound and (optionally) SCIP on one window."""
+            scip_settings: dict[str, Any] | None = None, casadi: bool = False) -> GapReport:
+    """Heuristic, information bound, SCIP (optional) and the CasADi local solves (optional)."""
     say = progress or (lambda _: None)
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
@@ -95,4 +95,8 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         start = heuristic.controls if heuristic.solution == "feasible" else None
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
+    if casadi:
+        for method in ("ipopt", "bonmin"):
+            say(f"{method} through CasADi (local)")
+            rows.append(solve_casadi(window, method, min(30.0, time_limit_s)))
     return GapReport(window, tuple(rows))

@@ -143,3 +143,17 @@ def test_scip_settings_files(tmp_path):
     f.write_text("limits/gap 0.01\n")
     with pytest.raises(ValueError, match=r"my\.set:1: 'limits/gap 0\.01': expected 'name = value'"):
         read_scip_settings(f)
+
+
+def test_casadi_local_solves_are_never_called_bounds(tiny):
+    from minlp_track.exact import solve_casadi
+
+    for method in ("ipopt", "bonmin"):
+        res = solve_casadi(tiny, method, time_limit_s=3.0)
+        assert not res.bound_certified
+        if res.objective is not None:  # a plan came back: the evaluator's number
+            from minlp_track.objective import evaluate
+
+            assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
+    with pytest.raises(ValueError, match="method = 'knitro'"):
+        solve_casadi(tiny, "knitro")
