@@ -101,18 +101,7 @@ def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
             raise ValueError(f"{source}:{n}: {raw.strip()!r}: expected 'name = value'")
         key, value = (part.strip() for part in line.split("=", 1))
         low = value.lower()
-        parsed: Any
-        if low in ("true", "false"):
-            parsed = low == "true"
-        else:
-            try:
-                parsed = int(value)
-            except ValueError:
-                try:
-                    parsed = float(value)
-                except ValueError:
-                    parsed = value.strip('"')
-        out[key] = parsed
+        out[key] = (low == "true") if low in ("true", "false") else _number_or_text(value)
     return out
 
 
@@ -132,6 +121,38 @@ def _quiet_stdout() -> Iterator[None]:
         os.dup2(saved, 1)
         os.close(saved)
         os.close(devnull)
+
+
+def read_ipopt_options(path: str | Path | None = None) -> dict[str, Any]:
+    """Options from an Ipopt ``.opt`` file (``name value`` lines, ``#`` comments); the packaged
+    defaults (``minlp_track/data/ipopt.opt``) when ``path`` is None."""
+    from importlib import resources
+
+    if path is None:
+        text = resources.files("minlp_track").joinpath("data", "ipopt.opt").read_text("utf-8")
+        source = "<built-in ipopt.opt>"
+    else:
+        text, source = Path(path).read_text(encoding="utf-8"), str(path)
+    out: dict[str, Any] = {}
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        parts = line.split()
+        if len(parts) != 2:
+            raise ValueError(f"{source}:{n}: {raw.strip()!r}: expected 'name value'")
+        out[parts[0]] = _number_or_text(parts[1])
+    return out
+
+
+def _number_or_text(value: str) -> Any:
+    try:
+        return int(value)
+    except ValueError:
+        try:
+            return float(value)
+        except ValueError:
+            return value.strip('"')
 
 
 def _scip_solver() -> Any:
@@ -250,9 +271,10 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     x = ca.vertcat(*nl.x)
     prob = {"x": x, "f": nl.f, "g": ca.vertcat(*nl.g)}
     if method == "ipopt":
+        ipopt_opts = {f"ipopt.{k}": v for k, v in read_ipopt_options().items()}
         solver = ca.nlpsol("relax", "ipopt", prob, {
-            "print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_cpu_time": time_limit_s,
-            "ipopt.max_iter": 3000})
+            **ipopt_opts, "print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
+            "ipopt.max_cpu_time": time_limit_s})
         label = "Ipopt (continuous relaxation, local)"
     else:
         solver = ca.nlpsol("minlp", "bonmin", prob, {

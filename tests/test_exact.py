@@ -157,3 +157,10 @@ def test_casadi_local_solves_are_never_called_bounds(tiny):
             assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
     with pytest.raises(ValueError, match="method = 'knitro'"):
         solve_casadi(tiny, "knitro")
+
+
+def test_ipopt_options_file():
+    from minlp_track.exact import read_ipopt_options
+
+    opts = read_ipopt_options()
+    assert opts["max_iter"] == 3000 and opts["mu_strategy"] == "adaptive"
