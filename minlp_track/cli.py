@@ -231,6 +231,17 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
+    """The options that choose a window (see :func:`_window_from_args`)."""
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
+    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
+                   help="step of the window (default 5)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
+    p.add_argument("--window", metavar="FILE.json", help=f"{verb} this saved window instead")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="minlp-track",
@@ -281,14 +292,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_window)
 
     p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
-    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
-    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
-                   help="step of the window (default 5)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
+    _window_arguments(p, "solve")
     p.add_argument("--time-limit", type=float, default=60.0, help="SCIP time limit in s (default 60)")
-    p.add_argument("--window", metavar="FILE.json", help="solve this saved window instead")
     p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
     p.add_argument("--casadi", action="store_true",
                    help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
@@ -298,13 +303,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_gap)
 
     p = sub.add_parser("export", help="write a window as .nl and .gms with a table of best known bounds")
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
-    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
-    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
-                   help="step of the window (default 5)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
-    p.add_argument("--window", metavar="FILE.json", help="export this saved window instead")
+    _window_arguments(p, "export")
     p.add_argument("--name", help="instance name (default: from the window)")
     p.add_argument("--out", default="models/instances", help="directory (default models/instances)")
     p.set_defaults(func=cmd_export)
