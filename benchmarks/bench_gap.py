@@ -2,7 +2,8 @@
 
 Run: ``python -m benchmarks.bench_gap [--time-limit S] [--horizons 1,2,3,5] [--uavs 1,2,3]``
 
-Windows: UAV 1's window at step 5 of a closed-loop run of the default scenario (seed 0). For each
+Windows: UAV 1's window at step 5 of a closed-loop run of the default scenario (seed 0), or with
+``--synthetic`` the window of all first N UAVs at their file starts. For each
 window: the heuristic (default settings), the information bound, and SCIP on the literal and on
 the tightened model, each warm-started with the heuristic's plan and given the same time limit.
 The gap is the heuristic's, to the best certified bound of the row.
@@ -19,7 +20,7 @@ from minlp_track import default_scenario
 from minlp_track.bounds import information_bound
 from minlp_track.exact import relative_gap, solve_scip
 from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, window_at
+from minlp_track.simulation import LoopOptions, synthetic_window, window_at
 
 from .harness import machine
 
@@ -30,6 +31,8 @@ def main() -> None:
     ap.add_argument("--horizons", default="1,2,3,5")
     ap.add_argument("--uavs", default="1")
     ap.add_argument("--step", type=int, default=5)
+    ap.add_argument("--synthetic", action="store_true",
+                    help="windows of all first N UAVs from the file starts (simulation.synthetic_window)")
     args = ap.parse_args()
     sc = default_scenario()
     print(f"## Gap against horizon and UAVs (SCIP time limit {args.time_limit:g} s)\n")
@@ -40,7 +43,9 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for n in (int(v) for v in args.uavs.split(",")):
         for h in (int(v) for v in args.horizons.split(",")):
-            w = window_at(sc, n, args.step, 0, options=LoopOptions(horizon_steps=h))
+            opts = LoopOptions(horizon_steps=h)
+            w = (synthetic_window(sc, n, args.step, opts) if args.synthetic
+                 else window_at(sc, n, args.step, 0, options=opts))
             heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
             ib = information_bound(w).bound
             rows = []
