@@ -249,7 +249,6 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     import tempfile
 
     import casadi as ca
-    import pyomo.environ as pyo
 
     from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
@@ -318,7 +317,6 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
                f"re-evaluated as a plan" if relax else f"{status}; Bonmin value {value:.6g}, re-evaluated")
     if not feasible:
         message += f"; the plan violates {broken}"
-    del pyo
     local_value = value if relax and termination == "locally optimal" else None
     if relax and local_value is None:
         message = message.replace(f"relaxation value {value:.6g} (a local value, not a bound)",
