@@ -66,10 +66,14 @@ def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
 
 
 def from_plan(result: PlanResult, name: str = "heuristic (multi-start Nelder-Mead)") -> MethodResult:
-    """The heuristic's result as a row: a plan, no bound."""
+    """The heuristic's result as a row: a plan, no bound; an infeasible one names what it breaks."""
+    message = f"{result.evaluations} evaluations"
+    if not result.feasible:
+        broken = ", ".join(f"{k} by {v:.3g}" for k, v in result.violations.items() if v > 1e-6)
+        message += f"; no feasible plan found, the least violating one breaks {broken}"
     return MethodResult(name, "evaluation budget", result.status if result.feasible else "infeasible",
-                        result.objective, None, False, result.wall_s, None, "minlp-track",
-                        result.message or f"{result.evaluations} evaluations", result.controls)
+                        result.objective, None, False, result.wall_s, None, "minlp-track", message,
+                        result.controls)
 
 
 def _recheck(window: Window, controls: NDArray[np.float64]) -> tuple[float, bool, str]:

@@ -52,7 +52,10 @@ def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
     res = solve_scip(w, time_limit_s=20.0)
     assert res.termination == "infeasible" and res.solution == "none"
     heur = NelderMeadPlanner(starts=4, max_evaluations=200).plan(w, np.random.default_rng(0))
-    assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0  # names the constraint
+    assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0
+    from minlp_track.exact import from_plan
+
+    assert "breaks (8)-(9) buildings by" in from_plan(heur).message  # the row names the constraint
 
 
 def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path):
