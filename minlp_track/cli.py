@@ -7,6 +7,7 @@ import math
 import os
 import sys
 from collections.abc import Callable, Sequence
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -120,7 +121,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     steps = args.steps if args.steps is not None else sc.time.run_steps
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
-    planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    planner: Any = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    if args.planner == "exact":
+        from .exact import ScipPlanner
+
+        planner = ScipPlanner(args.exact_time_limit, heuristic=planner)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
@@ -268,6 +273,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
+    p.add_argument("--planner", choices=("heuristic", "exact"), default="heuristic",
+                   help="exact: SCIP warm-started with the heuristic, the better plan flown")
+    p.add_argument("--exact-time-limit", type=float, default=10.0,
+                   help="SCIP time limit per plan with --planner exact (default 10 s)")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
     p.add_argument("--json", metavar="FILE", help="the run's numbers as JSON")

@@ -327,3 +327,30 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
                                   "no relaxation value (the local solve did not converge)")
     return MethodResult(label, termination, "feasible" if feasible else "fails the window's check",
                         objective, local_value, False, wall, None, version, message, controls)
+
+
+@dataclass(frozen=True)
+class ScipPlanner:
+    """A :class:`~minlp_track.planning.Planner` that plans with SCIP, so the exact solver can fly
+    the closed loop: the heuristic first (its plan is SCIP's warm start and the fallback), then
+    SCIP for ``time_limit_s``; the better plan *as re-checked by the window's evaluator* is
+    returned (SCIP's plan must also pass the window's stricter checks)."""
+
+    time_limit_s: float = 10.0
+    heuristic: Any = None  # a Planner; default NelderMeadPlanner()
+    name: str = "scip"
+
+    def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
+        from .planning import NelderMeadPlanner, result_from_evaluation
+
+        t0 = time.perf_counter()
+        first = (self.heuristic or NelderMeadPlanner()).plan(window, rng)
+        exact = solve_scip(window, self.time_limit_s, warm_start=first.controls if first.feasible else None)
+        wall = time.perf_counter() - t0
+        if (exact.controls is not None and exact.solution in ("feasible", "globally optimal")
+                and (not first.feasible or (exact.objective or math.inf) < first.objective)):
+            return result_from_evaluation(self.name, window, exact.controls, first.evaluations, wall,
+                                          f"SCIP {exact.termination}; bound {exact.bound}")
+        return PlanResult(self.name, first.status, first.objective, first.violations, first.controls,
+                          first.xy, first.evaluations, wall,
+                          f"heuristic plan kept (SCIP {exact.termination}, {exact.solution})")
