@@ -236,6 +236,69 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _uav_counts(text: str) -> tuple[int, ...]:
+    """``1-5`` or ``1,3,5`` → a tuple of UAV counts (argparse type)."""
+    try:
+        out: list[int] = []
+        for part in text.split(","):
+            lo, _, hi = part.partition("-")
+            out.extend(range(int(lo), int(hi) + 1) if hi else [int(lo)])
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--uavs {text!r}: use a range like 1-5 or a list like 1,3,5") from None
+    if not out or min(out) < 1:
+        raise argparse.ArgumentTypeError(f"--uavs {text!r}: UAV counts must be >= 1")
+    return tuple(dict.fromkeys(out))
+
+
+def cmd_experiment(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from .experiment import ExperimentSpec, run_experiment
+    from .scenario import default_scenario_text
+
+    if args.scenario:
+        text = Path(args.scenario).read_text(encoding="utf-8") if Path(args.scenario).is_file() else ""
+        sc = load_scenario(args.scenario)
+    else:
+        text, sc = default_scenario_text(), default_scenario()
+    out = _output_path(args.out, "--out")
+    try:
+        steps = args.steps if args.steps is not None else sc.time.run_steps
+        spec = ExperimentSpec(args.uavs, args.runs, steps, args.seed, args.planner, args.starts,
+                              args.evaluations, args.exact_time_limit, args.horizon)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    bar = tqdm(total=len(spec.uav_counts) * spec.runs, desc="experiment runs", unit="run")
+
+    def progress(done: int, total: int) -> None:
+        bar.n = done
+        bar.refresh()
+
+    try:
+        ds = run_experiment(sc, text, spec, out, args.workers, args.scheduler, progress)
+    except (ValueError, RuntimeError) as exc:
+        raise CliError(str(exc)) from None
+    finally:
+        bar.close()
+    failed = int((ds["error"].values.astype(str) != "").sum())
+    print(f"wrote {out}: {int(ds['done'].values.sum())} of {ds['done'].size} runs done, {failed} failed")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from .plots import save_experiment_figures
+
+    src = Path(args.results)
+    if not src.is_file():
+        raise CliError(f"{args.results}: no such results file")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for path in save_experiment_figures(src, out):
+        print(f"wrote {path}")
+    return 0
+
+
 def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
     """The options that choose a window (see :func:`_window_from_args`)."""
     p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
@@ -316,6 +379,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--name", help="instance name (default: from the window)")
     p.add_argument("--out", default="models/instances", help="directory (default models/instances)")
     p.set_defaults(func=cmd_export)
+
+    p = sub.add_parser("experiment", help="the paper's experiment: runs x UAV counts, results as NetCDF")
+    p.add_argument("--uavs", type=_uav_counts, default=(1, 2, 3, 4, 5), help="UAV counts, e.g. 1-5 (default)")
+    p.add_argument("--runs", type=_int_at_least("--runs", 1), default=10,
+                   help="runs per UAV count (default 10)")
+    p.add_argument("--steps", type=_int_at_least("--steps", 1), help="steps per run (default: scenario)")
+    p.add_argument("--seed", type=int, default=0, help="root seed (default 0)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    p.add_argument("--planner", choices=("heuristic", "exact"), default="heuristic")
+    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+                   help="Nelder-Mead starts per plan")
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
+                   help="evaluation budget per plan")
+    p.add_argument("--exact-time-limit", type=float, default=10.0, help="SCIP s per plan (--planner exact)")
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_int_at_least("--workers", 1),
+                       help="local Dask cluster of N workers")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
+    p.add_argument("--out", required=True, metavar="results.nc", help="results file (resumed if it exists)")
+    p.set_defaults(func=cmd_experiment)
+
+    p = sub.add_parser("plot", help="figures of an experiment's results (the paper's Figs. 2-9)")
+    p.add_argument("results", metavar="results.nc")
+    p.add_argument("--out", required=True, metavar="DIR", help="directory for the figures")
+    p.set_defaults(func=cmd_plot)
     return parser
 
 

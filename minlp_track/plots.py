@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -162,3 +163,55 @@ def save_run_animation(scenario: Scenario, run: RunResult, path: str | Path, fps
     finally:
         plt.close(fig)
     return Path(path)
+
+
+def save_experiment_figures(results: str | Path, out_dir: str | Path) -> list[Path]:
+    """The paper's Figs. 3–8 (per target) and 9 (all targets): the average over runs of the
+    minimum determinant of the fused covariance, one line per number of UAVs, with a band from
+    the runs' 25th to 75th percentile; and the scenario map (Fig. 2)."""
+    import tomllib
+
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    import xarray as xr
+
+    from .scenario import scenario_from_dict
+
+    with xr.open_dataset(results, engine="scipy") as src:
+        ds = src.load()
+    out = Path(out_dir)
+    written = [save_scenario_plot(scenario_from_dict(tomllib.loads(ds.attrs["scenario_toml"])),
+                                  out / "fig2_scenario.png")]
+    done = ds["done"].values.astype(bool)
+    md = ds["min_det"].where(xr.DataArray(done, dims=("uavs", "run")))
+    steps = ds["step"].values
+    panels = [(f"fig{3 + j}_{name}.png", f"target {name}", md.sel(target=name))
+              for j, name in enumerate(ds["target"].values)]
+    panels.append(("fig9_all_targets.png", "all targets", md.mean(dim="target", skipna=True)))
+    for fname, label, arr in panels:
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+        try:
+            for c, n in enumerate(ds["uavs"].values):
+                runs = arr.isel(uavs=c).values  # (run, step)
+                if not np.isfinite(runs).any():
+                    continue
+                with warnings.catch_warnings():  # steps before any detection are all-NaN
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    mean = np.nanmean(runs, axis=0)
+                    lo, hi = np.nanpercentile(runs, [25, 75], axis=0)
+                ax.semilogy(steps, mean, color=f"C{c}", label=f"{n} UAV(s)")
+                ax.fill_between(steps, lo, hi, color=f"C{c}", alpha=0.15)
+            ax.set_xlabel("time step")
+            ax.set_ylabel("average minimum |Σ| of fused covariance [m⁴]")
+            ax.set_title(f"{label}: mean over {int(done.sum(axis=1).max())} runs (band: 25–75 %)")
+            if ax.lines:
+                ax.legend(fontsize=8)
+            else:
+                ax.text(0.5, 0.5, "never detected", transform=ax.transAxes, ha="center")
+            ax.grid(True, which="both", alpha=0.3)
+            written.append(_save(fig, out / fname))
+        finally:
+            plt.close(fig)
+    return written

@@ -229,6 +229,8 @@ class RunResult:
     target_xy_m: NDArray[np.float64]  # (J, K+1, 2)
     det_uav: NDArray[np.float64]  # (U, J, K+1) |Σ| of each UAV's track after fusion, NaN if none
     measured: NDArray[np.bool_]  # (U, J, K+1) UAV measured target at step
+    track_xy_m: NDArray[np.float64]  # (U, J, K+1, 2) fused track position means, NaN if none
+    track_cov_xy: NDArray[np.float64]  # (U, J, K+1, 2, 2) their position covariances
     plan_status: tuple[tuple[str, ...], ...]  # (K, U)
     plan_objective: NDArray[np.float64]  # (K, U)
     plan_wall_s: NDArray[np.float64]  # (K, U)
@@ -310,6 +312,8 @@ def simulate(
     uav_th = np.zeros((n_uavs, steps + 1))
     tgt_xy = np.zeros((n_j, steps + 1, 2))
     det_uav = np.full((n_uavs, n_j, steps + 1), np.nan)
+    track_xy = np.full((n_uavs, n_j, steps + 1, 2), np.nan)
+    track_cov = np.full((n_uavs, n_j, steps + 1, 2, 2), np.nan)
     measured = np.zeros((n_uavs, n_j, steps + 1), dtype=bool)
     status = []
     plan_obj = np.full((steps, n_uavs), np.nan)
@@ -353,6 +357,8 @@ def simulate(
         for u in range(n_uavs):
             for j, t in tracks[u].items():
                 det_uav[u, j, k] = float(covariance_determinant(t.cov, scenario.tracking.determinant))
+                track_xy[u, j, k] = t.mean[:2]
+                track_cov[u, j, k] = t.cov[:2, :2]
         if k == steps:
             break
 
@@ -394,7 +400,8 @@ def simulate(
     return RunResult(
         scenario=scenario.name, seed=seed, dt_s=dt, uav_names=tuple(u.name for u in uav_specs),
         target_names=tuple(t.name for t in scenario.targets), uav_xy_m=uav_xy, uav_heading_rad=uav_th,
-        target_xy_m=tgt_xy, det_uav=det_uav, measured=measured, plan_status=tuple(status),
+        target_xy_m=tgt_xy, det_uav=det_uav, measured=measured, track_xy_m=track_xy,
+        track_cov_xy=track_cov, plan_status=tuple(status),
         plan_objective=plan_obj, plan_wall_s=plan_wall, plan_window_uavs=plan_size,
         building_entries=entries, min_separation_m=min_sep,
         settings={"planner": repr(planner), "options": repr(options), "random_starts": random_starts},
