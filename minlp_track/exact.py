@@ -82,27 +82,31 @@ def _recheck(window: Window, controls: NDArray[np.float64]) -> tuple[float, bool
     return float(ev.objective[0]), bool(ev.feasible[0]), ", ".join(broken)
 
 
-def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
-    """Parameters from a SCIP ``.set`` file (``name = value`` lines, ``#`` comments); the packaged
-    defaults (``minlp_track/data/scip.set``) when ``path`` is None."""
+def _option_file(path: str | Path | None, packaged: str) -> list[tuple[str, int, str]]:
+    """``(source, line number, text)`` of the non-comment lines of an option file (the packaged
+    ``minlp_track/data/<packaged>`` when ``path`` is None)."""
     from importlib import resources
 
     if path is None:
-        text = resources.files("minlp_track").joinpath("data", "scip.set").read_text("utf-8")
-        source = "<built-in scip.set>"
+        text = resources.files("minlp_track").joinpath("data", packaged).read_text("utf-8")
+        source = f"<built-in {packaged}>"
     else:
         try:
             text = Path(path).read_text(encoding="utf-8")
         except OSError as exc:
             raise ValueError(f"{path}: cannot be read ({exc.strerror or exc})") from None
         source = str(path)
+    lines = [(source, n, raw.split("#", 1)[0].strip()) for n, raw in enumerate(text.splitlines(), 1)]
+    return [line for line in lines if line[2]]
+
+
+def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
+    """Parameters from a SCIP ``.set`` file (``name = value`` lines, ``#`` comments); the packaged
+    defaults (``minlp_track/data/scip.set``) when ``path`` is None."""
     out: dict[str, Any] = {}
-    for n, raw in enumerate(text.splitlines(), 1):
-        line = raw.split("#", 1)[0].strip()
-        if not line:
-            continue
+    for source, n, line in _option_file(path, "scip.set"):
         if "=" not in line:
-            raise ValueError(f"{source}:{n}: {raw.strip()!r}: expected 'name = value'")
+            raise ValueError(f"{source}:{n}: {line!r}: expected 'name = value'")
         key, value = (part.strip() for part in line.split("=", 1))
         low = value.lower()
         out[key] = (low == "true") if low in ("true", "false") else _number_or_text(value)
@@ -130,21 +134,11 @@ def _quiet_stdout() -> Iterator[None]:
 def read_ipopt_options(path: str | Path | None = None) -> dict[str, Any]:
     """Options from an Ipopt ``.opt`` file (``name value`` lines, ``#`` comments); the packaged
     defaults (``minlp_track/data/ipopt.opt``) when ``path`` is None."""
-    from importlib import resources
-
-    if path is None:
-        text = resources.files("minlp_track").joinpath("data", "ipopt.opt").read_text("utf-8")
-        source = "<built-in ipopt.opt>"
-    else:
-        text, source = Path(path).read_text(encoding="utf-8"), str(path)
     out: dict[str, Any] = {}
-    for n, raw in enumerate(text.splitlines(), 1):
-        line = raw.split("#", 1)[0].strip()
-        if not line:
-            continue
+    for source, n, line in _option_file(path, "ipopt.opt"):
         parts = line.split()
         if len(parts) != 2:
-            raise ValueError(f"{source}:{n}: {raw.strip()!r}: expected 'name value'")
+            raise ValueError(f"{source}:{n}: {line!r}: expected 'name value'")
         out[parts[0]] = _number_or_text(parts[1])
     return out
 
