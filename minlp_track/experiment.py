@@ -143,7 +143,14 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
             have = ~np.isnan(run.track_xy_m[u, :, k, 0])
             per_uav.append(_ospa(run.track_xy_m[u, have, k], run.target_xy_m[:, k]))
         ospa[k] = float(np.mean(per_uav))
+    held: NDArray[np.bool_] = np.asarray(np.any(~np.isnan(run.det_uav), axis=0))  # (J, K+1)
+    pick = np.clip(best, 0, n_uavs - 1)  # the smallest-determinant UAV per (target, step)
+    jj, kk = np.meshgrid(np.arange(n_j), np.arange(n_k), indexing="ij")
+    best_xy = np.where(held[..., None], run.track_xy_m[pick, jj, kk], np.nan)
+    best_cov = np.where(held[..., None, None], run.track_cov_xy[pick, jj, kk], np.nan)
     return {"min_det": metric, "rmse_m": rmse, "nees": nees, "ospa_m": ospa,
+            "measured": run.measured.astype(np.int8), "best_track_xy_m": best_xy,
+            "best_track_cov_m2": best_cov,
             "uav_xy_m": run.uav_xy_m, "target_xy_m": run.target_xy_m,
             "infeasible_plans": sum(s != "feasible" for row in run.plan_status for s in row),
             "building_entries": run.building_entries}
@@ -174,6 +181,12 @@ def _empty_dataset(scenario: Scenario, scenario_toml: str, spec: ExperimentSpec)
             "nees": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
             "ospa_m": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
             "uav_xy_m": (("uavs", "run", "uav", "step", "xy"), np.full((cases, runs, n_slot, n_k, 2), nan)),
+            "measured": (("uavs", "run", "uav", "target", "step"),
+                         np.zeros((cases, runs, n_slot, n_j, n_k), dtype=np.int8)),
+            "best_track_xy_m": (("uavs", "run", "target", "step", "xy"),
+                                np.full((cases, runs, n_j, n_k, 2), nan)),
+            "best_track_cov_m2": (("uavs", "run", "target", "step", "xy", "xy2"),
+                                  np.full((cases, runs, n_j, n_k, 2, 2), nan)),
             "target_xy_m": (("target", "step", "xy"), np.full((n_j, n_k, 2), nan)),
             "infeasible_plans": (("uavs", "run"), np.zeros((cases, runs), dtype=np.int32)),
             "building_entries": (("uavs", "run"), np.zeros((cases, runs), dtype=np.int32)),
@@ -182,7 +195,7 @@ def _empty_dataset(scenario: Scenario, scenario_toml: str, spec: ExperimentSpec)
             "run_seed": (("uavs", "run"), run_seeds(spec).astype(np.float64)),
         },
         coords={"uavs": list(spec.uav_counts), "run": np.arange(runs), "target": scenario.target_names(),
-                "step": np.arange(n_k), "xy": ["x", "y"]},
+                "step": np.arange(n_k), "xy": ["x", "y"], "xy2": ["x", "y"]},
         attrs={"title": "minlp-track experiment (paper Section IV)", "scenario_toml": scenario_toml,
                "spec": spec.to_json(), "versions": json.dumps(_versions()),
                "min_det_rule": "min over UAVs informed at or before the step; dropped tracks count as "
@@ -243,6 +256,9 @@ def run_experiment(
             for name in ("rmse_m", "nees", "ospa_m"):
                 ds[name].values[c, r] = res[name]
             ds["uav_xy_m"].values[c, r, :n] = res["uav_xy_m"]
+            ds["measured"].values[c, r, :n] = res["measured"]
+            ds["best_track_xy_m"].values[c, r] = res["best_track_xy_m"]
+            ds["best_track_cov_m2"].values[c, r] = res["best_track_cov_m2"]
             ds["target_xy_m"].values[...] = res["target_xy_m"]
             ds["infeasible_plans"].values[c, r] = res["infeasible_plans"]
             ds["building_entries"].values[c, r] = res["building_entries"]

@@ -214,4 +214,68 @@ def save_experiment_figures(results: str | Path, out_dir: str | Path) -> list[Pa
             written.append(_save(fig, out / fname))
         finally:
             plt.close(fig)
+    written.append(save_experiment_animation(ds, out / "run_animation.gif"))
     return written
+
+
+def save_experiment_animation(ds: Any, path: str | Path, case: int = -1, run: int = 0, fps: int = 4) -> Path:
+    """One run of an experiment as a GIF: UAVs, targets, the sight lines of each step's
+    measurements, and 2-σ ellipses of the best fused track of each target."""
+    import tomllib
+
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.patches import Ellipse
+
+    from .scenario import scenario_from_dict
+
+    sc = scenario_from_dict(tomllib.loads(ds.attrs["scenario_toml"]))
+    n_uav = int(ds["uavs"].values[case])
+    uav = ds["uav_xy_m"].values[case, run, :n_uav]  # (U, K, 2)
+    tgt = ds["target_xy_m"].values  # (J, K, 2)
+    meas = ds["measured"].values[case, run, :n_uav]  # (U, J, K)
+    mean = ds["best_track_xy_m"].values[case, run]  # (J, K, 2)
+    cov = ds["best_track_cov_m2"].values[case, run]  # (J, K, 2, 2)
+    fig, ax = plt.subplots(figsize=(6.5, 6), dpi=80)
+    try:
+        draw_scenario(sc, ax, contours=8)
+        uav_dots, = ax.plot([], [], "k^", ms=7, zorder=7)
+        tgt_dots, = ax.plot([], [], "ro", ms=5, zorder=7)
+        rays = [ax.plot([], [], "-", color="orange", lw=0.8, zorder=6)[0] for _ in range(meas[:, :, 0].size)]
+        ellipses = [Ellipse((0, 0), 0, 0, fill=False, color=f"C{j % 10}", lw=1.2, zorder=8)
+                    for j in range(tgt.shape[0])]
+        for e in ellipses:
+            ax.add_patch(e)
+        title = ax.set_title("")
+
+        def frame(k: int) -> list[Any]:
+            uav_dots.set_data(uav[:, k, 0], uav[:, k, 1])
+            tgt_dots.set_data(tgt[:, k, 0], tgt[:, k, 1])
+            for n, (u, j) in enumerate(np.ndindex(meas.shape[0], meas.shape[1])):
+                if meas[u, j, k]:
+                    rays[n].set_data([uav[u, k, 0], tgt[j, k, 0]], [uav[u, k, 1], tgt[j, k, 1]])
+                else:
+                    rays[n].set_data([], [])
+            for j, e in enumerate(ellipses):
+                c = cov[j, k]
+                if not np.all(np.isfinite(c)):
+                    e.set_visible(False)
+                    continue
+                vals, vecs = np.linalg.eigh(c)
+                e.set_visible(True)
+                e.set_center(mean[j, k])
+                e.set_width(4 * np.sqrt(max(vals[1], 0.0)))
+                e.set_height(4 * np.sqrt(max(vals[0], 0.0)))
+                e.set_angle(float(np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))))
+            title.set_text(f"{n_uav} UAV(s), run {run}, step {k}")
+            return [uav_dots, tgt_dots, *rays, *ellipses, title]
+
+        anim = FuncAnimation(fig, frame, frames=tgt.shape[1], blit=False)
+        with atomic_path(path) as tmp:
+            anim.save(tmp, writer=PillowWriter(fps=fps))
+    finally:
+        plt.close(fig)
+    return Path(path)

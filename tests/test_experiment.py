@@ -30,7 +30,7 @@ def test_tiny_experiment_end_to_end(scenario, tmp_path):
     ds = run_experiment(scenario, default_scenario_text(), SPEC, out)
     assert int(ds["done"].sum()) == 4
     with xr.open_dataset(out, engine="scipy") as f:
-        assert dict(f.sizes) == {"uavs": 2, "run": 2, "target": 6, "step": 4, "uav": 2, "xy": 2}
+        assert dict(f.sizes) == {"uavs": 2, "run": 2, "target": 6, "step": 4, "uav": 2, "xy": 2, "xy2": 2}
         assert json.loads(f.attrs["spec"])["runs"] == 2 and "RECONSTRUCTION" in f.attrs["scenario_toml"]
         assert "numpy" in json.loads(f.attrs["versions"])
         assert np.isfinite(f["min_det"].values).any()
@@ -39,7 +39,8 @@ def test_tiny_experiment_end_to_end(scenario, tmp_path):
     assert len(set(seeds.ravel())) == 4  # independent streams per run
     assert main(["plot", str(out), "--out", str(tmp_path / "figs")]) == 0
     names = sorted(p.name for p in (tmp_path / "figs").iterdir())
-    assert "fig2_scenario.png" in names and "fig9_all_targets.png" in names and len(names) == 8
+    assert "fig2_scenario.png" in names and "fig9_all_targets.png" in names and len(names) == 9
+    assert (tmp_path / "figs" / "run_animation.gif").read_bytes()[:4] == b"GIF8"
 
 
 def test_resuming_skips_finished_runs_and_same_seed_same_contents(scenario, tmp_path, monkeypatch):
