@@ -22,12 +22,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .geometry import footprint_distances, inside_buildings
+from .geometry import footprint_distances, inflate_footprint, inside_buildings
 from .scenario import Building, Point, Scenario, Target, Uav
 
 
@@ -124,6 +125,13 @@ def loiter_centres(
     return np.stack([p + left, p - left], axis=-2), np.broadcast_to(rho, th.shape)
 
 
+@lru_cache(maxsize=64)
+def grown_buildings(buildings: tuple[Building, ...], margin_m: float) -> tuple[Building, ...]:
+    """The buildings with footprints grown by ``margin_m`` (:func:`geometry.inflate_footprint`)."""
+    return tuple(replace(b, footprint_m=tuple(map(tuple, inflate_footprint(b.footprint_m, margin_m))),
+                         height_m=b.height_m + margin_m) for b in buildings)
+
+
 def loiter_violation(
     buildings: Sequence[Building], area_m: tuple[Point, Point] | None, xy: ArrayLike,
     heading: ArrayLike, altitude_m: ArrayLike, speed_mps: ArrayLike, turn_rad: ArrayLike,
@@ -132,7 +140,8 @@ def loiter_violation(
     """How far from clear the better of the two loiter circles from states ``(...)`` is, in m.
 
     Per direction: the sum over buildings taller than the flight altitude of how far the circle
-    reaches into the building grown by ``margin_m`` (exact circle–polygon distance), plus how
+    reaches into the building grown by ``margin_m`` the same way the evaluator's arc check grows
+    it (mitred corners; exact circle–polygon distance), plus how
     far the circle leaves ``area_m``. The result is the smaller of the two (0: at least one
     circle is clear), or both ``(..., 2)`` (left, right) with ``per_direction``.
     """
@@ -140,10 +149,12 @@ def loiter_violation(
     rho2 = np.asarray(rho)[..., None]  # (..., 1) against the two directions
     out = np.zeros(centres.shape[:-1])
     if buildings:
-        dist = footprint_distances(centres, buildings)  # (..., 2, n_buildings)
+        # distances to the buildings grown by margin_m exactly as the arc check grows them
+        # (edges moved out, mitred corners): a circle clear here is clear for that check too
+        dist = footprint_distances(centres, grown_buildings(tuple(buildings), float(margin_m)))
         heights = np.array([b.height_m for b in buildings])
         tall = heights > np.asarray(altitude_m, dtype=float)[..., None, None] - margin_m
-        out += np.where(tall, np.maximum(0.0, rho2[..., None] + margin_m - dist), 0.0).sum(axis=-1)
+        out += np.where(tall, np.maximum(0.0, rho2[..., None] - dist), 0.0).sum(axis=-1)
     if area_m is not None:
         lo, hi = np.asarray(area_m[0]), np.asarray(area_m[1])
         r = rho2[..., None]

@@ -15,12 +15,14 @@ respects the speed and heading-change bounds. The remaining constraints — sepa
 (8)–(9) and the arcs between samples — by a feasibility-first penalty: an infeasible plan scores
 :math:`\bar F\,(1 + v)`, with :math:`v` its total violation and :math:`\bar F` the no-information
 objective, which every feasible plan's objective is below. So any feasible plan beats any
-infeasible one, and among infeasible plans less violation is better.
+infeasible one, and among infeasible plans less violation is better — building, arc and loiter
+violations weighted 1000 times separation, so a fallback plan gives up separation first.
 
-*Starts.* Start 0 is the warm start when the window carries one (the neighbours' and i's last
-shared plans, shifted by one step), otherwise straight flight at the current speed; starts 1 and
-2 are loiters at minimum speed, each UAV turning hard towards its clearer loiter circle, then the
-reverse (feasible from any state with a clear circle); the other starts are uniform random plans.
+*Starts.* Start 0 is the warm start: each UAV's last shared plan, shifted by one step (or the
+plan a higher-priority neighbour committed to this step), straight flight at the current speed
+for a UAV without one; starts 1 and 2 keep those plans and let the other UAVs loiter at minimum
+speed, turning hard towards their clearer loiter circle, then the reverse (feasible from any
+state with a clear circle); the other starts are uniform random plans.
 Around each start a random non-degenerate simplex is built: the start plus ``initial_step``
 times the columns of a random orthogonal matrix. Each start runs one
 complete Nelder–Mead descent (adaptive coefficients of Gao & Han, 2012, for dimension n), all
@@ -169,11 +171,17 @@ class NelderMeadPlanner:
 
     def _start_points(self, window: Window, enc: _Encoding, rng: np.random.Generator) -> NDArray[np.float64]:
         lo, hi = window.control_bounds()
-        first = window.prior_plan() if self.warm_start else None
-        if first is None:  # straight ahead at the current speed (clipped to the bounds)
-            first = np.zeros_like(lo)
-            first[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
-            first = np.clip(first, lo, hi)
+        # start 0: every UAV's shared plan where it has one (feasible for it by recursion),
+        # straight ahead at its current speed where not
+        straight = np.zeros_like(lo)
+        straight[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
+        straight = np.clip(straight, lo, hi)
+        has_prior = np.array([self.warm_start and u.prior_controls is not None for u in window.uavs])
+        prior = straight.copy()
+        for a, u in enumerate(window.uavs):
+            if has_prior[a]:
+                prior[a] = np.clip(np.asarray(u.prior_controls, dtype=float), lo[a], hi[a])
+        first = prior
         # loiter: minimum speed, hard turn, each UAV towards its clearer circle, then the reverse
         # (pinned steps stay pinned)
         uavs = window.uavs
@@ -186,10 +194,15 @@ class NelderMeadPlanner:
         fixed = [first]
         for s in (sign, -sign):
             loiter = np.clip(np.stack([lo[..., 0], s * hi[..., 1]], axis=-1), lo, hi)
-            fixed.append(np.where(hi - lo > 0, loiter, lo))
+            loiter = np.where(hi - lo > 0, loiter, lo)
+            fixed.append(np.where(has_prior[:, None, None], prior, loiter))  # keep known plans
         fixed = fixed[: self.starts]
         rand = rng.uniform(lo, hi, size=(self.starts - len(fixed), *lo.shape))
         return np.concatenate([enc.encode(np.array(fixed)), enc.encode(rand)], axis=0)
+
+
+SAFETY_WEIGHT = {"(8)-(9) buildings": 1e3, "arcs between samples": 1e3,
+                 "terminal loiter circle": 1e3, "area of operations": 1e2}
 
 
 class _Counter:
@@ -204,7 +217,10 @@ class _Counter:
     def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
         ev: Evaluation = evaluate(self.window, self.enc.decode(z))
         self.evaluations += len(z)
-        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + ev.total_violation))
+        # among infeasible plans, staying out of buildings comes first: a plan that only breaks
+        # separation beats any that clips a building (safety order of the fallback plan)
+        weighted = sum(v * SAFETY_WEIGHT.get(name, 1.0) for name, v in ev.violations.items())
+        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + weighted))
         k = int(np.argmin(f))
         if f[k] < self.best_f:
             self.best_f, self.best_z = float(f[k]), z[k].copy()

@@ -131,7 +131,7 @@ def test_loiter_circle_test_agrees_with_flying_the_loiter(scenario):
                                uav.heading_change_max_rad, scenario.time.dt_s, margin_m=1.0,
                                per_direction=True)
     steps = int(np.ceil(2 * np.pi / uav.heading_change_max_rad))
-    frac = np.linspace(0, 1, 121)
+    frac = np.linspace(0, 1, 2001)
     agree = 0
     for d, sign in enumerate((1.0, -1.0)):
         dh = sign * uav.heading_change_max_rad

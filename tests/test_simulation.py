@@ -110,3 +110,14 @@ def test_contact_margin_of_the_default_scenario(scenario):
 def test_bad_run_arguments(scenario):
     with pytest.raises(ValueError, match="n_uavs = 9"):
         simulate(scenario, 9, 1, seed=0)
+
+
+@pytest.mark.parametrize("seed", [3685993410, 1284190969])
+def test_runs_that_once_flew_into_buildings_now_stay_clear(scenario, seed):
+    """Regressions from the first full experiment: a loiter test with round margins beside an arc
+    test with mitred ones (1 UAV), and a warm start discarded because one UAV had no shared plan
+    (3 UAVs); both flew infeasible plans, the second into a building."""
+    n, steps = (1, 55) if seed == 3685993410 else (3, 6)  # the failures began at steps 49 and 0
+    run = simulate(scenario, n, steps, seed=seed, random_starts=True)  # the experiment's planner
+    assert run.building_entries == 0
+    assert all(s == "feasible" for row in run.plan_status for s in row)
