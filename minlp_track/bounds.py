@@ -122,13 +122,10 @@ def sight_possible(window: Window) -> NDArray[np.bool_]:
 
 def min_ground_range2(window: Window) -> NDArray[np.float64]:
     """``(U, H, J)``: squared ground range below which no UAV can come to a predicted target."""
-    out = np.empty((window.n_uavs, window.horizon_steps, window.n_targets))
-    for a, u in enumerate(window.uavs):
-        for k in range(1, window.horizon_steps + 1):
-            reach = k * u.speed_max_mps * window.dt_s
-            dist = np.linalg.norm(window.predicted_xyz[:, k, :2] - np.asarray(u.xy_m), axis=1)
-            out[a, k - 1] = np.maximum(0.0, dist - reach) ** 2
-    return out
+    centres, radii = reachable_discs(window)
+    tgt = np.swapaxes(window.predicted_xyz[:, 1:, :2], 0, 1)  # (H, J, 2)
+    dist = np.linalg.norm(tgt[None] - centres[:, None, None, :], axis=-1)  # (U, H, J)
+    return np.maximum(0.0, dist - radii[..., None]) ** 2
 
 
 @dataclass(frozen=True)

@@ -48,7 +48,7 @@ from numpy.typing import ArrayLike, NDArray
 from .dynamics import arc_displacement, loiter_violation, rollout_arrays
 from .geometry import blocked, building_faces
 from .sensing import expected_ground_covariance
-from .tracking import symmetrize
+from .tracking import covariance_determinant, symmetrize
 from .window import Window
 
 CONSTRAINTS = (
@@ -136,17 +136,10 @@ def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
     return out
 
 
-def _determinant(window: Window, cov: NDArray[np.float64]) -> NDArray[np.float64]:
-    if window.determinant == "position":
-        a = cov[..., :2, :2]
-        return a[..., 0, 0] * a[..., 1, 1] - a[..., 0, 1] * a[..., 1, 0]
-    return np.linalg.det(cov)
-
-
 def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Objective (1) ``(B,)`` and determinants ``(B, H, J)`` from posterior covariances."""
-    det = _determinant(window, cov)
+    det = covariance_determinant(cov, window.determinant)
     return window.dt_s * np.einsum("bkj,jk->b", det, window.gamma), det
 
 

@@ -180,19 +180,6 @@ class Window:
                 lo[a, k], hi[a, k] = c, c
         return lo, hi
 
-    def prior_plan(self) -> NDArray[np.float64] | None:
-        """The shared (shifted) plans as one ``(U, H, 2)`` array, or None if any UAV lacks one.
-
-        Fixed steps override the shared plan where both exist.
-        """
-        if any(u.prior_controls is None for u in self.uavs):
-            return None
-        plan = np.array([u.prior_controls for u in self.uavs], dtype=float)
-        for a, u in enumerate(self.uavs):
-            for k, c in enumerate(u.fixed_controls):
-                plan[a, k] = c
-        return plan
-
     # -- files -----------------------------------------------------------------------------
 
     def to_dict(self) -> dict[str, Any]:
