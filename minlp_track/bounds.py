@@ -48,7 +48,7 @@ from numpy.typing import NDArray
 
 from .geometry import footprint_distances
 from .objective import objective_from_cov, propagate
-from .scenario import Radar
+from .scenario import Building, Radar
 from .window import Window
 
 
@@ -71,48 +71,97 @@ def reachable_discs(window: Window) -> tuple[NDArray[np.float64], NDArray[np.flo
     return centres, radii
 
 
+@dataclass(frozen=True, eq=False)
+class Shadow:
+    """What a footprint hides from a ground point t (module docstring, point 4): the wedge of
+    directions ``[lo, hi]`` (rad, measured from ``axis``) it subtends at t, and the hull
+    conv({t} ∪ P) a ray from t crosses before it leaves P's near side."""
+
+    target_xy: NDArray[np.float64]
+    axis: NDArray[np.float64]
+    lo: float
+    hi: float
+    hull: Building
+
+
+def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) -> Shadow | None:
+    """The :class:`Shadow` of ``footprint`` seen from ``target_xy`` (None if it proves nothing:
+    the footprint surrounds t or subtends half a turn or more)."""
+    from scipy.spatial import ConvexHull
+
+    t = np.asarray(target_xy, dtype=float)
+    rel = np.asarray(footprint, dtype=float) - t
+    axis = rel.mean(axis=0)
+    if np.linalg.norm(axis) == 0:
+        return None
+    ang = np.arctan2(axis[0] * rel[:, 1] - axis[1] * rel[:, 0], rel @ axis)
+    lo, hi = float(ang.min()), float(ang.max())
+    if hi - lo >= math.pi:
+        return None
+    pts = np.vstack([footprint, t])
+    hull = pts[ConvexHull(pts).vertices]
+    return Shadow(t, axis, lo, hi, Building("hull", tuple(map(tuple, hull)), 1.0))
+
+
+def discs_in_shadow(centres: NDArray[np.float64], radii: NDArray[np.float64],
+                    shadows: list[Shadow]) -> NDArray[np.bool_]:
+    """``(N,)``: whether every point of disc n (``centres (N, 2)``, ``radii (N,)``) is hidden by one
+    of the ``shadows`` (all seen from the same target). Conservative: False unless proved."""
+    c = np.asarray(centres, dtype=float)
+    r = np.asarray(radii, dtype=float)
+    out = np.zeros(len(c), dtype=bool)
+    if not shadows:
+        return out
+    dist_hull = footprint_distances(c, [s.hull for s in shadows])  # (N, S)
+    for i, s in enumerate(shadows):
+        d = c - s.target_xy
+        dist = np.linalg.norm(d, axis=-1)
+        a_c = np.arctan2(s.axis[0] * d[:, 1] - s.axis[1] * d[:, 0], d @ s.axis)
+        half = np.arcsin(np.clip(r / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
+        out |= (dist > r) & (a_c - half > s.lo) & (a_c + half < s.hi) & (dist_hull[:, i] > r)
+    return out
+
+
 def disc_in_shadow(centre: NDArray[np.float64], radius: float, target_xy: NDArray[np.float64],
                    footprint: NDArray[np.float64]) -> bool:
     """Whether every point of the disc is hidden from the target by the footprint (planar; see the
     module docstring, point 4). Conservative: False whenever it is not proved."""
-    t = np.asarray(target_xy, dtype=float)
-    rel = footprint - t
-    axis = rel.mean(axis=0)
-    if np.linalg.norm(axis) == 0:
+    s = shadow_of(target_xy, footprint)
+    if s is None:
         return False
-    ang = np.arctan2(axis[0] * rel[:, 1] - axis[1] * rel[:, 0], rel @ axis)
-    lo, hi = float(ang.min()), float(ang.max())
-    d = centre - t
-    dist = float(np.linalg.norm(d))
-    if dist <= radius or hi - lo >= math.pi:
-        return False
-    a_c = math.atan2(axis[0] * d[1] - axis[1] * d[0], float(d @ axis))
-    half = math.asin(radius / dist)
-    if not (a_c - half > lo and a_c + half < hi):
-        return False
-    from scipy.spatial import ConvexHull
+    return bool(discs_in_shadow(np.asarray(centre, dtype=float)[None], np.array([radius]), [s])[0])
 
-    from .scenario import Building
 
-    pts = np.vstack([footprint, t])
-    hull = pts[ConvexHull(pts).vertices]
-    near = footprint_distances(centre, [Building("hull", tuple(map(tuple, hull)), 1.0)])[0]
-    return bool(near > radius)
+def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
+    """``[u][k][j]``: the shadows of the buildings taller than UAV u (grown by the line-of-sight
+    margin) seen from target j's predicted position at step k+1."""
+    from .geometry import inflate_footprint
+
+    out = []
+    for u in window.uavs:
+        tall = [inflate_footprint(b.footprint_m, window.los_margin_m) for b in window.buildings
+                if b.height_m + window.los_margin_m > u.altitude_m]
+        per_k = []
+        for k in range(window.horizon_steps):
+            per_j = []
+            for j in range(window.n_targets):
+                t = window.predicted_xyz[j, k + 1, :2]
+                per_j.append([s for s in (shadow_of(t, fp) for fp in tall) if s is not None])
+            per_k.append(per_j)
+        out.append(per_k)
+    return out
 
 
 def sight_possible(window: Window) -> NDArray[np.bool_]:
     """``(U, H, J)``: False where no plan can give UAV u line of sight to target j at step k."""
-    from .geometry import inflate_footprint
-
     centres, radii = reachable_discs(window)
+    shadows = window_shadows(window)
     out = np.ones((window.n_uavs, window.horizon_steps, window.n_targets), dtype=bool)
-    for a, u in enumerate(window.uavs):
-        tall = [inflate_footprint(b.footprint_m, window.los_margin_m) for b in window.buildings
-                if b.height_m + window.los_margin_m > u.altitude_m]
+    for a in range(window.n_uavs):
         for k in range(window.horizon_steps):
             for j in range(window.n_targets):
-                t = window.predicted_xyz[j, k + 1, :2]
-                out[a, k, j] = not any(disc_in_shadow(centres[a], radii[a, k], t, fp) for fp in tall)
+                out[a, k, j] = not discs_in_shadow(centres[a][None], radii[a, k][None],
+                                                   shadows[a][k][j])[0]
             if a > 0 and window.comm_limited:  # a neighbour's information needs it within C_i
                 apart = np.linalg.norm(centres[a] - centres[0]) - radii[a, k] - radii[0, k]
                 if apart > window.uavs[0].comm_radius_m:

@@ -1,0 +1,396 @@
+r"""Spatial branch and bound on the controls: a certified bound that tightens as boxes shrink.
+
+The MINLP (1)–(30) has few *decisions* — a speed and a heading change per UAV and step — and
+everything else (positions, line of sight, covariances) is a function of them. So instead of
+branching on SCIP's lifted variables, branch on the control box
+:math:`[\underline u, \overline u] \subset \mathbb R^{U\times H\times 2}` directly and bound the
+objective over each box. The bound of a box is the objective of the Kalman recursion run with an
+information matrix :math:`\bar S_{jk}` that dominates (Loewner order) the fused information of
+every plan in the box; by the monotonicity of point 3 of :mod:`minlp_track.bounds` its covariances
+are below every plan's and its objective is a valid lower bound on the box.
+
+Bounding a box
+--------------
+1. *Where the UAVs can be.* Over step i the exact arc moves a UAV by the chord
+   :math:`L_i e(\varphi_i)` with :math:`L_i = S_i\,\Delta t\,\mathrm{sinc}(\delta_i/2)` and
+   :math:`\varphi_i = \theta_0 + \sum_{m<i}\delta_m + \delta_i/2`. Over the box :math:`L_i \in
+   [\underline L_i, \overline L_i]` (sinc is even and decreasing on :math:`[0, \pi]`) and
+   :math:`\varphi_i` in an interval of width :math:`w_i`, so the chord lies in the disc of centre
+   :math:`\bar L_i e(\bar\varphi_i)` and radius :math:`(\overline L_i - \underline L_i)/2 + \bar L_i\,
+   2\sin(w_i/4)`. Positions are sums of chords, hence in the sum of the discs.
+2. *How well it can measure.* In the radial/tangential frame of the ground offset the converted
+   covariance is diagonal (:func:`minlp_track.sensing.ground_covariance_entries`),
+   :math:`R = a(\rho^2)\,e_re_r^\top + b(\rho^2)\,e_te_t^\top` with :math:`b(x) =
+   \tfrac12 s(x)(1 - \lambda_\theta^4 c(x))`, :math:`s` increasing and :math:`c = x/(x+\varepsilon)
+   \le 1` increasing (:math:`\varepsilon` the floor of the squared ground range, kept exactly), and
+   :math:`a(x) = \kappa(x + \varepsilon) + q(x) - \tfrac12\lambda_\theta^4 s(x)(1 - c(x))` where
+   :math:`\kappa = 1/L^2 - 2 + \tfrac14(1+\lambda_\theta^4)(1+\lambda_\phi^4)` is tiny and
+   :math:`q(x) = \mathrm{const} - C/(x + \varepsilon + \Delta z^2)`, :math:`C \ge 0`, increasing (the
+   radial variance is a near-cancellation of two :math:`O(\rho^2)` terms, so it is bounded in this
+   form). Over a ground-range interval :math:`[\underline x, \overline x]`:
+   :math:`a \ge \underline a = \min(\kappa(\underline x+\varepsilon), \kappa(\overline x+\varepsilon))
+   + q(\underline x) - \tfrac12\lambda_\theta^4 s(\overline x)\,\varepsilon/(\underline x+\varepsilon)`
+   and :math:`b \ge \underline b = \tfrac12 s(\underline x)(1 - \lambda_\theta^4 c(\overline x))`,
+   each also :math:`\ge \ell(\underline x)` (the eigenvalue bound of :mod:`minlp_track.bounds`).
+   With :math:`\alpha = 1/\underline a`, :math:`\beta = 1/\underline b`,
+   :math:`R^{-1} \preceq \alpha e_re_r^\top + \beta e_te_t^\top`.
+3. *From where.* If the disc of radius r around c keeps a distance d > r from the target, the
+   bearing differs from the centre's by at most :math:`\epsilon` with :math:`\sin\epsilon = r/d`,
+   and :math:`\|A(\phi) - A(\phi_c)\|_2 = |\alpha - \beta|\,|\sin(\phi - \phi_c)|` for
+   :math:`A(\phi) = \alpha e_r e_r^\top + \beta e_te_t^\top`, so
+   :math:`R^{-1} \preceq A(\phi_c) + |\alpha-\beta|(r/d)\,I`; otherwise (or when that is worse)
+   :math:`R^{-1} \preceq \max(\alpha,\beta) I`.
+4. *Whether it can see.* ψ = 0 where the disc is proved hidden (the shadow test of
+   :mod:`minlp_track.bounds`), out of radar range, or — for a neighbour — out of the planning
+   UAV's comms reach; ψ ≤ 1 elsewhere.
+5. *Whether the box holds a feasible plan.* A box is discarded when some step's disc lies deeper
+   than the evaluator's tolerance inside a building taller than the UAV, wholly outside the area
+   of operations, or when two UAVs' discs are closer than ε₁ everywhere: no plan in it is
+   feasible.
+
+As a box shrinks to a point the discs shrink to the positions, the intervals to the values and the
+bound to the objective wherever line of sight is decided, so best-first branching closes the gap.
+The incumbent is the best feasible box centre (each re-checked by the window's evaluator) or the
+warm start. The certified bound at any moment is the least bound over the open boxes (or the
+incumbent, if smaller); boxes whose bound is not below the incumbent are pruned.
+
+What is *not* covered: the bound is valid for the evaluator's objective (the integration rule of
+:mod:`minlp_track.objective`); a bound on the literal collocated model equals it only as far as the
+two agree (the consistency tests, 1e-7). Information is capped at 1e12 (m⁻²), as in
+:func:`minlp_track.bounds.lower_covariances`.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .bounds import Shadow, discs_in_shadow, min_eigenvalue_bound, window_shadows
+from .dynamics import sinc
+from .exact import MethodResult, relative_gap
+from .geometry import footprint_distances
+from .objective import FEASIBILITY_TOL, evaluate, objective_from_cov, propagate
+from .scenario import Building, Radar
+from .sensing import RHO2_FLOOR_M2
+from .window import Window
+
+INFO_CAP = 1e12
+
+
+@dataclass(frozen=True, eq=False)
+class BoxContext:
+    """Everything about a window the box bound needs, computed once."""
+
+    window: Window
+    xy0: NDArray[np.float64]  # (U, 2)
+    heading0: NDArray[np.float64]  # (U,)
+    targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
+    shadows: list[list[list[list[Shadow]]]]
+    tall: tuple[tuple[Building, ...], ...]  # per UAV: buildings it cannot fly over
+    weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
+
+    @classmethod
+    def of(cls, window: Window) -> BoxContext:
+        xy0 = np.array([u.xy_m for u in window.uavs], dtype=float)
+        th0 = np.array([u.heading_rad for u in window.uavs], dtype=float)
+        tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1).copy()
+        tall = tuple(tuple(b for b in window.buildings
+                           if b.height_m - u.altitude_m > FEASIBILITY_TOL) for u in window.uavs)
+        n_h = window.horizon_steps
+        w = np.zeros((window.n_uavs, n_h, 2))
+        for a, u in enumerate(window.uavs):
+            step = u.speed_max_mps * window.dt_s
+            for i in range(n_h):
+                # how much one unit of width widens the sum of the position discs' radii (point 1)
+                w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
+                w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
+        return cls(window, xy0, th0, tgt, window_shadows(window), tall, w)
+
+
+def position_discs(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64]]:
+    """Centres ``(N, U, H, 2)`` and radii ``(N, U, H)`` of discs holding the positions at steps
+    1..H of every plan in the boxes ``lo, hi (N, U, H, 2)`` (point 1 of the module docstring)."""
+    dt = ctx.window.dt_s
+    d_lo, d_hi = lo[..., 1], hi[..., 1]
+    zero = np.zeros((*lo.shape[:-2], 1))
+    before_lo = np.concatenate([zero, np.cumsum(d_lo, axis=-1)[..., :-1]], axis=-1)
+    before_hi = np.concatenate([zero, np.cumsum(d_hi, axis=-1)[..., :-1]], axis=-1)
+    phi_lo = ctx.heading0[:, None] + before_lo + d_lo / 2
+    phi_hi = ctx.heading0[:, None] + before_hi + d_hi / 2
+    phi_mid, width = (phi_lo + phi_hi) / 2, phi_hi - phi_lo
+    abs_max = np.maximum(np.abs(d_lo), np.abs(d_hi))
+    abs_min = np.where((d_lo <= 0) & (d_hi >= 0), 0.0, np.minimum(np.abs(d_lo), np.abs(d_hi)))
+    chord_lo = lo[..., 0] * dt * sinc(abs_max / 2)
+    chord_hi = hi[..., 0] * dt * sinc(abs_min / 2)
+    chord_mid = (chord_lo + chord_hi) / 2
+    spread = np.where(width < 2 * math.pi, 2 * np.sin(np.minimum(width, 2 * math.pi) / 4), 2.0)
+    rad = (chord_hi - chord_lo) / 2 + chord_mid * spread
+    step = chord_mid[..., None] * np.stack([np.cos(phi_mid), np.sin(phi_mid)], axis=-1)
+    centres = ctx.xy0[:, None, :] + np.cumsum(step, axis=-2)
+    radii = np.cumsum(rad, axis=-1)
+    # rounding: a relative 1e-12 of the distances involved, far below any tolerance
+    radii = radii + 1e-12 * (1.0 + np.abs(centres).max(axis=-1))
+    return centres, radii
+
+
+def _variance_lower_bounds(radar: Radar, x_lo: NDArray[np.float64], x_hi: NDArray[np.float64],
+                           dz: float | NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64]]:
+    """Lower bounds on the radial and tangential converted variances ``a, b`` over squared ground
+    ranges in ``[x_lo, x_hi]`` (point 2 of the module docstring)."""
+    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
+    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
+    k = 1.0 / (lt * lp) ** 2 - 2.0
+    l4, lp4, dz2, eps = lt**4, lp**4, dz * dz, RHO2_FLOOR_M2
+
+    def scale(x: NDArray[np.float64]) -> NDArray[np.float64]:  # increasing in x
+        y = x + eps
+        return (y + dz2 + radar.range_std_m**2) * 0.5 * (1.0 + lp4 * (y - dz2) / (y + dz2))
+
+    def frac(x: NDArray[np.float64]) -> NDArray[np.float64]:  # x / (x + eps), increasing, <= 1
+        return x / (x + eps)
+
+    # a(x) = h(x) - l4 scale(x) eps / (2 (x + eps)) with h(x) = k x + (1 + l4) scale(x) / 2. Written
+    # out, h(x) = kappa (x + eps) + const - C / (x + eps + dz2) with C >= 0: the two O(x) terms of
+    # h cancel to the small slope kappa, so bound kappa's term and the increasing rest apart
+    # (bounding k x and scale(x) apart would lose O(x) to the cancellation).
+    kappa = k + 0.25 * (1.0 + l4) * (1.0 + lp4)
+
+    def h(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        return k * x + 0.5 * (1.0 + l4) * scale(x)
+
+    rest_lo = h(x_lo) - kappa * (x_lo + eps)  # increasing in x: its minimum
+    a = (np.minimum(kappa * (x_lo + eps), kappa * (x_hi + eps)) + rest_lo
+         - 0.5 * l4 * scale(x_hi) * eps / (x_lo + eps))
+    b = 0.5 * scale(x_lo) * (1.0 - l4 * frac(x_hi))
+    ell = min_eigenvalue_bound(radar, x_lo, dz)
+    return np.maximum(a, ell), np.maximum(b, ell)
+
+
+def dominating_information(radar: Radar, centre: NDArray[np.float64], radius: NDArray[np.float64],
+                           target_xy: NDArray[np.float64], dz: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64]]:
+    """An information matrix ``(..., 2, 2)`` above (Loewner order) :math:`R^{-1}` of a measurement
+    from every point of the disc (``centre (..., 2)``, ``radius (...)``) of a target at
+    ``target_xy (..., 2)`` and height difference ``dz`` (target minus UAV); and the least squared
+    ground range over the disc ``(...)``. Points 2–3 of the module docstring; broadcasts."""
+    off = np.asarray(target_xy, dtype=float) - np.asarray(centre, dtype=float)
+    dist = np.linalg.norm(off, axis=-1)
+    rr = np.asarray(radius, dtype=float)
+    dist, rr, dz_b = np.broadcast_arrays(dist, rr, np.asarray(dz, dtype=float))
+    x_lo = np.maximum(0.0, dist - rr) ** 2
+    x_hi = (dist + rr) ** 2
+    a_var, b_var = _variance_lower_bounds(radar, x_lo, x_hi, dz_b)
+    with np.errstate(divide="ignore"):
+        alpha = np.minimum(np.where(a_var > 0, 1.0 / a_var, np.inf), INFO_CAP)
+        beta = np.minimum(np.where(b_var > 0, 1.0 / b_var, np.inf), INFO_CAP)
+    sin_eps = np.where(dist > rr, rr / np.where(dist > 0, dist, 1.0), 1.0)
+    rotated = sin_eps < 0.5  # else the isotropic bound is the smaller one, roughly
+    e = off / np.where(dist > 0, dist, 1.0)[..., None]
+    radial = np.where(rotated, alpha - beta, 0.0)
+    iso = np.where(rotated, beta + np.abs(alpha - beta) * sin_eps, np.maximum(alpha, beta))
+    m = radial[..., None, None] * (e[..., :, None] * e[..., None, :])
+    m[..., 0, 0] += iso
+    m[..., 1, 1] += iso
+    return m, x_lo
+
+
+def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.bool_]]:
+    """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)``, and which
+    boxes provably hold no feasible plan ``(N,)`` (their bound is then meaningless)."""
+    w = ctx.window
+    n_b, n_u, n_h = lo.shape[:3]
+    n_j = w.n_targets
+    centres, radii = position_discs(ctx, lo, hi)
+    info = np.zeros((n_b, n_h, n_j, 2, 2))
+    infeasible = np.zeros(n_b, dtype=bool)
+    tol = FEASIBILITY_TOL
+    for a, u in enumerate(w.uavs):
+        c, r = centres[:, a], radii[:, a]  # (N, H, 2), (N, H)
+        # 5. feasibility
+        if ctx.tall[a] and u.altitude_m > tol:
+            fd = footprint_distances(c, ctx.tall[a])  # (N, H, buildings)
+            infeasible |= np.any(fd < -(r[..., None] + tol), axis=(1, 2))
+        if w.area_m is not None:
+            a_lo, a_hi = np.asarray(w.area_m[0]), np.asarray(w.area_m[1])
+            out = (c - r[..., None] > a_hi + tol) | (c + r[..., None] < a_lo - tol)
+            infeasible |= np.any(out, axis=(1, 2))
+        for b in range(a + 1, n_u):
+            far = np.linalg.norm(c - centres[:, b], axis=-1) + r + radii[:, b]
+            infeasible |= np.any(far < w.separation_min_m - tol, axis=1)
+        # 2.-3. information
+        dz = ctx.targets[..., 2] - u.altitude_m  # (H, J)
+        m, x_lo = dominating_information(u.radar, c[:, :, None, :], r[:, :, None],
+                                         ctx.targets[None, :, :, :2], dz[None])
+        # 4. sight
+        possible = np.ones((n_b, n_h, n_j), dtype=bool)
+        for k in range(n_h):
+            for j in range(n_j):
+                if ctx.shadows[a][k][j]:
+                    possible[:, k, j] &= ~discs_in_shadow(c[:, k], r[:, k], ctx.shadows[a][k][j])
+        if u.radar.range_max_m is not None:
+            near = np.sqrt(x_lo + dz[None] ** 2)
+            possible &= near <= u.radar.range_max_m
+        if a > 0 and w.comm_limited:
+            apart = np.linalg.norm(c - centres[:, 0], axis=-1) - r - radii[:, 0]
+            possible &= (apart <= w.uavs[0].comm_radius_m)[..., None]
+        info += possible[..., None, None] * m
+    lb = objective_from_cov(w, propagate(w, info))[0]
+    return np.maximum(lb, 0.0), infeasible
+
+
+def branching_dimension(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[
+        np.intp]:
+    """For each box ``(N, U, H, 2)``, the flat index of the control to split: the one whose width
+    adds most to the position discs' radii."""
+    score = (hi - lo) * ctx.weights[None]
+    return np.argmax(score.reshape(len(lo), -1), axis=1)
+
+
+@dataclass(frozen=True, eq=False)
+class BranchBoundTrace:
+    """The run's history: ``(wall_s, incumbent, bound, open boxes)`` rows, one per report."""
+
+    rows: tuple[tuple[float, float, float, int], ...]
+
+
+def branch_and_bound(
+    window: Window, time_limit_s: float = 60.0, gap_tol: float = 1e-2,
+    warm_start: NDArray[np.float64] | None = None, max_nodes: int | None = None,
+    batch: int = 64, progress: Callable[[float, float, float, int], None] | None = None,
+) -> tuple[MethodResult, BranchBoundTrace]:
+    """Best-first branch and bound over the control box (see the module docstring).
+
+    Stops when the gap (incumbent − bound)/|incumbent| is at most ``gap_tol`` ("gap limit"; a
+    proof of optimality when every box is pruned: "optimal"), at ``time_limit_s`` ("time limit"),
+    after ``max_nodes`` branched boxes ("node limit"), or on Ctrl-C ("interrupted"); whatever it
+    had is returned. ``progress(wall_s, incumbent, bound, open)`` is called about once a second.
+    """
+    t0 = time.perf_counter()
+    name = "branch and bound on the controls"
+    ctx = BoxContext.of(window)
+    lo0, hi0 = window.control_bounds()
+    lo0, hi0 = np.asarray(lo0, dtype=float), np.asarray(hi0, dtype=float)
+    shape = lo0.shape
+
+    best_x: NDArray[np.float64] | None = None
+    best_f = math.inf
+    if warm_start is not None:
+        ev = evaluate(window, warm_start)
+        if ev.feasible[0]:
+            best_x, best_f = np.asarray(warm_start, dtype=float).copy(), float(ev.objective[0])
+
+    def consider(points: NDArray[np.float64]) -> None:
+        nonlocal best_x, best_f
+        ev = evaluate(window, points)
+        f = np.where(ev.feasible, ev.objective, math.inf)
+        i = int(np.argmin(f))
+        if f[i] < best_f:
+            best_x, best_f = points[i].copy(), float(f[i])
+
+    lo_store = [lo0.reshape(1, -1)]
+    hi_store = [hi0.reshape(1, -1)]
+    consider(((lo0 + hi0) / 2)[None])
+    lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None])
+    heap: list[tuple[float, int]] = []
+    n_stored = 1
+    flat_lo = lo0.reshape(1, -1)
+    flat_hi = hi0.reshape(1, -1)
+    if not inf0[0]:
+        heap.append((float(lb0[0]), 0))
+    nodes = 0
+    trace: list[tuple[float, float, float, int]] = []
+    termination = "time limit"
+    last_report = -math.inf
+
+    pending = math.inf
+
+    def bound_now() -> float:
+        return min(heap[0][0] if heap else math.inf, pending, best_f)
+
+    try:
+        while True:
+            wall = time.perf_counter() - t0
+            bound = bound_now()
+            if wall - last_report >= 1.0 or not heap:
+                last_report = wall
+                trace.append((wall, best_f, bound, len(heap)))
+                if progress is not None:
+                    progress(wall, best_f, bound, len(heap))
+            if not heap:
+                termination = "optimal" if math.isfinite(best_f) else "infeasible"
+                break
+            gap = relative_gap(best_f, bound) if math.isfinite(best_f) else None
+            if gap is not None and gap <= gap_tol:
+                termination = "gap limit"
+                break
+            if wall >= time_limit_s:
+                termination = "time limit"
+                break
+            if max_nodes is not None and nodes >= max_nodes:
+                termination = "node limit"
+                break
+            take: list[int] = []
+            taken_lb = math.inf
+            while heap and len(take) < batch:
+                lb_i, i_box = heapq.heappop(heap)
+                if lb_i < best_f:
+                    take.append(i_box)
+                    taken_lb = min(taken_lb, lb_i)
+            if not take:
+                continue
+            nodes += len(take)
+            pending = taken_lb  # boxes off the heap but not yet replaced by their children
+            idx = np.array(take)
+            if n_stored != len(flat_lo):
+                flat_lo = np.concatenate(lo_store)
+                flat_hi = np.concatenate(hi_store)
+                lo_store, hi_store = [flat_lo], [flat_hi]
+            plo, phi = flat_lo[idx], flat_hi[idx]
+            dim = branching_dimension(ctx, plo.reshape(-1, *shape), phi.reshape(-1, *shape))
+            rows_i = np.arange(len(idx))
+            mid = 0.5 * (plo[rows_i, dim] + phi[rows_i, dim])
+            c_lo = np.concatenate([plo, plo])
+            c_hi = np.concatenate([phi, phi])
+            c_hi[rows_i, dim] = mid
+            c_lo[len(idx) + rows_i, dim] = mid
+            box_lo, box_hi = c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape)
+            consider(0.5 * (box_lo + box_hi))
+            lb, infeasible = box_lower_bounds(ctx, box_lo, box_hi)
+            keep = ~infeasible & (lb < best_f)
+            lo_store.append(c_lo[keep])
+            hi_store.append(c_hi[keep])
+            for i, lb_i in enumerate(lb[keep].tolist()):
+                heapq.heappush(heap, (lb_i, n_stored + i))
+            n_stored += int(keep.sum())
+            pending = math.inf
+    except KeyboardInterrupt:
+        termination = "interrupted"
+    wall = time.perf_counter() - t0
+    bound = bound_now()
+    trace.append((wall, best_f, bound, len(heap)))
+    if best_x is None:
+        if termination == "infeasible":
+            return (MethodResult(name, "infeasible", "none", None, math.inf, True, wall, nodes,
+                                 "minlp-track", "every box is proved to hold no feasible plan"),
+                    BranchBoundTrace(tuple(trace)))
+        return (MethodResult(name, termination, "none", None, bound, True, wall, nodes, "minlp-track",
+                             "no feasible plan found yet"), BranchBoundTrace(tuple(trace)))
+    ev = evaluate(window, best_x)
+    objective = float(ev.objective[0])
+    solution = "globally optimal" if termination == "optimal" else "feasible"
+    if not ev.feasible[0]:  # cannot happen (only feasible points are kept), but say so if it does
+        solution = "fails the window's check"
+    gap = relative_gap(objective, bound)
+    message = (f"{nodes} boxes branched, {len(heap)} open; certified gap "
+               f"{100 * (gap or 0.0):.3g} % (tolerance {100 * gap_tol:g} %)")
+    return (MethodResult(name, termination, solution, objective, bound, True, wall, nodes,
+                         "minlp-track", message, best_x), BranchBoundTrace(tuple(trace)))

@@ -1,0 +1,189 @@
+"""Branch and bound on the controls: every piece of its bound holds, and it certifies small gaps."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minlp_track import load_scenario
+from minlp_track.branch_bound import (
+    BoxContext,
+    _variance_lower_bounds,
+    box_lower_bounds,
+    branch_and_bound,
+    dominating_information,
+    position_discs,
+)
+from minlp_track.dynamics import rollout_arrays
+from minlp_track.objective import evaluate
+from minlp_track.planning import NelderMeadPlanner
+from minlp_track.scenario import Building, Radar
+from minlp_track.sensing import expected_ground_covariance
+from minlp_track.simulation import LoopOptions, synthetic_window
+
+ROOT = Path(__file__).resolve().parents[1]
+radars = st.builds(Radar, st.floats(0.5, 30), st.floats(0.1, 5), st.floats(0.0, 5))
+
+
+def _radial_tangential(radar: Radar, off: np.ndarray, dz: float) -> tuple[np.ndarray, np.ndarray]:
+    """The converted covariance's variances along and across the ground offset, computed from
+    the world-frame matrix (independent of the bound's algebra)."""
+    r = expected_ground_covariance(np.zeros(3), np.array([off[..., 0], off[..., 1], np.full(len(off), dz)]).T,
+                                   radar)
+    e = off / np.linalg.norm(off, axis=-1, keepdims=True)
+    t = np.stack([-e[:, 1], e[:, 0]], -1)
+    return np.einsum("ni,nij,nj->n", e, r, e), np.einsum("ni,nij,nj->n", t, r, t)
+
+
+@settings(max_examples=200)
+@given(radars, st.floats(0.0, 900.0), st.floats(0.0, 60.0), st.floats(20, 300))
+def test_variance_bounds_hold_over_the_range_interval(radar, rho_lo, width, alt):
+    rho_lo = max(rho_lo, 1e-3)  # exactly overhead there is no bearing to measure along
+    rho = np.linspace(rho_lo, rho_lo + width, 41)
+    off = np.stack([rho, np.zeros_like(rho)], -1)
+    a, b = _radial_tangential(radar, off, -alt)
+    a_lo, b_lo = _variance_lower_bounds(radar, np.array(rho_lo**2), np.array((rho_lo + width) ** 2), -alt)
+    assert np.all(a >= a_lo * (1 - 1e-9) - 1e-9)
+    assert np.all(b >= b_lo * (1 - 1e-9) - 1e-9)
+
+
+@settings(max_examples=200)
+@given(radars, st.floats(-400, 400), st.floats(-400, 400), st.floats(0.0, 40.0), st.floats(20, 300),
+       st.integers(0, 2**31))
+def test_dominating_information_is_above_every_point_of_the_disc(radar, cx, cy, radius, alt, seed):
+    rng = np.random.default_rng(seed)
+    m, _ = dominating_information(radar, np.array([cx, cy]), np.array(radius), np.zeros(2), np.array(-alt))
+    ang = rng.uniform(0, 2 * np.pi, 60)
+    rad = radius * np.sqrt(rng.uniform(0, 1, 60))
+    p = np.array([cx, cy]) + np.column_stack([rad * np.cos(ang), rad * np.sin(ang)])
+    r = expected_ground_covariance(np.column_stack([p, np.full(60, alt)]), np.zeros(3), radar)
+    r_inv = np.linalg.inv(r)
+    gap = np.linalg.eigvalsh(m[None] - r_inv)
+    assert gap.min() >= -1e-9 * np.abs(m).max()
+
+
+WINDOWS = [(1, 4, 3), (1, 12, 2), (2, 8, 2), (3, 15, 1)]
+
+
+@pytest.fixture(scope="module")
+def windows(scenario):
+    return [synthetic_window(scenario, n, step, LoopOptions(horizon_steps=h)) for n, step, h in WINDOWS]
+
+
+@settings(max_examples=60)
+@given(st.integers(0, len(WINDOWS) - 1), st.floats(1e-4, 1.0), st.integers(0, 2**31))
+def test_box_bound_is_below_every_plan_in_the_box_and_discs_hold_the_positions(windows, which, frac, seed):
+    w = windows[which]
+    rng = np.random.default_rng(seed)
+    lo, hi = w.control_bounds()
+    width = (hi - lo) * frac * rng.uniform(0.2, 1.0, lo.shape)
+    b_lo = lo + (hi - lo - width) * rng.uniform(0, 1, lo.shape)
+    b_hi = b_lo + width
+    ctx = BoxContext.of(w)
+    lb, infeasible = box_lower_bounds(ctx, b_lo[None], b_hi[None])
+    plans = rng.uniform(b_lo, b_hi, (200, *lo.shape))
+    plans[:2] = b_lo, b_hi  # the corners too
+    ev = evaluate(w, plans)
+    assert np.all(ev.objective >= lb[0] * (1 - 1e-9))
+    if infeasible[0]:
+        assert not ev.feasible.any()
+    centres, radii = position_discs(ctx, b_lo[None], b_hi[None])
+    x0 = np.array([u.xy_m for u in w.uavs])
+    th0 = np.array([u.heading_rad for u in w.uavs])
+    xy, _ = rollout_arrays(x0, th0, plans[..., 0], plans[..., 1], w.dt_s)
+    assert np.all(np.linalg.norm(xy[:, :, 1:] - centres, axis=-1) <= radii)
+
+
+def test_box_bound_becomes_the_objective_as_the_box_shrinks(windows):
+    w = windows[0]
+    lo, hi = w.control_bounds()
+    x = (lo + hi) / 2 + 0.1 * (hi - lo)
+    f = evaluate(w, x).objective[0]
+    errs = []
+    for width in (1e-1, 1e-2, 1e-3, 1e-4):
+        half = width * (hi - lo)
+        lb, _ = box_lower_bounds(BoxContext.of(w), (x - half)[None], (x + half)[None])
+        errs.append((f - lb[0]) / f)
+    assert all(e >= -1e-9 for e in errs)
+    assert errs[-1] < 1e-3 and all(b < a for a, b in itertools.pairwise(errs))
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
+    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
+    return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1],
+                   track_cov=w.track_cov[:1])
+
+
+def _grid_minimum(w, n: int = 401) -> float:
+    lo, hi = w.control_bounds()
+    s, d = np.meshgrid(np.linspace(lo[0, 0, 0], hi[0, 0, 0], n), np.linspace(lo[0, 0, 1], hi[0, 0, 1], n))
+    ev = evaluate(w, np.stack([s.ravel(), d.ravel()], -1).reshape(-1, 1, 1, 2))
+    return float(np.where(ev.feasible, ev.objective, np.inf).min())
+
+
+def test_known_optimum_by_enumeration_is_certified(tiny):
+    """H = 1, one target: the optimum by exhaustive enumeration of a 401 x 401 control grid is
+    bracketed by the certificate — bound <= grid optimum, incumbent <= grid optimum, gap <= 1e-4."""
+    grid = _grid_minimum(tiny)
+    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(tiny, np.random.default_rng(0))
+    res, trace = branch_and_bound(tiny, 20.0, 1e-4, warm_start=heur.controls)
+    assert res.termination in ("gap limit", "optimal") and res.bound_certified
+    assert res.bound <= grid + 1e-12
+    assert res.objective <= grid * (1 + 1e-9) and res.objective <= heur.objective
+    assert (res.objective - res.bound) / res.objective <= 1e-4
+    assert evaluate(tiny, res.controls).feasible[0]
+    assert trace.rows[-1][2] == pytest.approx(res.bound)
+
+
+def test_default_window_h3_is_certified_within_one_percent(scenario):
+    """The issue's aim on the default scenario's kind of window (here a synthetic one, H = 3)."""
+    w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
+    heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
+    res, _ = branch_and_bound(w, 30.0, 1e-2, warm_start=heur.controls)
+    assert res.termination == "gap limit"
+    assert res.bound <= res.objective <= heur.objective
+    assert (heur.objective - res.bound) / heur.objective <= 0.02  # heuristic within 2 %, certified
+
+
+def test_time_limit_returns_what_it_had(scenario):
+    w = synthetic_window(scenario, 2, 8, LoopOptions(horizon_steps=3))
+    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
+    res, _ = branch_and_bound(w, 0.5, 0.0, warm_start=heur.controls if heur.feasible else None)
+    assert res.termination == "time limit" and res.bound_certified
+    assert res.bound <= heur.objective + 1e-12
+    assert res.wall_s < 5
+
+
+def test_an_unavoidable_wall_is_proved_infeasible(tiny):
+    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
+    uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
+    w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
+    res, _ = branch_and_bound(w, 20.0)
+    assert res.termination == "infeasible" and res.solution == "none" and res.objective is None
+
+
+def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):
+    """Ctrl-C in the middle of a batch (boxes off the heap, children not yet in) loses nothing."""
+    import minlp_track.branch_bound as bb
+
+    real = bb.box_lower_bounds
+    calls = {"n": 0}
+
+    def flaky(ctx, lo, hi):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt
+        return real(ctx, lo, hi)
+
+    monkeypatch.setattr(bb, "box_lower_bounds", flaky)
+    res, _ = bb.branch_and_bound(tiny, 20.0, 0.0, batch=1)
+    assert res.termination == "interrupted"
+    assert res.bound <= _grid_minimum(tiny) + 1e-12
