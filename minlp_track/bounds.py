@@ -52,7 +52,8 @@ from .scenario import Building, Radar
 from .window import Window
 
 
-def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float, dz: float) -> NDArray[np.float64]:
+def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float,
+                         dz: NDArray[np.float64] | float) -> NDArray[np.float64]:
     """:math:`\\ell(\\rho)`: a lower bound on the smallest eigenvalue of the ground covariance at
     squared ground range ``rho2`` and height difference ``dz`` (see the module docstring)."""
     lt = math.exp(-(radar.azimuth_std_rad**2) / 2)

@@ -186,12 +186,15 @@ def cmd_gap(args: argparse.Namespace) -> int:
     json_out = _output_path(args.json, "--json") if args.json else None
     if args.time_limit <= 0:
         raise CliError(f"--time-limit {args.time_limit}: must be > 0")
+    if not 0.0 <= args.gap_tol < 1.0:
+        raise CliError(f"--gap-tol {args.gap_tol}: must be in [0, 1)")
     win = _window_from_args(args)
     try:
         settings = read_scip_settings(args.scip_settings)
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
                          progress=lambda what: print(f"running {what} ...", file=sys.stderr),
-                         scip_settings=settings, casadi=args.casadi)
+                         scip_settings=settings, casadi=args.casadi,
+                         branch_bound=not args.no_branch_bound, gap_tol=args.gap_tol)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(report.table())
@@ -365,8 +368,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")
     _window_arguments(p, "solve")
-    p.add_argument("--time-limit", type=float, default=60.0, help="SCIP time limit in s (default 60)")
-    p.add_argument("--no-scip", action="store_true", help="heuristic and information bound only")
+    p.add_argument("--time-limit", type=float, default=60.0,
+                   help="time limit in s of each exact method (default 60)")
+    p.add_argument("--gap-tol", type=float, default=0.01,
+                   help="branch and bound stops at this certified relative gap (default 0.01)")
+    p.add_argument("--no-scip", action="store_true", help="do not run SCIP")
+    p.add_argument("--no-branch-bound", action="store_true",
+                   help="do not run the branch and bound on the controls")
     p.add_argument("--casadi", action="store_true",
                    help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
     p.add_argument("--scip-settings", metavar="FILE.set",

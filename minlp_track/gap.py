@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from .bounds import information_bound
+from .branch_bound import branch_and_bound
 from .exact import MethodResult, from_plan, relative_gap, solve_casadi, solve_scip
 from .fileio import atomic_path
 from .planning import NelderMeadPlanner
@@ -82,8 +83,11 @@ class GapReport:
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             planner: NelderMeadPlanner | None = None, scip: bool = True,
             progress: Callable[[str], None] | None = None,
-            scip_settings: dict[str, Any] | None = None, casadi: bool = False) -> GapReport:
-    """Heuristic, information bound, SCIP (optional) and the CasADi local solves (optional)."""
+            scip_settings: dict[str, Any] | None = None, casadi: bool = False,
+            branch_bound: bool = True, gap_tol: float = 1e-2) -> GapReport:
+    """Heuristic, information bound, branch and bound on the controls (optional; stops at
+    ``gap_tol``), SCIP (optional) and the CasADi local solves (optional). Each exact method gets
+    ``time_limit_s`` and the heuristic's plan as its start."""
     say = progress or (lambda _: None)
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
@@ -91,9 +95,22 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     ib = information_bound(window)
     rows = [heuristic, MethodResult(ib.name, "done", "none", None, ib.bound, ib.certified, ib.wall_s,
                                     None, "minlp-track", ib.note)]
+    start = heuristic.controls if heuristic.solution == "feasible" else None
+    if branch_bound:
+        say(f"branch and bound on the controls (time limit {time_limit_s:g} s, "
+            f"gap tolerance {100 * gap_tol:g} %)")
+        last = [0.0]
+
+        def report(wall: float, incumbent: float, bound: float, n_open: int) -> None:
+            if wall - last[0] >= 10.0:
+                last[0] = wall
+                g = relative_gap(incumbent, bound) if math.isfinite(incumbent) else None
+                say(f"  {wall:.0f} s: incumbent {incumbent:.6g}, bound {bound:.6g}, gap "
+                    f"{'-' if g is None else f'{100 * g:.2f} %'}, {n_open} open boxes")
+
+        rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, progress=report)[0])
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
-        start = heuristic.controls if heuristic.solution == "feasible" else None
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
     if casadi:
         for method in ("ipopt", "bonmin"):
