@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .geometry import footprint_distances
+from .geometry import paired_footprint_distances
 from .objective import objective_from_cov, propagate
 from .scenario import Building, Radar
 from .window import Window
@@ -108,19 +108,9 @@ def discs_in_shadow(centres: NDArray[np.float64], radii: NDArray[np.float64],
                     shadows: list[Shadow]) -> NDArray[np.bool_]:
     """``(N,)``: whether every point of disc n (``centres (N, 2)``, ``radii (N,)``) is hidden by one
     of the ``shadows`` (all seen from the same target). Conservative: False unless proved."""
-    c = np.asarray(centres, dtype=float)
-    r = np.asarray(radii, dtype=float)
-    out = np.zeros(len(c), dtype=bool)
-    if not shadows:
-        return out
-    dist_hull = footprint_distances(c, [s.hull for s in shadows])  # (N, S)
-    for i, s in enumerate(shadows):
-        d = c - s.target_xy
-        dist = np.linalg.norm(d, axis=-1)
-        a_c = np.arctan2(s.axis[0] * d[:, 1] - s.axis[1] * d[:, 0], d @ s.axis)
-        half = np.arcsin(np.clip(r / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
-        out |= (dist > r) & (a_c - half > s.lo) & (a_c + half < s.hi) & (dist_hull[:, i] > r)
-    return out
+    c = np.asarray(centres, dtype=float)[:, None, :]
+    r = np.asarray(radii, dtype=float)[:, None]
+    return ShadowSet.of([[list(shadows)]]).hidden(c, r, 1)[:, 0, 0]
 
 
 def disc_in_shadow(centre: NDArray[np.float64], radius: float, target_xy: NDArray[np.float64],
@@ -151,6 +141,52 @@ def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
             per_k.append(per_j)
         out.append(per_k)
     return out
+
+
+@dataclass(frozen=True, eq=False)
+class ShadowSet:
+    """One UAV's shadows over a window, stacked for a vectorised test: shadow s hides discs of
+    step ``step[s]`` from target ``target[s]``."""
+
+    step: NDArray[np.intp]
+    target: NDArray[np.intp]
+    origin: NDArray[np.float64]  # (S, 2)
+    axis: NDArray[np.float64]  # (S, 2)
+    lo: NDArray[np.float64]
+    hi: NDArray[np.float64]
+    hulls: tuple[Building, ...]
+
+    @classmethod
+    def of(cls, per_step: list[list[list[Shadow]]]) -> ShadowSet:
+        flat = [(k, j, s) for k, per_j in enumerate(per_step) for j, ss in enumerate(per_j) for s in ss]
+        return cls(np.array([f[0] for f in flat], dtype=np.intp),
+                   np.array([f[1] for f in flat], dtype=np.intp),
+                   np.array([f[2].target_xy for f in flat]).reshape(-1, 2),
+                   np.array([f[2].axis for f in flat]).reshape(-1, 2),
+                   np.array([f[2].lo for f in flat]), np.array([f[2].hi for f in flat]),
+                   tuple(f[2].hull for f in flat))
+
+    def hidden(self, centres: NDArray[np.float64], radii: NDArray[np.float64],
+               n_targets: int) -> NDArray[np.bool_]:
+        """``(N, H, J)``: whether disc (``centres (N, H, 2)``, ``radii (N, H)``) of step k is
+        proved hidden from target j (:func:`discs_in_shadow`, all shadows at once)."""
+        n_b, n_h = radii.shape
+        out = np.zeros((n_b, n_h, n_targets), dtype=bool)
+        if not len(self.step):
+            return out
+        c = centres[:, self.step]  # (N, S, 2)
+        r = radii[:, self.step]
+        d = c - self.origin
+        dist = np.linalg.norm(d, axis=-1)
+        ax = self.axis
+        a_c = np.arctan2(ax[:, 0] * d[..., 1] - ax[:, 1] * d[..., 0],
+                         ax[:, 0] * d[..., 0] + ax[:, 1] * d[..., 1])
+        half = np.arcsin(np.clip(r / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
+        n_i, s_i = np.nonzero((dist > r) & (a_c - half > self.lo) & (a_c + half < self.hi))
+        if len(n_i):  # the hull distance only where the wedge test passed (it is the costly part)
+            ok = paired_footprint_distances(c[n_i, s_i], self.hulls, s_i) > r[n_i, s_i]
+            out[n_i[ok], self.step[s_i[ok]], self.target[s_i[ok]]] = True
+        return out
 
 
 def sight_possible(window: Window) -> NDArray[np.bool_]:

@@ -71,11 +71,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .bounds import Shadow, discs_in_shadow, min_eigenvalue_bound, window_shadows
+from .bounds import ShadowSet, min_eigenvalue_bound, window_shadows
 from .dynamics import sinc
 from .exact import MethodResult, relative_gap
 from .geometry import footprint_distances
-from .objective import FEASIBILITY_TOL, evaluate, objective_from_cov, propagate
+from .objective import FEASIBILITY_TOL, evaluate, objective_from_cov, objective_values, propagate
 from .scenario import Building, Radar
 from .sensing import RHO2_FLOOR_M2
 from .window import Window
@@ -91,7 +91,7 @@ class BoxContext:
     xy0: NDArray[np.float64]  # (U, 2)
     heading0: NDArray[np.float64]  # (U,)
     targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
-    shadows: list[list[list[list[Shadow]]]]
+    shadows: tuple[ShadowSet, ...]  # per UAV
     tall: tuple[tuple[Building, ...], ...]  # per UAV: buildings it cannot fly over
     weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
 
@@ -110,7 +110,8 @@ class BoxContext:
                 # how much one unit of width widens the sum of the position discs' radii (point 1)
                 w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
                 w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
-        return cls(window, xy0, th0, tgt, window_shadows(window), tall, w)
+        shadows = tuple(ShadowSet.of(per_u) for per_u in window_shadows(window))
+        return cls(window, xy0, th0, tgt, shadows, tall, w)
 
 
 def position_discs(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
@@ -231,11 +232,7 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
         m, x_lo = dominating_information(u.radar, c[:, :, None, :], r[:, :, None],
                                          ctx.targets[None, :, :, :2], dz[None])
         # 4. sight
-        possible = np.ones((n_b, n_h, n_j), dtype=bool)
-        for k in range(n_h):
-            for j in range(n_j):
-                if ctx.shadows[a][k][j]:
-                    possible[:, k, j] &= ~discs_in_shadow(c[:, k], r[:, k], ctx.shadows[a][k][j])
+        possible = ~ctx.shadows[a].hidden(c, r, n_j)
         if u.radar.range_max_m is not None:
             near = np.sqrt(x_lo + dz[None] ** 2)
             possible &= near <= u.radar.range_max_m
@@ -289,21 +286,26 @@ def branch_and_bound(
             best_x, best_f = np.asarray(warm_start, dtype=float).copy(), float(ev.objective[0])
 
     def consider(points: NDArray[np.float64]) -> None:
+        """Take the best feasible plan among ``points`` as incumbent if it is better; the
+        constraints are checked only for plans whose objective would improve it."""
         nonlocal best_x, best_f
-        ev = evaluate(window, points)
-        f = np.where(ev.feasible, ev.objective, math.inf)
-        i = int(np.argmin(f))
-        if f[i] < best_f:
-            best_x, best_f = points[i].copy(), float(f[i])
+        f = objective_values(window, points)
+        better = np.flatnonzero(f < best_f)
+        if not len(better):
+            return
+        ev = evaluate(window, points[better])
+        f_ok = np.where(ev.feasible, ev.objective, math.inf)
+        i = int(np.argmin(f_ok))
+        if f_ok[i] < best_f:
+            best_x, best_f = points[better[i]].copy(), float(f_ok[i])
 
-    lo_store = [lo0.reshape(1, -1)]
-    hi_store = [hi0.reshape(1, -1)]
+    store_lo = np.empty((1024, lo0.size))  # the boxes, grown by doubling; the heap holds rows
+    store_hi = np.empty((1024, lo0.size))
+    store_lo[0], store_hi[0] = lo0.ravel(), hi0.ravel()
+    n_stored = 1
     consider(((lo0 + hi0) / 2)[None])
     lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None])
     heap: list[tuple[float, int]] = []
-    n_stored = 1
-    flat_lo = lo0.reshape(1, -1)
-    flat_hi = hi0.reshape(1, -1)
     if not inf0[0]:
         heap.append((float(lb0[0]), 0))
     nodes = 0
@@ -350,27 +352,27 @@ def branch_and_bound(
             nodes += len(take)
             pending = taken_lb  # boxes off the heap but not yet replaced by their children
             idx = np.array(take)
-            if n_stored != len(flat_lo):
-                flat_lo = np.concatenate(lo_store)
-                flat_hi = np.concatenate(hi_store)
-                lo_store, hi_store = [flat_lo], [flat_hi]
-            plo, phi = flat_lo[idx], flat_hi[idx]
-            dim = branching_dimension(ctx, plo.reshape(-1, *shape), phi.reshape(-1, *shape))
+            plo, phi = store_lo[idx], store_hi[idx]
+            box_lo, box_hi = plo.reshape(-1, *shape), phi.reshape(-1, *shape)
+            consider(0.5 * (box_lo + box_hi))  # each branched box's centre, once
+            dim = branching_dimension(ctx, box_lo, box_hi)
             rows_i = np.arange(len(idx))
             mid = 0.5 * (plo[rows_i, dim] + phi[rows_i, dim])
             c_lo = np.concatenate([plo, plo])
             c_hi = np.concatenate([phi, phi])
             c_hi[rows_i, dim] = mid
             c_lo[len(idx) + rows_i, dim] = mid
-            box_lo, box_hi = c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape)
-            consider(0.5 * (box_lo + box_hi))
-            lb, infeasible = box_lower_bounds(ctx, box_lo, box_hi)
-            keep = ~infeasible & (lb < best_f)
-            lo_store.append(c_lo[keep])
-            hi_store.append(c_hi[keep])
+            lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape))
+            keep = np.flatnonzero(~infeasible & (lb < best_f))
+            if n_stored + len(keep) > len(store_lo):
+                grow = max(len(store_lo), len(keep))
+                store_lo = np.concatenate([store_lo, np.empty_like(store_lo[:grow])])
+                store_hi = np.concatenate([store_hi, np.empty_like(store_hi[:grow])])
+            store_lo[n_stored:n_stored + len(keep)] = c_lo[keep]
+            store_hi[n_stored:n_stored + len(keep)] = c_hi[keep]
             for i, lb_i in enumerate(lb[keep].tolist()):
                 heapq.heappush(heap, (lb_i, n_stored + i))
-            n_stored += int(keep.sum())
+            n_stored += len(keep)
             pending = math.inf
     except KeyboardInterrupt:
         termination = "interrupted"

@@ -153,6 +153,21 @@ def _packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.floa
     return out
 
 
+def _packed_distances(p: NDArray[np.float64], v: NDArray[np.float64], e: NDArray[np.float64],
+                      len2: NDArray[np.float64], nrm: NDArray[np.float64],
+                      off: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Signed distances from points ``p (..., 1, 2)`` to packed footprints ``(..., n, ...)``
+    (broadcast; the vertex axis n is reduced)."""
+    rel = p - v
+    t = np.clip((rel[..., 0] * e[..., 0] + rel[..., 1] * e[..., 1]) / len2, 0.0, 1.0)
+    dx = rel[..., 0] - t * e[..., 0]
+    dy = rel[..., 1] - t * e[..., 1]
+    d = np.sqrt((dx * dx + dy * dy).min(axis=-1))
+    side = p[..., 0] * nrm[..., 0] + p[..., 1] * nrm[..., 1] + off
+    inside = side.max(axis=-1) < 0
+    return np.where(inside, -d, d)
+
+
 def footprint_distances(xy: ArrayLike, buildings: Sequence[Building]) -> NDArray[np.float64]:
     """Signed distance ``(..., n_buildings)`` from ground points ``(..., 2)`` to each footprint:
     positive outside (Euclidean distance to the polygon), negative inside (minus the distance to
@@ -160,15 +175,17 @@ def footprint_distances(xy: ArrayLike, buildings: Sequence[Building]) -> NDArray
     p = np.asarray(xy, dtype=float)
     if not buildings:
         return np.zeros((*p.shape[:-1], 0))
+    return _packed_distances(p[..., None, None, :], *_packed_footprints(tuple(buildings)))
+
+
+def paired_footprint_distances(xy: ArrayLike, buildings: Sequence[Building],
+                               which: ArrayLike) -> NDArray[np.float64]:
+    """Signed distance ``(P,)`` from each point ``xy (P, 2)`` to its own footprint
+    ``buildings[which[p]]`` (same convention as :func:`footprint_distances`)."""
+    p = np.asarray(xy, dtype=float)
+    w = np.asarray(which, dtype=np.intp)
     v, e, len2, nrm, off = _packed_footprints(tuple(buildings))
-    rel = p[..., None, None, :] - v  # (..., H, n, 2)
-    t = np.clip((rel[..., 0] * e[..., 0] + rel[..., 1] * e[..., 1]) / len2, 0.0, 1.0)
-    dx = rel[..., 0] - t * e[..., 0]
-    dy = rel[..., 1] - t * e[..., 1]
-    d = np.sqrt((dx * dx + dy * dy).min(axis=-1))
-    side = p[..., None, None, 0] * nrm[..., 0] + p[..., None, None, 1] * nrm[..., 1] + off
-    inside = side.max(axis=-1) < 0
-    return np.where(inside, -d, d)
+    return _packed_distances(p[:, None, :], v[w], e[w], len2[w], nrm[w], off[w])
 
 
 def polygons_overlap(a: ArrayLike, b: ArrayLike, tol_m: float = 1e-9) -> bool:

@@ -245,16 +245,28 @@ def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
     return out
 
 
+def _rollout(window: Window, c: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    x0 = np.array([u.xy_m for u in window.uavs])[None]
+    th0 = np.array([u.heading_rad for u in window.uavs])[None]
+    return rollout_arrays(x0, th0, c[..., 0], c[..., 1], window.dt_s)
+
+
 def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     """Evaluate plans ``(U, H, 2)`` or a batch ``(B, U, H, 2)`` (the result always has a batch axis).
 
     See the module docstring for the equations and the integration rule.
     """
     c, _ = _as_batch(window, controls)
-    x0 = np.array([u.xy_m for u in window.uavs])[None]
-    th0 = np.array([u.heading_rad for u in window.uavs])[None]
-    xy, heading = rollout_arrays(x0, th0, c[..., 0], c[..., 1], window.dt_s)
+    xy, heading = _rollout(window, c)
     psi, info = measurement_information(window, xy)
     cov = propagate(window, info)
     obj, det = objective_from_cov(window, cov)
     return Evaluation(obj, _violations(window, c, xy, heading), xy, heading, psi, det, cov)
+
+
+def objective_values(window: Window, controls: ArrayLike) -> NDArray[np.float64]:
+    """Objective (1) ``(B,)`` alone — :func:`evaluate` without the constraint checks, for callers
+    that screen many plans and check only the promising ones."""
+    c, _ = _as_batch(window, controls)
+    xy, _ = _rollout(window, c)
+    return objective_from_cov(window, propagate(window, measurement_information(window, xy)[1]))[0]

@@ -275,3 +275,14 @@ def test_footprint_distances_against_dense_boundary_sampling(scenario):
         inside = points_in_polygon(q, fp)
         np.testing.assert_allclose(np.abs(d[:, h]), ref, atol=0.5)
         np.testing.assert_array_equal(d[:, h] < 0, inside)
+
+
+def test_paired_footprint_distances_pick_the_same_numbers(scenario):
+    from minlp_track.geometry import footprint_distances, paired_footprint_distances
+
+    rng = np.random.default_rng(5)
+    pts = rng.uniform(-50, 950, (300, 2))
+    which = rng.integers(0, len(scenario.buildings), 300)
+    full = footprint_distances(pts, scenario.buildings)
+    paired = paired_footprint_distances(pts, scenario.buildings, which)
+    assert np.array_equal(paired, full[np.arange(300), which])

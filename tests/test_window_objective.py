@@ -174,3 +174,13 @@ def test_controls_of_the_wrong_shape_are_refused(scenario):
     w = make_window(scenario, 2)
     with pytest.raises(ValueError, match=r"expected \(2, 5, 2\)"):
         evaluate(w, np.zeros((1, 5, 2)))
+
+
+def test_objective_values_is_the_evaluators_objective(scenario):
+    from minlp_track.objective import objective_values
+    from minlp_track.simulation import synthetic_window
+
+    w = synthetic_window(scenario, 2, 6)
+    lo, hi = w.control_bounds()
+    plans = np.random.default_rng(1).uniform(lo, hi, (50, *lo.shape))
+    assert np.array_equal(objective_values(w, plans), evaluate(w, plans).objective)
