@@ -244,12 +244,42 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
     return np.maximum(lb, 0.0), infeasible
 
 
-def branching_dimension(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[
-        np.intp]:
-    """For each box ``(N, U, H, 2)``, the flat index of the control to split: the one whose width
-    adds most to the position discs' radii."""
-    score = (hi - lo) * ctx.weights[None]
-    return np.argmax(score.reshape(len(lo), -1), axis=1)
+class PseudoCosts:
+    """Which control to split: the one with the largest expected bound gain, the usual
+    pseudo-cost rule of branch and bound. A split's *score* is the width it removes weighted by
+    how much it shrinks the position discs (:attr:`BoxContext.weights`); each dimension keeps the
+    mean bound gain per unit of score its past splits gave. Until a dimension has been split its
+    rate is the mean of the others', and every rate is floored at a tenth of the mean, so no
+    control is starved (in a 3-UAV window whose neighbours are out of reach until UAV 1's plan is
+    pinned down, this is what makes the search split UAV 1's controls first)."""
+
+    def __init__(self, ctx: BoxContext) -> None:
+        self.weights = ctx.weights.ravel()
+        self.gain = np.zeros(self.weights.size)
+        self.count = np.zeros(self.weights.size)
+
+    def rates(self) -> NDArray[np.float64]:
+        seen = self.count > 0
+        if not seen.any():
+            return np.ones_like(self.gain)
+        rate = np.where(seen, self.gain / np.maximum(self.count, 1), 0.0)
+        mean = float(rate[seen].mean())
+        if mean <= 0:
+            return np.ones_like(self.gain)
+        return np.maximum(np.where(seen, rate, mean), 0.1 * mean)
+
+    def choose(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[np.intp]:
+        """The flat index of the control to split, for each box ``(N, D)``."""
+        return np.argmax((hi - lo) * self.weights * self.rates(), axis=1)
+
+    def update(self, dim: NDArray[np.intp], lo: NDArray[np.float64], hi: NDArray[np.float64],
+               gain: NDArray[np.float64]) -> None:
+        """Record the bound gains ``(N,)`` of splitting boxes ``(N, D)`` at ``dim``."""
+        rows = np.arange(len(dim))
+        score = (hi[rows, dim] - lo[rows, dim]) * self.weights[dim]
+        ok = score > 0
+        np.add.at(self.gain, dim[ok], np.maximum(gain[ok], 0.0) / score[ok])
+        np.add.at(self.count, dim[ok], 1.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -309,6 +339,7 @@ def branch_and_bound(
     if not inf0[0]:
         heap.append((float(lb0[0]), 0))
     nodes = 0
+    costs = PseudoCosts(ctx)
     trace: list[tuple[float, float, float, int]] = []
     termination = "time limit"
     last_report = -math.inf
@@ -341,12 +372,13 @@ def branch_and_bound(
                 termination = "node limit"
                 break
             take: list[int] = []
-            taken_lb = math.inf
+            take_lb: list[float] = []
             while heap and len(take) < batch:
                 lb_i, i_box = heapq.heappop(heap)
                 if lb_i < best_f:
                     take.append(i_box)
-                    taken_lb = min(taken_lb, lb_i)
+                    take_lb.append(lb_i)
+            taken_lb = min(take_lb, default=math.inf)
             if not take:
                 continue
             nodes += len(take)
@@ -355,7 +387,7 @@ def branch_and_bound(
             plo, phi = store_lo[idx], store_hi[idx]
             box_lo, box_hi = plo.reshape(-1, *shape), phi.reshape(-1, *shape)
             consider(0.5 * (box_lo + box_hi))  # each branched box's centre, once
-            dim = branching_dimension(ctx, box_lo, box_hi)
+            dim = costs.choose(plo, phi)
             rows_i = np.arange(len(idx))
             mid = 0.5 * (plo[rows_i, dim] + phi[rows_i, dim])
             c_lo = np.concatenate([plo, plo])
@@ -363,6 +395,10 @@ def branch_and_bound(
             c_hi[rows_i, dim] = mid
             c_lo[len(idx) + rows_i, dim] = mid
             lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape))
+            parent = np.array(take_lb * 2)
+            lb = np.maximum(lb, parent)  # a child lies in its parent: the parent's bound holds too
+            pair = np.where(infeasible, math.inf, lb).reshape(2, -1).min(axis=0)
+            costs.update(dim, plo, phi, np.minimum(pair, best_f) - parent[: len(idx)])
             keep = np.flatnonzero(~infeasible & (lb < best_f))
             if n_stored + len(keep) > len(store_lo):
                 grow = max(len(store_lo), len(keep))
