@@ -1,12 +1,20 @@
-"""Gap and time against the horizon and the number of UAVs, literal vs tightened formulation.
+"""Certified gap and time against the horizon and the number of UAVs in the window.
 
-Run: ``python -m benchmarks.bench_gap [--time-limit S] [--horizons 1,2,3,5] [--uavs 1,2,3]``
+Run: ``python -m benchmarks.bench_gap [--time-limit S] [--horizons 1,2,3,5] [--uavs 1,2,3]
+[--scip] [--long-horizon 5 --long-time-limit 300]``
 
-Windows: UAV 1's window at step 5 of a closed-loop run of the default scenario (seed 0), or with
-``--synthetic`` the window of all first N UAVs at their file starts. For each
-window: the heuristic (default settings), the information bound, and SCIP on the literal and on
-the tightened model, each warm-started with the heuristic's plan and given the same time limit.
-The gap is the heuristic's, to the best certified bound of the row.
+Windows: with one UAV, UAV 1's window at step 5 of a closed-loop run of the default scenario
+(seed 0); with N > 1, the window of all first N UAVs at their file starts
+(:func:`minlp_track.simulation.synthetic_window`: UAV 1's picture holds all six targets, so much of
+its objective is out of every plan's reach — the "reducible" column is the gap relative to the part
+a plan can change, ``(heuristic - bound) / (no-information objective - bound)``).
+
+For each window: the heuristic (default settings), the information bound, the branch and bound on
+the controls twice — to a 1 % certified gap (its wall time is the time to certify 1 %) and to
+0.1 % or the time limit — and, with ``--scip``, SCIP on the literal and on the tightened model,
+each warm-started with the heuristic's plan and given the same time limit. The heuristic's gap is
+to the best certified bound of the row. ``--long-horizon H`` adds one row for that horizon with
+``--long-time-limit`` for the branch and bound ("what H = 5 reaches in 300 s").
 """
 
 from __future__ import annotations
@@ -18,51 +26,83 @@ import numpy as np
 
 from minlp_track import default_scenario
 from minlp_track.bounds import information_bound
-from minlp_track.exact import relative_gap, solve_scip
+from minlp_track.branch_bound import branch_and_bound
+from minlp_track.exact import MethodResult, relative_gap, solve_scip
+from minlp_track.objective import no_information_objective
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.window import Window
 
 from .harness import machine
+
+
+def _window(n: int, h: int, step: int) -> Window:
+    sc = default_scenario()
+    opts = LoopOptions(horizon_steps=h)
+    return synthetic_window(sc, n, step, opts) if n > 1 else window_at(sc, 1, step, 0, options=opts)
+
+
+def _bb_cell(r: MethodResult) -> str:
+    gap = relative_gap(r.objective, r.bound)
+    return (f"{r.termination}, {r.wall_s:.2f} s, {r.nodes} boxes, gap "
+            f"{'-' if gap is None else f'{100 * gap:.3g} %'}")
+
+
+def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str],
+        pad: bool = False) -> None:
+    w = _window(n, h, step)
+    heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
+    start = heur.controls if heur.feasible else None
+    ib = information_bound(w).bound
+    bb1, _ = branch_and_bound(w, time_limit, 1e-2, start)
+    bb2, _ = branch_and_bound(w, time_limit, 1e-3, start)
+    bounds = [ib, bb1.bound or 0.0, bb2.bound or 0.0]
+    incumbents = [heur.objective, bb1.objective or np.inf, bb2.objective or np.inf]
+    cells = []
+    for tight in (False, True) if scip else ():
+        t0 = time.perf_counter()
+        r = solve_scip(w, time_limit, warm_start=start, tight=tight)
+        wall = time.perf_counter() - t0
+        if r.bound_certified and r.bound is not None:
+            bounds.append(r.bound)
+        if r.objective is not None and r.solution != "fails the window's check":
+            incumbents.append(r.objective)
+        cells.append(f"{'-' if r.bound is None else f'{r.bound:.5g}'} ({r.termination}, {wall:.0f} s, "
+                     f"{r.nodes} nodes)")
+    best = max(bounds)
+    gap = relative_gap(heur.objective, best)
+    free = no_information_objective(w)
+    reducible = (heur.objective - best) / (free - best) if free > best else 0.0
+    better = min(incumbents) < heur.objective * (1 - 1e-9)
+    line = (f"| {w.n_uavs} | {h} | {w.n_controls} | {heur.objective:.6g} | {ib:.5g} | {_bb_cell(bb1)} "
+            f"| {_bb_cell(bb2)} | " + (" | ".join(cells) + " | " if cells else "")
+            + ("- | - | " if pad and not cells else "") + f"{best:.6g} | {100 * gap:.3g} % | {100 * reducible:.3g} % | {'yes' if better else 'no'} |")
+    out.append(line)
+    print(line, flush=True)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--horizons", default="1,2,3,5")
-    ap.add_argument("--uavs", default="1")
+    ap.add_argument("--uavs", default="1,2,3")
     ap.add_argument("--step", type=int, default=5)
-    ap.add_argument("--synthetic", action="store_true",
-                    help="windows of all first N UAVs from the file starts (simulation.synthetic_window)")
+    ap.add_argument("--scip", action="store_true", help="also SCIP on the literal and tightened models")
+    ap.add_argument("--long-horizon", type=int, default=None)
+    ap.add_argument("--long-time-limit", type=float, default=300.0)
     args = ap.parse_args()
-    sc = default_scenario()
-    print(f"## Gap against horizon and UAVs (SCIP time limit {args.time_limit:g} s)\n")
+    print(f"## Certified gap against horizon and UAVs (time limit {args.time_limit:g} s per method)\n")
     print(f"machine: {machine()}\n")
-    print("| UAVs in run | UAVs in window | H | targets | heuristic | info bound "
-          "| SCIP literal: bound (status) | SCIP tightened: bound (status) | best bound "
-          "| heuristic gap | SCIP found better |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    scip_head = "SCIP literal: bound (status) | SCIP tightened: bound (status) | " if args.scip else ""
+    print("| UAVs in window | H | controls | heuristic | info bound | B&B to 1 % | B&B to 0.1 % | "
+          + scip_head + "best bound | heuristic gap | of reducible | better plan found |")
+    print("|---|---|---|---|---|---|---|" + ("---|---|" if args.scip else "") + "---|---|---|---|")
+    out: list[str] = []
     for n in (int(v) for v in args.uavs.split(",")):
         for h in (int(v) for v in args.horizons.split(",")):
-            opts = LoopOptions(horizon_steps=h)
-            w = (synthetic_window(sc, n, args.step, opts) if args.synthetic
-                 else window_at(sc, n, args.step, 0, options=opts))
-            heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
-            ib = information_bound(w).bound
-            rows = []
-            for tight in (False, True):
-                t0 = time.perf_counter()
-                r = solve_scip(w, args.time_limit, warm_start=heur.controls if heur.feasible else None,
-                               tight=tight)
-                rows.append((r, time.perf_counter() - t0))
-            best = max([ib] + [r.bound for r, _ in rows if r.bound_certified and r.bound is not None])
-            better = any(r.objective is not None and r.objective < heur.objective * (1 - 1e-6)
-                         for r, _ in rows)
-            cells = [f"{'-' if r.bound is None else f'{r.bound:.4g}'} ({r.termination}, {wall:.0f} s, "
-                     f"{r.nodes} nodes)" for r, wall in rows]
-            gap = relative_gap(heur.objective, best)
-            print(f"| {n} | {w.n_uavs} | {h} | {w.n_targets} | {heur.objective:.4g} | {ib:.4g} "
-                  f"| {cells[0]} | {cells[1]} | {best:.4g} | {100 * gap:.1f} % "
-                  f"| {'yes' if better else 'no'} |", flush=True)
+            row(n, h, args.step, args.time_limit, args.scip, out)
+    if args.long_horizon is not None:
+        row(1, args.long_horizon, args.step, args.long_time_limit, False, out, pad=args.scip)
 
 
 if __name__ == "__main__":

@@ -225,11 +225,13 @@ def cmd_export(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if not out.is_dir():
         raise CliError(f"--out {args.out}: directory does not exist")
+    if args.time_limit <= 0:
+        raise CliError(f"--time-limit {args.time_limit}: must be > 0")
     win = _window_from_args(args)
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
     try:
-        row = export_window(win, name, out, args.seed)
+        row = export_window(win, name, out, args.seed, args.time_limit)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
@@ -386,6 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     _window_arguments(p, "export")
     p.add_argument("--name", help="instance name (default: from the window)")
     p.add_argument("--out", default="models/instances", help="directory (default models/instances)")
+    p.add_argument("--time-limit", type=float, default=60.0,
+                   help="branch and bound time for the table's certified dual bound, in s (default 60)")
     p.set_defaults(func=cmd_export)
 
     p = sub.add_parser("experiment", help="the paper's experiment: runs x UAV counts, results as NetCDF")

@@ -12,11 +12,13 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import io
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from .bounds import information_bound
+from .branch_bound import branch_and_bound
 from .fileio import atomic_files, atomic_path
 from .formulations.pyomo_literal import FormulationOptions, build_model
 from .planning import NelderMeadPlanner
@@ -27,10 +29,15 @@ COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", 
            "constraints", "primal", "primal_source", "dual", "dual_source", "date")
 
 
-def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0) -> dict[str, str]:
+def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
+                  time_limit_s: float = 60.0, gap_tol: float = 1e-4) -> dict[str, str]:
     """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms`` and
     ``name.window.json`` into ``out_dir`` and update its ``bounds.csv`` row (replacing an older
-    row of the same name). Returns the table row."""
+    row of the same name). Returns the table row.
+
+    The primal value is the better of the heuristic's plan and the branch and bound's incumbent
+    (both re-checked by the evaluator); the dual is the best certified bound of the information
+    bound and the branch and bound (run for ``time_limit_s`` or to ``gap_tol``)."""
     import pyomo.environ as pyo
 
     out = Path(out_dir)
@@ -46,15 +53,28 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0)
     window.save(out / f"{name}.window.json")
     plan = NelderMeadPlanner().plan(window, np.random.default_rng(seed))
     bound = information_bound(window)
+    # the exported model leaves out the window's closed-loop additions (arcs between samples, area,
+    # terminal loiter), so its dual bound must come from the same relaxation
+    as_exported = replace(window, area_m=None, terminal_loiter=False, arc_substeps=0)
+    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, plan.controls if plan.feasible else None)
+    primal, primal_source = (plan.objective, f"minlp-track nelder-mead (seed {seed}), re-checked") \
+        if plan.feasible else (None, "")
+    if bb.objective is not None and (primal is None or bb.objective < primal):
+        primal, primal_source = bb.objective, ("minlp-track branch and bound incumbent, re-checked "
+                                               "(without the closed-loop additions)")
+    dual, dual_source = bound.bound, "minlp-track information bound (certified)"
+    if bb.bound is not None and bb.bound > dual:
+        dual = bb.bound
+        dual_source = (f"minlp-track branch and bound on the controls (certified; {bb.termination} "
+                       f"after {bb.wall_s:.0f} s)")
     free = [v for v in model.component_data_objects(pyo.Var) if not v.fixed]
     row = {
         "instance": name, "sense": "min", "uavs": str(window.n_uavs), "targets": str(window.n_targets),
         "horizon_steps": str(window.horizon_steps),
         "binaries": str(sum(v.is_binary() for v in free)), "variables": str(len(free)),
         "constraints": str(sum(1 for _ in model.component_data_objects(pyo.Constraint, active=True))),
-        "primal": f"{plan.objective:.10g}" if plan.feasible else "",
-        "primal_source": f"minlp-track nelder-mead (seed {seed}), re-checked" if plan.feasible else "",
-        "dual": f"{bound.bound:.10g}", "dual_source": "minlp-track information bound (certified)",
+        "primal": "" if primal is None else f"{primal:.10g}", "primal_source": primal_source,
+        "dual": f"{dual:.10g}", "dual_source": dual_source,
         "date": dt.date.today().isoformat(),
     }
     table = out / TABLE

@@ -15,6 +15,7 @@ from .bounds import information_bound
 from .branch_bound import branch_and_bound
 from .exact import MethodResult, from_plan, relative_gap, solve_casadi, solve_scip
 from .fileio import atomic_path
+from .objective import no_information_objective
 from .planning import NelderMeadPlanner
 from .window import Window
 
@@ -40,6 +41,17 @@ class GapReport:
         """The heuristic's gap to the best certified bound."""
         return relative_gap(self.heuristic.objective, self.best_bound)
 
+    @property
+    def reducible_gap(self) -> float | None:
+        """The heuristic's gap as a share of what any plan can change: (incumbent − bound) /
+        (no-information objective − bound). Much of a window's objective can be out of every
+        plan's reach (targets no UAV can see), which makes the plain gap look small."""
+        best, inc = self.best_bound, self.heuristic.objective
+        if best is None or inc is None:
+            return None
+        free = no_information_objective(self.window)
+        return (inc - best) / (free - best) if free > best else 0.0
+
     def table(self) -> str:
         best = self.best_bound
         head = (f"window: {self.window.uavs[0].name} at step {self.window.step}, "
@@ -61,6 +73,10 @@ class GapReport:
         lines.append(f"best certified bound: {'-' if best is None else f'{best:.6g}'};  heuristic gap "
                      f"(incumbent - bound) / |incumbent| = "
                      f"{'-' if gap is None else f'{100 * gap:.2f} %'}")
+        share = self.reducible_gap
+        if share is not None:
+            lines.append(f"of what a plan can change (no-information objective "
+                         f"{no_information_objective(self.window):.6g} - bound): {100 * share:.2f} %")
         notes = [f"  {m.name}: {m.message}" for m in self.methods if m.message]
         return "\n".join([*lines, "", "notes:", *notes])
 
@@ -72,7 +88,9 @@ class GapReport:
                            "uavs": self.window.n_uavs, "targets": self.window.n_targets,
                            "horizon_steps": self.window.horizon_steps},
                 "methods": [{k: clean(v) for k, v in m.to_dict().items()} for m in self.methods],
-                "best_bound": clean(self.best_bound), "gap": clean(self.gap)}
+                "best_bound": clean(self.best_bound), "gap": clean(self.gap),
+                "gap_of_reducible": clean(self.reducible_gap),
+                "no_information_objective": no_information_objective(self.window)}
 
     def save_json(self, path: str | Path) -> Path:
         with atomic_path(path) as tmp:

@@ -74,7 +74,12 @@ def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path
 
 
 def test_gap_report_orders_bound_incumbent_heuristic(tiny):
-    rep = run_gap(tiny, time_limit_s=3.0)
+    rep = run_gap(tiny, time_limit_s=3.0, gap_tol=1e-3)
+    bb = next(m for m in rep.methods if m.name.startswith("branch and bound"))
+    assert bb.bound_certified and bb.termination in ("gap limit", "optimal")
+    assert rep.best_bound == pytest.approx(max(m.bound for m in rep.methods if m.bound_certified))
+    assert rep.gap <= 1e-3 + 1e-12  # the heuristic is the optimum of this tiny window, certified
+    assert 0.0 <= rep.reducible_gap <= 1.0
     best = rep.best_bound
     assert best is not None and best <= rep.heuristic.objective + 1e-12
     for m in rep.methods:
@@ -98,6 +103,8 @@ def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
 def test_gap_refuses_bad_input(capsys, tmp_path):
     assert main(["gap", "--time-limit", "0", "--no-scip"]) == 2
     assert "--time-limit 0.0: must be > 0" in capsys.readouterr().err
+    assert main(["gap", "--gap-tol", "1.5", "--no-scip"]) == 2
+    assert "--gap-tol 1.5: must be in [0, 1)" in capsys.readouterr().err
     assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
     assert "cannot be read" in capsys.readouterr().err
 
