@@ -76,7 +76,8 @@ def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str]
     better = min(incumbents) < heur.objective * (1 - 1e-9)
     line = (f"| {w.n_uavs} | {h} | {w.n_controls} | {heur.objective:.6g} | {ib:.5g} | {_bb_cell(bb1)} "
             f"| {_bb_cell(bb2)} | " + (" | ".join(cells) + " | " if cells else "")
-            + ("- | - | " if pad and not cells else "") + f"{best:.6g} | {100 * gap:.3g} % | {100 * reducible:.3g} % | {'yes' if better else 'no'} |")
+            + ("- | - | " if pad and not cells else "")
+            + f"{best:.6g} | {100 * gap:.3g} % | {100 * reducible:.3g} % | {'yes' if better else 'no'} |")
     out.append(line)
     print(line, flush=True)
 

@@ -122,10 +122,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
     planner: Any = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
-    if args.planner == "exact":
-        from .exact import ScipPlanner
+    if args.planner != "heuristic":
+        from .exact import ExactPlanner
 
-        planner = ScipPlanner(args.exact_time_limit, heuristic=planner)
+        if args.exact_time_limit <= 0:
+            raise CliError(f"--exact-time-limit {args.exact_time_limit}: must be > 0")
+        planner = ExactPlanner(args.planner, args.exact_time_limit, heuristic=planner)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
@@ -341,10 +343,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
-    p.add_argument("--planner", choices=("heuristic", "exact"), default="heuristic",
-                   help="exact: SCIP warm-started with the heuristic, the better plan flown")
+    p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic",
+                   help="scip / bnb: SCIP or the branch and bound on the controls (to a 1 %% gap), "
+                        "warm-started with the heuristic, the better plan flown")
     p.add_argument("--exact-time-limit", type=float, default=10.0,
-                   help="SCIP time limit per plan with --planner exact (default 10 s)")
+                   help="time limit per plan of --planner scip / bnb (default 10 s)")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
     p.add_argument("--json", metavar="FILE", help="the run's numbers as JSON")
@@ -399,12 +402,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=_int_at_least("--steps", 1), help="steps per run (default: scenario)")
     p.add_argument("--seed", type=int, default=0, help="root seed (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--planner", choices=("heuristic", "exact"), default="heuristic")
+    p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic")
     p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
-    p.add_argument("--exact-time-limit", type=float, default=10.0, help="SCIP s per plan (--planner exact)")
+    p.add_argument("--exact-time-limit", type=float, default=10.0, help="s per plan (--planner scip / bnb)")
     p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_int_at_least("--workers", 1),

@@ -323,28 +323,51 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
                         objective, local_value, False, wall, None, version, message, controls)
 
 
-@dataclass(frozen=True)
-class ScipPlanner:
-    """A :class:`~minlp_track.planning.Planner` that plans with SCIP, so the exact solver can fly
-    the closed loop: the heuristic first (its plan is SCIP's warm start and the fallback), then
-    SCIP for ``time_limit_s``; the better plan *as re-checked by the window's evaluator* is
-    returned (SCIP's plan must also pass the window's stricter checks)."""
+EXACT_METHODS = ("scip", "bnb")
 
+
+@dataclass(frozen=True)
+class ExactPlanner:
+    """A :class:`~minlp_track.planning.Planner` that plans with an exact method, so it can fly the
+    closed loop: the heuristic first (its plan is the warm start and the fallback), then
+    ``method`` — ``"scip"`` (:func:`solve_scip`) or ``"bnb"``
+    (:func:`minlp_track.branch_bound.branch_and_bound`, stopping at ``gap_tol``) — for
+    ``time_limit_s``; the better plan *as re-checked by the window's evaluator* is returned (the
+    exact plan must also pass the window's stricter checks)."""
+
+    method: str = "scip"
     time_limit_s: float = 10.0
     heuristic: Any = None  # a Planner; default NelderMeadPlanner()
-    name: str = "scip"
+    gap_tol: float = 1e-2
+
+    def __post_init__(self) -> None:
+        if self.method not in EXACT_METHODS:
+            raise ValueError(f"method = {self.method!r}: must be one of {', '.join(EXACT_METHODS)}")
+        if not self.time_limit_s > 0:
+            raise ValueError(f"time_limit_s = {self.time_limit_s!r}: must be > 0")
+
+    @property
+    def name(self) -> str:
+        return self.method
 
     def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
+        from .branch_bound import branch_and_bound
         from .planning import NelderMeadPlanner, result_from_evaluation
 
         t0 = time.perf_counter()
         first = (self.heuristic or NelderMeadPlanner()).plan(window, rng)
-        exact = solve_scip(window, self.time_limit_s, warm_start=first.controls if first.feasible else None)
+        start = first.controls if first.feasible else None
+        if self.method == "scip":
+            exact = solve_scip(window, self.time_limit_s, warm_start=start)
+        else:
+            exact = branch_and_bound(window, self.time_limit_s, self.gap_tol, start)[0]
         wall = time.perf_counter() - t0
+        label = exact.name.split(" (")[0]
         if (exact.controls is not None and exact.solution in ("feasible", "globally optimal")
                 and (not first.feasible or (exact.objective or math.inf) < first.objective)):
             return result_from_evaluation(self.name, window, exact.controls, first.evaluations, wall,
-                                          f"SCIP {exact.termination}; bound {exact.bound}")
+                                          f"{label}: {exact.termination}; bound {exact.bound}")
         return PlanResult(self.name, first.status, first.objective, first.violations, first.controls,
                           first.xy, first.evaluations, wall,
-                          f"heuristic plan kept (SCIP {exact.termination}, {exact.solution})")
+                          f"heuristic plan kept ({label}: {exact.termination}, {exact.solution}; "
+                          f"bound {exact.bound})")

@@ -64,8 +64,8 @@ class ExperimentSpec:
             raise ValueError(f"runs = {self.runs!r}: must be >= 1")
         if self.steps < 1:
             raise ValueError(f"steps = {self.steps!r}: must be >= 1")
-        if self.planner not in ("heuristic", "exact"):
-            raise ValueError(f"planner = {self.planner!r}: must be 'heuristic' or 'exact'")
+        if self.planner not in ("heuristic", "scip", "bnb"):
+            raise ValueError(f"planner = {self.planner!r}: must be 'heuristic', 'scip' or 'bnb'")
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
@@ -117,10 +117,10 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
     spec = spec_from_json(spec_json)
     scenario = scenario_from_dict(tomllib.loads(scenario_toml), "<experiment scenario>")
     planner: Any = NelderMeadPlanner(starts=spec.starts, max_evaluations=spec.evaluations)
-    if spec.planner == "exact":
-        from .exact import ScipPlanner
+    if spec.planner != "heuristic":
+        from .exact import ExactPlanner
 
-        planner = ScipPlanner(spec.exact_time_limit_s, heuristic=planner)
+        planner = ExactPlanner(spec.planner, spec.exact_time_limit_s, heuristic=planner)
     run = simulate(scenario, n_uavs, spec.steps, seed, planner, LoopOptions(horizon_steps=spec.horizon_steps),
                    random_starts=True)
     metric = paper_metric(run.det_uav, spec.large_det_m4)

@@ -176,16 +176,20 @@ def test_ipopt_options_file():
     assert opts["max_iter"] == 3000 and opts["mu_strategy"] == "adaptive"
 
 
-def test_scip_can_plan_in_the_closed_loop(tiny):
+@pytest.mark.parametrize("method", ["scip", "bnb"])
+def test_exact_methods_can_plan_in_the_closed_loop(tiny, method):
     from minlp_track import load_scenario
-    from minlp_track.exact import ScipPlanner
+    from minlp_track.exact import ExactPlanner
     from minlp_track.simulation import simulate
 
     sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
-    planner = ScipPlanner(time_limit_s=2.0, heuristic=NelderMeadPlanner(starts=3, max_evaluations=150))
+    cheap = NelderMeadPlanner(starts=3, max_evaluations=150)
+    planner = ExactPlanner(method, time_limit_s=2.0, heuristic=cheap)
     run = simulate(sc, 1, 2, seed=0, planner=planner, options=LoopOptions(horizon_steps=1))
     assert run.building_entries == 0
     assert all(s == "feasible" for row in run.plan_status for s in row)
     res = planner.plan(tiny, np.random.default_rng(0))
-    heur = NelderMeadPlanner(starts=3, max_evaluations=150).plan(tiny, np.random.default_rng(0))
+    heur = cheap.plan(tiny, np.random.default_rng(0))
     assert res.objective <= heur.objective * (1 + 1e-12)
+    with pytest.raises(ValueError, match="method = 'cplex'"):
+        ExactPlanner("cplex")
