@@ -25,10 +25,15 @@ Argument
 4. *Where no UAV can see.* If every point a UAV can reach at step k lies in the *shadow* of one
    building as seen from a target's predicted position, :math:`\psi = 0` there for every plan.
    For a building taller than the flight altitude the segment test is planar: a point p is in the
-   shadow of footprint P from t iff the ray t→p passes through P before reaching p. Sufficient,
-   and what we check: the reachable disc lies strictly inside the angular wedge that P subtends
-   at t, and keeps a positive distance from conv({t} ∪ P) (the points a ray from t reaches before
-   it leaves P's near side). Then that (UAV, step, target) contributes no information.
+   shadow of footprint P from t iff the segment t→p meets P. Sufficient, and what we check: the
+   reachable disc lies strictly inside the angular wedge that P subtends at t (so the ray from t
+   through each of its points meets P), and keeps a positive distance from every *front
+   triangle* (t, a, b) over an edge [a, b] of P that faces t. Along a ray of the wedge, the
+   points before the ray enters P are exactly those in the front triangle of the edge it enters
+   through; a point outside all of them is inside P or beyond its near side, so the segment from
+   t meets P. (Points inside P are hidden too: the evaluator's segment test counts a segment
+   that starts inside a building as blocked.) Then that (UAV, step, target) contributes no
+   information.
 
 5. *Who cannot talk.* A neighbour's information counts only within the planning UAV's radius; if
    their reachable discs are farther apart than that, it contributes none.
@@ -74,24 +79,28 @@ def reachable_discs(window: Window) -> tuple[NDArray[np.float64], NDArray[np.flo
 
 @dataclass(frozen=True, eq=False)
 class Shadow:
-    """What a footprint hides from a ground point t (module docstring, point 4): the wedge of
-    directions ``[lo, hi]`` (rad, measured from ``axis``) it subtends at t, and the hull
-    conv({t} ∪ P) a ray from t crosses before it leaves P's near side."""
+    """What a footprint P hides from a ground point t (module docstring, point 4): the wedge of
+    directions ``[lo, hi]`` (rad, measured from ``axis``) it subtends at t, and the *front*
+    triangles (t, a, b) over the edges [a, b] of P that face t — the points of the wedge a ray
+    from t reaches before it enters P."""
 
     target_xy: NDArray[np.float64]
     axis: NDArray[np.float64]
     lo: float
     hi: float
-    hull: Building
+    front: tuple[Building, ...]
 
 
 def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) -> Shadow | None:
     """The :class:`Shadow` of ``footprint`` seen from ``target_xy`` (None if it proves nothing:
     the footprint surrounds t or subtends half a turn or more)."""
-    from scipy.spatial import ConvexHull
+    from .geometry import polygon_area
 
     t = np.asarray(target_xy, dtype=float)
-    rel = np.asarray(footprint, dtype=float) - t
+    fp = np.asarray(footprint, dtype=float)
+    if polygon_area(fp) < 0:
+        fp = fp[::-1]  # counter-clockwise: the interior on the left of each edge
+    rel = fp - t
     axis = rel.mean(axis=0)
     if np.linalg.norm(axis) == 0:
         return None
@@ -99,9 +108,12 @@ def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) ->
     lo, hi = float(ang.min()), float(ang.max())
     if hi - lo >= math.pi:
         return None
-    pts = np.vstack([footprint, t])
-    hull = pts[ConvexHull(pts).vertices]
-    return Shadow(t, axis, lo, hi, Building("hull", tuple(map(tuple, hull)), 1.0))
+    front = []
+    for a, b in zip(fp, np.roll(fp, -1, axis=0), strict=True):
+        e = b - a
+        if e[1] * (t[0] - a[0]) - e[0] * (t[1] - a[1]) > 0:  # t strictly outside this edge's line
+            front.append(Building("front", (tuple(b), tuple(a), tuple(t)), 1.0))  # CCW
+    return Shadow(t, axis, lo, hi, tuple(front))
 
 
 def discs_in_shadow(centres: NDArray[np.float64], radii: NDArray[np.float64],
@@ -146,7 +158,8 @@ def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
 @dataclass(frozen=True, eq=False)
 class ShadowSet:
     """One UAV's shadows over a window, stacked for a vectorised test: shadow s hides discs of
-    step ``step[s]`` from target ``target[s]``."""
+    step ``step[s]`` from target ``target[s]``; ``front[s]`` indexes its front triangles in
+    ``triangles`` (padded by repeating one)."""
 
     step: NDArray[np.intp]
     target: NDArray[np.intp]
@@ -154,17 +167,25 @@ class ShadowSet:
     axis: NDArray[np.float64]  # (S, 2)
     lo: NDArray[np.float64]
     hi: NDArray[np.float64]
-    hulls: tuple[Building, ...]
+    front: NDArray[np.intp]  # (S, T)
+    triangles: tuple[Building, ...]
 
     @classmethod
     def of(cls, per_step: list[list[list[Shadow]]]) -> ShadowSet:
         flat = [(k, j, s) for k, per_j in enumerate(per_step) for j, ss in enumerate(per_j) for s in ss]
+        tris: list[Building] = []
+        n_t = max((len(f[2].front) for f in flat), default=1)
+        front = np.zeros((len(flat), max(n_t, 1)), dtype=np.intp)
+        for i, (_, _, s) in enumerate(flat):
+            ids = list(range(len(tris), len(tris) + len(s.front)))
+            tris.extend(s.front)
+            front[i] = (ids + [ids[-1]] * (front.shape[1] - len(ids))) if ids else -1
         return cls(np.array([f[0] for f in flat], dtype=np.intp),
                    np.array([f[1] for f in flat], dtype=np.intp),
                    np.array([f[2].target_xy for f in flat]).reshape(-1, 2),
                    np.array([f[2].axis for f in flat]).reshape(-1, 2),
                    np.array([f[2].lo for f in flat]), np.array([f[2].hi for f in flat]),
-                   tuple(f[2].hull for f in flat))
+                   front, tuple(tris))
 
     def hidden(self, centres: NDArray[np.float64], radii: NDArray[np.float64],
                n_targets: int) -> NDArray[np.bool_]:
@@ -183,8 +204,13 @@ class ShadowSet:
                          ax[:, 0] * d[..., 0] + ax[:, 1] * d[..., 1])
         half = np.arcsin(np.clip(r / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
         n_i, s_i = np.nonzero((dist > r) & (a_c - half > self.lo) & (a_c + half < self.hi))
-        if len(n_i):  # the hull distance only where the wedge test passed (it is the costly part)
-            ok = paired_footprint_distances(c[n_i, s_i], self.hulls, s_i) > r[n_i, s_i]
+        if len(n_i):  # the front distances only where the wedge test passed (the costly part)
+            ok = np.ones(len(n_i), dtype=bool)
+            for col in range(self.front.shape[1]):
+                tri = self.front[s_i, col]
+                has = tri >= 0
+                ok[has] &= paired_footprint_distances(c[n_i[has], s_i[has]], self.triangles,
+                                                      tri[has]) > r[n_i[has], s_i[has]]
             out[n_i[ok], self.step[s_i[ok]], self.target[s_i[ok]]] = True
         return out
 
