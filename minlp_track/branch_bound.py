@@ -35,11 +35,19 @@ Bounding a box
    With :math:`\alpha = 1/\underline a`, :math:`\beta = 1/\underline b`,
    :math:`R^{-1} \preceq \alpha e_re_r^\top + \beta e_te_t^\top`.
 3. *From where.* If the disc of radius r around c keeps a distance d > r from the target, the
-   bearing differs from the centre's by at most :math:`\epsilon` with :math:`\sin\epsilon = r/d`,
-   and :math:`\|A(\phi) - A(\phi_c)\|_2 = |\alpha - \beta|\,|\sin(\phi - \phi_c)|` for
-   :math:`A(\phi) = \alpha e_r e_r^\top + \beta e_te_t^\top`, so
-   :math:`R^{-1} \preceq A(\phi_c) + |\alpha-\beta|(r/d)\,I`; otherwise (or when that is worse)
-   :math:`R^{-1} \preceq \max(\alpha,\beta) I`.
+   bearing differs from the centre's by at most :math:`\epsilon` with :math:`\sin\epsilon = r/d`.
+   Write :math:`A(\phi) = \sigma I + \Delta\,u(\phi)u(\phi)^\top` (:math:`\sigma = \min(\alpha,
+   \beta)`, :math:`\Delta = |\alpha-\beta|`, u the direction of the larger information, within
+   :math:`\epsilon` of its direction :math:`u_c` at the centre). For every :math:`\mu > 0`,
+   :math:`uu^\top \preceq (1+\mu)u_cu_c^\top + m_2\,u_c^\perp u_c^{\perp\top}` with
+   :math:`m_2 = \sin^2\epsilon\,(1+\mu)/(\mu + \sin^2\epsilon)` (the 2×2 condition
+   :math:`\cos^2\delta/(1+\mu) + \sin^2\delta/m_2 \le 1` is tightest at :math:`|\delta| = \epsilon`),
+   so :math:`R^{-1} \preceq \sigma I + \Delta((1+\mu)u_cu_c^\top + m_2 u_c^\perp u_c^{\perp\top})`;
+   :math:`\mu \to 0` is the isotropic :math:`\max(\alpha,\beta) I` (also used when d ≤ r). The
+   :math:`\mu` of a fixed grid with the least determinant is taken. (Adding :math:`\Delta\sin\epsilon
+   \, I` instead, as a first version did, over-states the small information by
+   :math:`\Delta\sin\epsilon`: near overhead, where the tangential information is ten times the
+   radial, that was +70 % for a 0.85 m disc at 16 m.)
 4. *Whether it can see.* ψ = 0 where the disc is proved hidden (the shadow test of
    :mod:`minlp_track.bounds`), out of radar range, or — for a neighbour — out of the planning
    UAV's comms reach; ψ ≤ 1 elsewhere.
@@ -81,6 +89,7 @@ from .sensing import RHO2_FLOOR_M2
 from .window import Window
 
 INFO_CAP = 1e12
+MU_GRID = tuple(float(v) for v in np.geomspace(1e-4, 10.0, 25))
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,12 +201,32 @@ def dominating_information(radar: Radar, centre: NDArray[np.float64], radius: ND
     with np.errstate(divide="ignore"):
         alpha = np.minimum(np.where(a_var > 0, 1.0 / a_var, np.inf), INFO_CAP)
         beta = np.minimum(np.where(b_var > 0, 1.0 / b_var, np.inf), INFO_CAP)
-    sin_eps = np.where(dist > rr, rr / np.where(dist > 0, dist, 1.0), 1.0)
-    rotated = sin_eps < 0.5  # else the isotropic bound is the smaller one, roughly
+    # point 3: A(phi) = small I + delta u(phi) u(phi)^T with u the direction of the larger
+    # information, within eps of its direction u_c at the centre. For every mu > 0,
+    # u u^T <= (1 + mu) u_c u_c^T + m2(mu) u_c' u_c'^T with m2 = s^2 (1 + mu) / (mu + s^2),
+    # s = sin(eps) (the 2 x 2 condition is tightest at |phi - phi_c| = eps); mu -> 0 is the
+    # isotropic bound. Take the mu of a fixed grid with the least determinant.
+    s2 = np.where(dist > rr, (rr / np.where(dist > 0, dist, 1.0)) ** 2, 1.0)
+    big, small = np.maximum(alpha, beta), np.minimum(alpha, beta)
+    delta = big - small
+    best_det = big * big  # mu = 0: isotropic
+    best_mu = np.zeros_like(big)
+    best_m2 = np.ones_like(big)
+    for mu in MU_GRID:
+        m2 = s2 * (1.0 + mu) / (mu + s2)
+        det = (big + delta * mu) * (small + delta * m2)
+        better = det < best_det
+        best_det = np.where(better, det, best_det)
+        best_mu = np.where(better, mu, best_mu)
+        best_m2 = np.where(better, m2, best_m2)
+    radial_larger = alpha >= beta
     e = off / np.where(dist > 0, dist, 1.0)[..., None]
-    radial = np.where(rotated, alpha - beta, 0.0)
-    iso = np.where(rotated, beta + np.abs(alpha - beta) * sin_eps, np.maximum(alpha, beta))
-    m = radial[..., None, None] * (e[..., :, None] * e[..., None, :])
+    e_t = np.stack([-e[..., 1], e[..., 0]], axis=-1)
+    u = np.where(radial_larger[..., None], e, e_t)
+    # M = small I + delta ((1 + mu) u u^T + m2 (I - u u^T))
+    coef = delta * (1.0 + best_mu - best_m2)
+    m = coef[..., None, None] * (u[..., :, None] * u[..., None, :])
+    iso = small + delta * best_m2
     m[..., 0, 0] += iso
     m[..., 1, 1] += iso
     return m, x_lo
