@@ -52,9 +52,12 @@ Bounding a box
    :mod:`minlp_track.bounds`), out of radar range, or — for a neighbour — out of the planning
    UAV's comms reach; ψ ≤ 1 elsewhere.
 5. *Whether the box holds a feasible plan.* A box is discarded when some step's disc lies deeper
-   than the evaluator's tolerance inside a building taller than the UAV, wholly outside the area
-   of operations, or when two UAVs' discs are closer than ε₁ everywhere: no plan in it is
-   feasible.
+   than the evaluator's tolerance inside a building taller than the UAV, strictly inside a building
+   grown by the arc margin (then a chord of the arc check crosses it), wholly outside the area
+   of operations, when two UAVs' discs are closer than ε₁ everywhere, or when both terminal
+   loiter circles reach into one grown building for every final state of the box: no plan in it
+   is feasible. (Without the arc and loiter rules, plans that hug a wall — feasible for the
+   paper's sample-only constraints, not for the window's — held a 5 % gap open.)
 
 As a box shrinks to a point the discs shrink to the positions, the intervals to the values and the
 bound to the objective wherever line of sight is decided, so best-first branching closes the gap.
@@ -80,7 +83,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .bounds import ShadowSet, min_eigenvalue_bound, window_shadows
-from .dynamics import sinc
+from .dynamics import grown_buildings, loiter_centres, sinc
 from .exact import MethodResult, relative_gap
 from .geometry import footprint_distances
 from .objective import FEASIBILITY_TOL, evaluate, objective_from_cov, objective_values, propagate
@@ -102,6 +105,7 @@ class BoxContext:
     targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
     shadows: tuple[ShadowSet, ...]  # per UAV
     tall: tuple[tuple[Building, ...], ...]  # per UAV: buildings it cannot fly over
+    grown: tuple[tuple[Building, ...], ...]  # per UAV: the same grown as the arc check grows them
     weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
 
     @classmethod
@@ -111,6 +115,9 @@ class BoxContext:
         tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1).copy()
         tall = tuple(tuple(b for b in window.buildings
                            if b.height_m - u.altitude_m > FEASIBILITY_TOL) for u in window.uavs)
+        grown = tuple(grown_buildings(tuple(b for b in window.buildings
+                                            if b.height_m + window.arc_margin_m > u.altitude_m),
+                                      window.arc_margin_m) for u in window.uavs)
         n_h = window.horizon_steps
         w = np.zeros((window.n_uavs, n_h, 2))
         for a, u in enumerate(window.uavs):
@@ -120,7 +127,7 @@ class BoxContext:
                 w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
                 w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
         shadows = tuple(ShadowSet.of(per_u) for per_u in window_shadows(window))
-        return cls(window, xy0, th0, tgt, shadows, tall, w)
+        return cls(window, xy0, th0, tgt, shadows, tall, grown, w)
 
 
 def position_discs(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
@@ -232,6 +239,26 @@ def dominating_information(radar: Radar, centre: NDArray[np.float64], radius: ND
     return m, x_lo
 
 
+def _loiter_impossible(ctx: BoxContext, a: int, lo: NDArray[np.float64], hi: NDArray[np.float64],
+                       end_xy: NDArray[np.float64], end_r: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """``(N,)``: whether both terminal loiter circles of UAV a reach into one grown building for
+    every plan of the boxes (``lo, hi (N, H, 2)``, final-position discs ``end_xy, end_r``), i.e.
+    the evaluator's terminal-loiter check fails everywhere in them. The circle centre is the final
+    position moved by the loiter radius normal to the final heading; over the box's heading
+    interval of width W it moves by at most ``rho 2 sin(W/4)``."""
+    u = ctx.window.uavs[a]
+    th_lo = ctx.heading0[a] + lo[..., 1].sum(axis=-1)
+    th_hi = ctx.heading0[a] + hi[..., 1].sum(axis=-1)
+    centres, rho = loiter_centres(end_xy, 0.5 * (th_lo + th_hi), u.speed_min_mps,
+                                  u.heading_change_max_rad, ctx.window.dt_s)  # (N, 2, 2), (N,)
+    rho = np.broadcast_to(rho, th_lo.shape)
+    spread = end_r + rho * 2.0 * np.sin(np.minimum(th_hi - th_lo, 2 * math.pi) / 4)  # (N,)
+    dist = footprint_distances(centres, ctx.grown[a])  # (N, 2, buildings)
+    reach = (rho - FEASIBILITY_TOL)[:, None, None]
+    blocked_dir = np.any(dist + spread[:, None, None] < reach, axis=-1)  # (N, 2)
+    return np.all(blocked_dir, axis=-1)
+
+
 def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.bool_]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)``, and which
@@ -249,6 +276,12 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
         if ctx.tall[a] and u.altitude_m > tol:
             fd = footprint_distances(c, ctx.tall[a])  # (N, H, buildings)
             infeasible |= np.any(fd < -(r[..., None] + tol), axis=(1, 2))
+        if w.arc_substeps > 0 and ctx.grown[a]:
+            # a sample strictly inside a grown building makes its chords cross it
+            fd = footprint_distances(c, ctx.grown[a])
+            infeasible |= np.any(fd < -(r[..., None] + 1e-9), axis=(1, 2))
+        if w.terminal_loiter and ctx.grown[a]:
+            infeasible |= _loiter_impossible(ctx, a, lo[:, a], hi[:, a], c[:, -1], r[:, -1])
         if w.area_m is not None:
             a_lo, a_hi = np.asarray(w.area_m[0]), np.asarray(w.area_m[1])
             out = (c - r[..., None] > a_hi + tol) | (c + r[..., None] < a_lo - tol)

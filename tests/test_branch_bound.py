@@ -187,3 +187,25 @@ def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):
     res, _ = bb.branch_and_bound(tiny, 20.0, 0.0, batch=1)
     assert res.termination == "interrupted"
     assert res.bound <= _grid_minimum(tiny) + 1e-12
+
+
+@pytest.mark.parametrize("loiter", [True, False])
+def test_boxes_discarded_near_walls_hold_no_feasible_plan(scenario, loiter):
+    """The pruning rules (samples in buildings, in the arc check's grown buildings, terminal loiter
+    circles blocked) against the evaluator, on small boxes around plans that hit walls."""
+    w = synthetic_window(scenario, 1, 30, LoopOptions(horizon_steps=3))
+    w = replace(w, uavs=(replace(w.uavs[0], xy_m=(600.0, 100.0), heading_rad=0.3),),  # by B4
+                terminal_loiter=loiter)
+    rng = np.random.default_rng(7)
+    lo, hi = w.control_bounds()
+    centres = rng.uniform(lo, hi, (4000, *lo.shape))
+    half = (hi - lo) * rng.uniform(0.001, 0.03, (4000, 1, 1, 1))
+    b_lo, b_hi = np.maximum(lo, centres - half), np.minimum(hi, centres + half)
+    _, infeasible = box_lower_bounds(BoxContext.of(w), b_lo, b_hi)
+    flagged = np.flatnonzero(infeasible)
+    assert len(flagged) > 50
+    for i in flagged[:150]:
+        plans = rng.uniform(b_lo[i], b_hi[i], (40, *lo.shape))
+        plans[:2] = b_lo[i], b_hi[i]
+        assert not evaluate(w, plans).feasible.any()
+    assert evaluate(w, centres[~infeasible]).feasible.any()
