@@ -9,12 +9,17 @@ Windows: with one UAV, UAV 1's window at step 5 of a closed-loop run of the defa
 its objective is out of every plan's reach — the "reducible" column is the gap relative to the part
 a plan can change, ``(heuristic - bound) / (no-information objective - bound)``).
 
+With ``--sample SEEDS``, the windows are UAV 1's at ``--steps`` of closed-loop runs from random
+starts instead (one run per seed and UAV count): real multi-UAV windows, neighbours included
+when in contact.
+
 For each window: the heuristic (default settings), the information bound, the branch and bound on
 the controls twice — to a 1 % certified gap (its wall time is the time to certify 1 %) and to
 0.1 % or the time limit — and, with ``--scip``, SCIP on the literal and on the tightened model,
 each warm-started with the heuristic's plan and given the same time limit. The heuristic's gap is
 to the best certified bound of the row. ``--long-horizon H`` adds one row for that horizon with
-``--long-time-limit`` for the branch and bound ("what H = 5 reaches in 300 s").
+``--long-time-limit`` for one branch and bound run to 1 % (both B&B columns show that run: "what
+H = 5 reaches in 300 s").
 """
 
 from __future__ import annotations
@@ -36,9 +41,11 @@ from minlp_track.window import Window
 from .harness import machine
 
 
-def _window(n: int, h: int, step: int) -> Window:
+def _window(n: int, h: int, step: int, seed: int | None = None) -> Window:
     sc = default_scenario()
     opts = LoopOptions(horizon_steps=h)
+    if seed is not None:  # UAV 1's window in a run of n UAVs from random starts
+        return window_at(sc, n, step, seed, options=opts, random_starts=True)
     return synthetic_window(sc, n, step, opts) if n > 1 else window_at(sc, 1, step, 0, options=opts)
 
 
@@ -49,13 +56,13 @@ def _bb_cell(r: MethodResult) -> str:
 
 
 def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str],
-        pad: bool = False) -> None:
-    w = _window(n, h, step)
+        pad: bool = False, fine: bool = True, seed: int | None = None) -> None:
+    w = _window(n, h, step, seed)
     heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
     start = heur.controls if heur.feasible else None
     ib = information_bound(w).bound
     bb1, _ = branch_and_bound(w, time_limit, 1e-2, start)
-    bb2, _ = branch_and_bound(w, time_limit, 1e-3, start)
+    bb2, _ = branch_and_bound(w, time_limit, 1e-3, start) if fine else (bb1, None)
     bounds = [ib, bb1.bound or 0.0, bb2.bound or 0.0]
     incumbents = [heur.objective, bb1.objective or np.inf, bb2.objective or np.inf]
     cells = []
@@ -74,7 +81,8 @@ def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str]
     free = no_information_objective(w)
     reducible = (heur.objective - best) / (free - best) if free > best else 0.0
     better = min(incumbents) < heur.objective * (1 - 1e-9)
-    line = (f"| {w.n_uavs} | {h} | {w.n_controls} | {heur.objective:.6g} | {ib:.5g} | {_bb_cell(bb1)} "
+    where = "" if seed is None else f"run of {n}, seed {seed}, step {step}: "
+    line = (f"| {where}{w.n_uavs} | {h} | {w.n_controls} | {heur.objective:.6g} | {ib:.5g} | {_bb_cell(bb1)} "
             f"| {_bb_cell(bb2)} | " + (" | ".join(cells) + " | " if cells else "")
             + ("- | - | " if pad and not cells else "")
             + f"{best:.6g} | {100 * gap:.3g} % | {100 * reducible:.3g} % | {'yes' if better else 'no'} |")
@@ -89,6 +97,10 @@ def main() -> None:
     ap.add_argument("--uavs", default="1,2,3")
     ap.add_argument("--step", type=int, default=5)
     ap.add_argument("--scip", action="store_true", help="also SCIP on the literal and tightened models")
+    ap.add_argument("--sample", default=None, metavar="SEEDS",
+                    help="instead: UAV 1's windows at steps --steps of runs of each --uavs count from "
+                         "random starts, one per seed in SEEDS (e.g. 0,1)")
+    ap.add_argument("--steps", default="10,20,30")
     ap.add_argument("--long-horizon", type=int, default=None)
     ap.add_argument("--long-time-limit", type=float, default=300.0)
     args = ap.parse_args()
@@ -101,9 +113,14 @@ def main() -> None:
     out: list[str] = []
     for n in (int(v) for v in args.uavs.split(",")):
         for h in (int(v) for v in args.horizons.split(",")):
-            row(n, h, args.step, args.time_limit, args.scip, out)
+            if args.sample is None:
+                row(n, h, args.step, args.time_limit, args.scip, out)
+                continue
+            for seed in (int(v) for v in args.sample.split(",")):
+                for step in (int(v) for v in args.steps.split(",")):
+                    row(n, h, step, args.time_limit, args.scip, out, seed=seed)
     if args.long_horizon is not None:
-        row(1, args.long_horizon, args.step, args.long_time_limit, False, out, pad=args.scip)
+        row(1, args.long_horizon, args.step, args.long_time_limit, False, out, pad=args.scip, fine=False)
 
 
 if __name__ == "__main__":
