@@ -355,13 +355,15 @@ def branch_and_bound(
     window: Window, time_limit_s: float = 60.0, gap_tol: float = 1e-2,
     warm_start: NDArray[np.float64] | None = None, max_nodes: int | None = None,
     batch: int = 64, progress: Callable[[float, float, float, int], None] | None = None,
+    max_open: int = 4_000_000,
 ) -> tuple[MethodResult, BranchBoundTrace]:
     """Best-first branch and bound over the control box (see the module docstring).
 
     Stops when the gap (incumbent − bound)/|incumbent| is at most ``gap_tol`` ("gap limit"; a
     proof of optimality when every box is pruned: "optimal"), at ``time_limit_s`` ("time limit"),
-    after ``max_nodes`` branched boxes ("node limit"), or on Ctrl-C ("interrupted"); whatever it
-    had is returned. ``progress(wall_s, incumbent, bound, open)`` is called about once a second.
+    after ``max_nodes`` branched boxes ("node limit"), with ``max_open`` boxes open ("memory
+    limit": about 300 bytes a box, 1.2 GB at the default), or on Ctrl-C ("interrupted");
+    whatever it had is returned. ``progress(wall_s, incumbent, bound, open)`` is called about once a second.
     """
     t0 = time.perf_counter()
     name = "branch and bound on the controls"
@@ -432,6 +434,9 @@ def branch_and_bound(
                 break
             if max_nodes is not None and nodes >= max_nodes:
                 termination = "node limit"
+                break
+            if len(heap) >= max_open:
+                termination = "memory limit"
                 break
             take: list[int] = []
             take_lb: list[float] = []

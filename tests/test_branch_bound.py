@@ -162,6 +162,14 @@ def test_time_limit_returns_what_it_had(scenario):
     assert res.wall_s < 5
 
 
+def test_node_and_memory_limits_say_so(scenario):
+    w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
+    res, _ = branch_and_bound(w, 30.0, 0.0, max_nodes=100)
+    assert res.termination == "node limit" and 100 <= res.nodes < 100 + 64  # whole batches
+    res, _ = branch_and_bound(w, 30.0, 0.0, max_open=500)
+    assert res.termination == "memory limit" and res.bound <= res.objective
+
+
 def test_an_unavoidable_wall_is_proved_infeasible(tiny):
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
