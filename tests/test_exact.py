@@ -193,3 +193,29 @@ def test_exact_methods_can_plan_in_the_closed_loop(tiny, method):
     assert res.objective <= heur.objective * (1 + 1e-12)
     with pytest.raises(ValueError, match="method = 'cplex'"):
         ExactPlanner("cplex")
+
+
+def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
+    """A UAV behind the building from the target's view at every point it can reach: nothing can
+    be measured, so the optimum is the no-information objective, for every plan. SCIP must find
+    it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
+    bound <= optimum <= heuristic for every method."""
+    from minlp_track.bounds import sight_possible
+    from minlp_track.branch_bound import branch_and_bound
+    from minlp_track.objective import no_information_objective
+
+    fp = np.array(tiny.buildings[0].footprint_m)
+    centre, target = fp.mean(axis=0), tiny.predicted_xyz[0, 1, :2]
+    away = (centre - target) / np.linalg.norm(centre - target)
+    start = centre + away * (np.abs(fp - centre).max() + 60.0)
+    uav = replace(tiny.uavs[0], xy_m=tuple(start), heading_rad=float(np.arctan2(away[1], away[0])))
+    w = replace(tiny, uavs=(uav,))
+    assert not sight_possible(w).any()
+    known = no_information_objective(w)
+    res = solve_scip(w, time_limit_s=20.0)
+    assert res.termination == "optimal" and res.solution == "globally optimal"
+    assert res.objective == pytest.approx(known, rel=1e-9) and res.bound == pytest.approx(known, rel=1e-6)
+    heur = NelderMeadPlanner(starts=3, max_evaluations=150).plan(w, np.random.default_rng(0))
+    assert heur.objective == pytest.approx(known, rel=1e-12)
+    bb, _ = branch_and_bound(w, 5.0, 1e-9, heur.controls)
+    assert bb.bound <= known * (1 + 1e-12) and bb.bound >= known * (1 - 1e-9)
