@@ -194,9 +194,11 @@ def cmd_gap(args: argparse.Namespace) -> int:
     try:
         settings = read_scip_settings(args.scip_settings)
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
-                         progress=lambda what: print(f"running {what} ...", file=sys.stderr),
+                         progress=lambda what: print(what if what.startswith(" ") else f"running {what} ...",
+                                                   file=sys.stderr),
                          scip_settings=settings, casadi=args.casadi,
-                         branch_bound=not args.no_branch_bound, gap_tol=args.gap_tol)
+                         branch_bound=not args.no_branch_bound, gap_tol=args.gap_tol,
+                         node_limit=args.node_limit)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(report.table())
@@ -377,6 +379,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="time limit in s of each exact method (default 60)")
     p.add_argument("--gap-tol", type=float, default=0.01,
                    help="branch and bound stops at this certified relative gap (default 0.01)")
+    p.add_argument("--node-limit", type=_int_at_least("--node-limit", 1), default=None,
+                   help="branch and bound stops after this many boxes: a bound that does not "
+                        "depend on the machine's speed (the time limit still applies)")
     p.add_argument("--no-scip", action="store_true", help="do not run SCIP")
     p.add_argument("--no-branch-bound", action="store_true",
                    help="do not run the branch and bound on the controls")

@@ -102,9 +102,11 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             planner: NelderMeadPlanner | None = None, scip: bool = True,
             progress: Callable[[str], None] | None = None,
             scip_settings: dict[str, Any] | None = None, casadi: bool = False,
-            branch_bound: bool = True, gap_tol: float = 1e-2) -> GapReport:
+            branch_bound: bool = True, gap_tol: float = 1e-2,
+            node_limit: int | None = None) -> GapReport:
     """Heuristic, information bound, branch and bound on the controls (optional; stops at
-    ``gap_tol``), SCIP (optional) and the CasADi local solves (optional). Each exact method gets
+    ``gap_tol``, or after ``node_limit`` boxes: a bound that does not depend on the machine's
+    speed), SCIP (optional) and the CasADi local solves (optional). Each exact method gets
     ``time_limit_s`` and the heuristic's plan as its start."""
     say = progress or (lambda _: None)
     say("heuristic")
@@ -126,7 +128,8 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
                 say(f"  {wall:.0f} s: incumbent {incumbent:.6g}, bound {bound:.6g}, gap "
                     f"{'-' if g is None else f'{100 * g:.2f} %'}, {n_open} open boxes")
 
-        rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, progress=report)[0])
+        rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit,
+                                     progress=report)[0])
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
