@@ -113,8 +113,76 @@ def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64],
 
 
 def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Posterior covariances ``(B, H, J, 4, 4)`` given fused measurement information
-    ``info (B, H, J, 2, 2)`` (:math:`S_{jk}`; zeros where nothing is measured)."""
+    r"""Posterior covariances ``(B, H, J, 4, 4)`` given fused measurement information
+    ``info (B, H, J, 2, 2)`` (:math:`S_{jk}`; zeros where nothing is measured).
+
+    Per step: :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`, then
+    :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top G H \Sigma^-` with
+    :math:`G = (I + S A)^{-1} S` and :math:`A` the position block of :math:`\Sigma^-` (the
+    Woodbury form, valid for singular S). For the constant-velocity transition this is written out
+    on the 2×2 blocks, entry by entry — four times faster than batched 4×4 products on these tiny
+    matrices (the planner and the branch and bound call it for every candidate); other
+    transitions take the general path. Both are tested equal.
+    """
+    phi, _ = window.transition
+    dt = float(phi[0, 2])
+    eye = np.eye(2)
+    if (np.array_equal(phi[:2, :2], eye) and np.array_equal(phi[:2, 2:], dt * eye)
+            and not phi[2:, :2].any() and np.array_equal(phi[2:, 2:], eye)):
+        return _propagate_cv(window, info, dt)
+    return _propagate_generic(window, info)
+
+
+def _propagate_cv(window: Window, info: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
+    r""":func:`propagate` for :math:`\Phi = [[I, \Delta t I], [0, I]]` on the blocks
+    :math:`\Sigma = [[A, B], [B^\top, C]]` (A, C symmetric), entry by entry."""
+    qd = window.transition[1]
+    n_b = info.shape[0]
+    p = np.broadcast_to(window.track_cov, (n_b, *window.track_cov.shape))
+    a00, a01, a11 = p[..., 0, 0], p[..., 0, 1], p[..., 1, 1]
+    b00, b01, b10, b11 = p[..., 0, 2], p[..., 0, 3], p[..., 1, 2], p[..., 1, 3]
+    c00, c01, c11 = p[..., 2, 2], p[..., 2, 3], p[..., 3, 3]
+    out = np.empty((n_b, window.horizon_steps, window.n_targets, 4, 4))
+    dt2 = dt * dt
+    for k in range(window.horizon_steps):
+        # predict: A + dt (B + B^T) + dt^2 C, B + dt C, C, each + Q_d
+        a00, a01, a11 = (a00 + 2 * dt * b00 + dt2 * c00 + qd[0, 0],
+                         a01 + dt * (b01 + b10) + dt2 * c01 + qd[0, 1],
+                         a11 + 2 * dt * b11 + dt2 * c11 + qd[1, 1])
+        b00, b01, b10, b11 = (b00 + dt * c00 + qd[0, 2], b01 + dt * c01 + qd[0, 3],
+                              b10 + dt * c01 + qd[1, 2], b11 + dt * c11 + qd[1, 3])
+        c00, c01, c11 = c00 + qd[2, 2], c01 + qd[2, 3], c11 + qd[3, 3]
+        s = info[:, k]
+        s00, s01, s11 = s[..., 0, 0], s[..., 0, 1], s[..., 1, 1]
+        # G = (I + S A)^-1 S, symmetric
+        m00, m01 = 1.0 + s00 * a00 + s01 * a01, s00 * a01 + s01 * a11
+        m10, m11 = s01 * a00 + s11 * a01, 1.0 + s01 * a01 + s11 * a11
+        det = m00 * m11 - m01 * m10
+        g00 = (m11 * s00 - m01 * s01) / det
+        g01 = (m11 * s01 - m01 * s11) / det
+        g11 = (m00 * s11 - m10 * s01) / det
+        ag00, ag01 = a00 * g00 + a01 * g01, a00 * g01 + a01 * g11  # A G
+        ag10, ag11 = a01 * g00 + a11 * g01, a01 * g01 + a11 * g11
+        gb00, gb01 = g00 * b00 + g01 * b10, g00 * b01 + g01 * b11  # G B
+        gb10, gb11 = g01 * b00 + g11 * b10, g01 * b01 + g11 * b11
+        # A - A G A, B - A G B, C - B^T G B
+        a00, a01, a11, b00, b01, b10, b11, c00, c01, c11 = (
+            a00 - (ag00 * a00 + ag01 * a01), a01 - (ag00 * a01 + ag01 * a11),
+            a11 - (ag10 * a01 + ag11 * a11),
+            b00 - (ag00 * b00 + ag01 * b10), b01 - (ag00 * b01 + ag01 * b11),
+            b10 - (ag10 * b00 + ag11 * b10), b11 - (ag10 * b01 + ag11 * b11),
+            c00 - (b00 * gb00 + b10 * gb10), c01 - (b00 * gb01 + b10 * gb11),
+            c11 - (b01 * gb01 + b11 * gb11))
+        o = out[:, k]
+        o[..., 0, 0], o[..., 0, 1], o[..., 1, 0], o[..., 1, 1] = a00, a01, a01, a11
+        o[..., 0, 2], o[..., 0, 3], o[..., 1, 2], o[..., 1, 3] = b00, b01, b10, b11
+        o[..., 2, 0], o[..., 3, 0], o[..., 2, 1], o[..., 3, 1] = b00, b01, b10, b11
+        o[..., 2, 2], o[..., 2, 3], o[..., 3, 2], o[..., 3, 3] = c00, c01, c01, c11
+    return out
+
+
+def _propagate_generic(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`propagate` for any transition, with batched 4×4 matrix products."""
     phi, qd = window.transition
     n_b = info.shape[0]
     p = np.broadcast_to(window.track_cov, (n_b, *window.track_cov.shape)).copy()

@@ -184,3 +184,17 @@ def test_objective_values_is_the_evaluators_objective(scenario):
     lo, hi = w.control_bounds()
     plans = np.random.default_rng(1).uniform(lo, hi, (50, *lo.shape))
     assert np.array_equal(objective_values(w, plans), evaluate(w, plans).objective)
+
+
+def test_constant_velocity_propagation_equals_the_general_one(scenario):
+    from minlp_track.objective import _propagate_generic, propagate
+    from minlp_track.simulation import synthetic_window
+
+    w = synthetic_window(scenario, 1, 7)
+    r = np.random.default_rng(2).uniform(-1, 1, (64, w.horizon_steps, w.n_targets, 2, 2))
+    info = r @ np.swapaxes(r, -1, -2) * np.logspace(-4, 2, 64)[:, None, None, None, None]
+    info[::4] = 0.0  # nothing measured
+    info[1::4, :, :, 1] = info[1::4, :, :, :, 1] = 0.0  # singular information
+    fast, slow = propagate(w, info), _propagate_generic(w, info)
+    assert np.allclose(fast, slow, rtol=1e-10, atol=1e-10 * np.abs(slow).max())
+    assert np.array_equal(fast, np.swapaxes(fast, -1, -2))
