@@ -273,13 +273,14 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
     for a, u in enumerate(w.uavs):
         c, r = centres[:, a], radii[:, a]  # (N, H, 2), (N, H)
         # 5. feasibility
-        if ctx.tall[a] and u.altitude_m > tol:
-            fd = footprint_distances(c, ctx.tall[a])  # (N, H, buildings)
-            infeasible |= np.any(fd < -(r[..., None] + tol), axis=(1, 2))
         if w.arc_substeps > 0 and ctx.grown[a]:
-            # a sample strictly inside a grown building makes its chords cross it
-            fd = footprint_distances(c, ctx.grown[a])
+            # a sample strictly inside a grown building makes its chords cross it (this implies
+            # the test against the buildings themselves, which the grown ones contain)
+            fd = footprint_distances(c, ctx.grown[a])  # (N, H, buildings)
             infeasible |= np.any(fd < -(r[..., None] + 1e-9), axis=(1, 2))
+        elif ctx.tall[a] and u.altitude_m > tol:
+            fd = footprint_distances(c, ctx.tall[a])
+            infeasible |= np.any(fd < -(r[..., None] + tol), axis=(1, 2))
         if w.terminal_loiter and ctx.grown[a]:
             infeasible |= _loiter_impossible(ctx, a, lo[:, a], hi[:, a], c[:, -1], r[:, -1])
         if w.area_m is not None:
