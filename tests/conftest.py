@@ -3,12 +3,14 @@ from __future__ import annotations
 import copy
 import tomllib
 from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, settings
 
-from minlp_track import Scenario, default_scenario, scenario_from_dict
+from minlp_track import Scenario, default_scenario, load_scenario, scenario_from_dict
 from minlp_track.scenario import default_scenario_text
 
 settings.register_profile(
@@ -20,6 +22,17 @@ settings.load_profile("ci")
 @pytest.fixture(scope="session")
 def scenario() -> Scenario:
     return default_scenario()
+
+
+@pytest.fixture(scope="session")
+def tiny() -> Any:
+    """A one-step window of the one-building world with one target: small enough for SCIP."""
+    from minlp_track.simulation import LoopOptions, synthetic_window
+
+    sc = load_scenario(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
+    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
+    return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1],
+                   track_cov=w.track_cov[:1])
 
 
 @pytest.fixture

@@ -11,7 +11,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track import load_scenario
 from minlp_track.branch_bound import (
     BoxContext,
     _variance_lower_bounds,
@@ -112,14 +111,6 @@ def test_box_bound_becomes_the_objective_as_the_box_shrinks(windows):
         errs.append((f - lb[0]) / f)
     assert all(e >= -1e-9 for e in errs)
     assert errs[-1] < 1e-3 and all(b < a for a, b in itertools.pairwise(errs))
-
-
-@pytest.fixture(scope="module")
-def tiny():
-    sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
-    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
-    return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1],
-                   track_cov=w.track_cov[:1])
 
 
 def _grid_minimum(w, n: int = 401) -> float:

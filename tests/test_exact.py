@@ -15,17 +15,9 @@ from minlp_track.exact import SolverMissingError, relative_gap, solve_scip
 from minlp_track.gap import run_gap
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.scenario import Building
-from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.simulation import LoopOptions
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def tiny():
-    sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
-    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
-    return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1],
-                   track_cov=w.track_cov[:1])
 
 
 def test_one_gap_formula():
@@ -178,7 +170,6 @@ def test_ipopt_options_file():
 
 @pytest.mark.parametrize("method", ["scip", "bnb"])
 def test_exact_methods_can_plan_in_the_closed_loop(tiny, method):
-    from minlp_track import load_scenario
     from minlp_track.exact import ExactPlanner
     from minlp_track.simulation import simulate
 
