@@ -97,6 +97,10 @@ def test_gap_refuses_bad_input(capsys, tmp_path):
     assert "--time-limit 0.0: must be > 0" in capsys.readouterr().err
     assert main(["gap", "--gap-tol", "1.5", "--no-scip"]) == 2
     assert "--gap-tol 1.5: must be in [0, 1)" in capsys.readouterr().err
+    assert main(["simulate", "--planner", "bnb", "--exact-time-limit", "0", "--steps", "1"]) == 2
+    assert "--exact-time-limit 0.0: must be > 0" in capsys.readouterr().err
+    assert main(["export", "--time-limit", "-1", "--out", str(tmp_path)]) == 2
+    assert "--time-limit -1.0: must be > 0" in capsys.readouterr().err
     assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
     assert "cannot be read" in capsys.readouterr().err
 
