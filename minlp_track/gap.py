@@ -130,6 +130,9 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
 
         rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit,
                                      progress=report)[0])
+        if rows[-1].termination == "interrupted":  # Ctrl-C: report what there is, run nothing more
+            say("interrupted: the remaining methods are skipped")
+            return GapReport(window, tuple(rows))
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))

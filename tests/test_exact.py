@@ -214,3 +214,22 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     assert heur.objective == pytest.approx(known, rel=1e-12)
     bb, _ = branch_and_bound(w, 5.0, 1e-9, heur.controls)
     assert bb.bound <= known * (1 + 1e-12) and bb.bound >= known * (1 - 1e-9)
+
+
+def test_ctrl_c_in_the_gap_job_keeps_what_it_has_and_runs_nothing_more(tiny, monkeypatch):
+    import minlp_track.branch_bound as bb
+
+    real, calls = bb.box_lower_bounds, []
+
+    def interrupted(*args, **kwargs):  # Ctrl-C after the root box
+        calls.append(1)
+        if len(calls) > 1:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(bb, "box_lower_bounds", interrupted)
+    rep = run_gap(tiny, time_limit_s=30.0)
+    names = [m.name for m in rep.methods]
+    assert names[-1].startswith("branch and bound") and rep.methods[-1].termination == "interrupted"
+    assert not any("SCIP" in n for n in names)
+    assert rep.best_bound is not None and rep.best_bound <= rep.heuristic.objective
