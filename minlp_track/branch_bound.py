@@ -213,7 +213,7 @@ def dominating_information(radar: Radar, centre: NDArray[np.float64], radius: ND
     # u u^T <= (1 + mu) u_c u_c^T + m2(mu) u_c' u_c'^T with m2 = s^2 (1 + mu) / (mu + s^2),
     # s = sin(eps) (the 2 x 2 condition is tightest at |phi - phi_c| = eps); mu -> 0 is the
     # isotropic bound. Take the mu of a fixed grid with the least determinant.
-    s2 = np.where(dist > rr, (rr / np.where(dist > 0, dist, 1.0)) ** 2, 1.0)
+    s2 = np.where(dist > rr, np.minimum(rr / np.where(dist > rr, dist, 1.0), 1.0) ** 2, 1.0)
     big, small = np.maximum(alpha, beta), np.minimum(alpha, beta)
     delta = big - small
     best_det = big * big  # mu = 0: isotropic
