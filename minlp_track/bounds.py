@@ -116,25 +116,6 @@ def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) ->
     return Shadow(t, axis, lo, hi, tuple(front))
 
 
-def discs_in_shadow(centres: NDArray[np.float64], radii: NDArray[np.float64],
-                    shadows: list[Shadow]) -> NDArray[np.bool_]:
-    """``(N,)``: whether every point of disc n (``centres (N, 2)``, ``radii (N,)``) is hidden by one
-    of the ``shadows`` (all seen from the same target). Conservative: False unless proved."""
-    c = np.asarray(centres, dtype=float)[:, None, :]
-    r = np.asarray(radii, dtype=float)[:, None]
-    return ShadowSet.of([[list(shadows)]]).hidden(c, r, 1)[:, 0, 0]
-
-
-def disc_in_shadow(centre: NDArray[np.float64], radius: float, target_xy: NDArray[np.float64],
-                   footprint: NDArray[np.float64]) -> bool:
-    """Whether every point of the disc is hidden from the target by the footprint (planar; see the
-    module docstring, point 4). Conservative: False whenever it is not proved."""
-    s = shadow_of(target_xy, footprint)
-    if s is None:
-        return False
-    return bool(discs_in_shadow(np.asarray(centre, dtype=float)[None], np.array([radius]), [s])[0])
-
-
 def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
     """``[u][k][j]``: the shadows of the buildings taller than UAV u (grown by the line-of-sight
     margin) seen from target j's predicted position at step k+1."""
@@ -189,8 +170,9 @@ class ShadowSet:
 
     def hidden(self, centres: NDArray[np.float64], radii: NDArray[np.float64],
                n_targets: int) -> NDArray[np.bool_]:
-        """``(N, H, J)``: whether disc (``centres (N, H, 2)``, ``radii (N, H)``) of step k is
-        proved hidden from target j (:func:`discs_in_shadow`, all shadows at once)."""
+        """``(N, H, J)``: whether every point of disc (``centres (N, H, 2)``, ``radii (N, H)``) of
+        step k is proved hidden from target j by one of the shadows (module docstring, point 4).
+        Conservative: False unless proved."""
         n_b, n_h = radii.shape
         out = np.zeros((n_b, n_h, n_targets), dtype=bool)
         if not len(self.step):
@@ -218,17 +200,13 @@ class ShadowSet:
 def sight_possible(window: Window) -> NDArray[np.bool_]:
     """``(U, H, J)``: False where no plan can give UAV u line of sight to target j at step k."""
     centres, radii = reachable_discs(window)
-    shadows = window_shadows(window)
     out = np.ones((window.n_uavs, window.horizon_steps, window.n_targets), dtype=bool)
-    for a in range(window.n_uavs):
-        for k in range(window.horizon_steps):
-            for j in range(window.n_targets):
-                out[a, k, j] = not discs_in_shadow(centres[a][None], radii[a, k][None],
-                                                   shadows[a][k][j])[0]
-            if a > 0 and window.comm_limited:  # a neighbour's information needs it within C_i
-                apart = np.linalg.norm(centres[a] - centres[0]) - radii[a, k] - radii[0, k]
-                if apart > window.uavs[0].comm_radius_m:
-                    out[a, k] = False
+    for a, per_step in enumerate(window_shadows(window)):
+        steps = np.broadcast_to(centres[a], (1, window.horizon_steps, 2))
+        out[a] = ~ShadowSet.of(per_step).hidden(steps, radii[a][None], window.n_targets)[0]
+        if a > 0 and window.comm_limited:  # a neighbour's information needs it within C_i
+            apart = np.linalg.norm(centres[a] - centres[0]) - radii[a] - radii[0]
+            out[a, apart > window.uavs[0].comm_radius_m] = False
     return out
 
 
