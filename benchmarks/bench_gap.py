@@ -33,6 +33,7 @@ from minlp_track import default_scenario
 from minlp_track.bounds import information_bound
 from minlp_track.branch_bound import branch_and_bound
 from minlp_track.exact import MethodResult, relative_gap, solve_scip
+from minlp_track.gap import reducible_gap
 from minlp_track.objective import no_information_objective
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.simulation import LoopOptions, synthetic_window, window_at
@@ -78,8 +79,7 @@ def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str]
                      f"{r.nodes} nodes)")
     best = max(bounds)
     gap = relative_gap(heur.objective, best)
-    free = no_information_objective(w)
-    reducible = (heur.objective - best) / (free - best) if free > best else 0.0
+    reducible = reducible_gap(heur.objective, best, no_information_objective(w))
     better = min(incumbents) < heur.objective * (1 - 1e-9)
     where = "" if seed is None else f"run of {n}, seed {seed}, step {step}: "
     line = (f"| {where}{w.n_uavs} | {h} | {w.n_controls} | {heur.objective:.6g} | {ib:.5g} | {_bb_cell(bb1)} "

@@ -6,6 +6,7 @@ import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +19,13 @@ from .fileio import atomic_path
 from .objective import no_information_objective
 from .planning import NelderMeadPlanner
 from .window import Window
+
+
+def reducible_gap(incumbent: float, bound: float, no_information: float) -> float:
+    """The gap as a share of what any plan can change: (incumbent − bound) / (no-information
+    objective − bound). Much of a window's objective can be out of every plan's reach (targets no
+    UAV can see), which makes the plain gap look small."""
+    return (incumbent - bound) / (no_information - bound) if no_information > bound else 0.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,16 +49,18 @@ class GapReport:
         """The heuristic's gap to the best certified bound."""
         return relative_gap(self.heuristic.objective, self.best_bound)
 
+    @cached_property
+    def no_information(self) -> float:
+        """The objective if nothing were measured (an upper bound on every plan's)."""
+        return no_information_objective(self.window)
+
     @property
     def reducible_gap(self) -> float | None:
-        """The heuristic's gap as a share of what any plan can change: (incumbent − bound) /
-        (no-information objective − bound). Much of a window's objective can be out of every
-        plan's reach (targets no UAV can see), which makes the plain gap look small."""
+        """The heuristic's :func:`reducible_gap` to the best certified bound."""
         best, inc = self.best_bound, self.heuristic.objective
         if best is None or inc is None:
             return None
-        free = no_information_objective(self.window)
-        return (inc - best) / (free - best) if free > best else 0.0
+        return reducible_gap(inc, best, self.no_information)
 
     def table(self) -> str:
         best = self.best_bound
@@ -76,7 +86,7 @@ class GapReport:
         share = self.reducible_gap
         if share is not None:
             lines.append(f"of what a plan can change (no-information objective "
-                         f"{no_information_objective(self.window):.6g} - bound): {100 * share:.2f} %")
+                         f"{self.no_information:.6g} - bound): {100 * share:.2f} %")
         notes = [f"  {m.name}: {m.message}" for m in self.methods if m.message]
         return "\n".join([*lines, "", "notes:", *notes])
 
@@ -90,7 +100,7 @@ class GapReport:
                 "methods": [{k: clean(v) for k, v in m.to_dict().items()} for m in self.methods],
                 "best_bound": clean(self.best_bound), "gap": clean(self.gap),
                 "gap_of_reducible": clean(self.reducible_gap),
-                "no_information_objective": no_information_objective(self.window)}
+                "no_information_objective": self.no_information}
 
     def save_json(self, path: str | Path) -> Path:
         with atomic_path(path) as tmp:
