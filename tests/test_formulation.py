@@ -51,6 +51,16 @@ def test_model_admits_the_evaluators_solution_with_its_objective(small, los, n_u
         assert pyo.value(m.obj) == pytest.approx(ev.objective[0], rel=1e-7)
 
 
+def _admits_with_the_evaluators_objective(m, w, plan, opt, objective):
+    """Put the evaluator's solution of ``plan`` into the model: every constraint holds (1e-7) and
+    ``objective`` equals the evaluator's (relative 1e-7). Returns the evaluation."""
+    assign_solution(m, w, plan, opt)
+    ev = evaluate(w, plan)
+    assert max_violation(m)[0] < 1e-7
+    assert pyo.value(objective) == pytest.approx(ev.objective[0], rel=1e-7)
+    return ev
+
+
 def test_building_violation_shows_in_the_model(small):
     w = synthetic_window(small, 1, 3, LoopOptions(horizon_steps=3))
     from dataclasses import replace
@@ -78,10 +88,7 @@ def test_line_of_sight_encoding_matches_where_buildings_block(scenario, los):
     seen = []
     for _ in range(6):
         plan = rng.uniform(lo, hi)
-        assign_solution(m, w, plan, opt)
-        ev = evaluate(w, plan)
-        assert max_violation(m)[0] < 1e-7
-        assert pyo.value(m.obj) == pytest.approx(ev.objective[0], rel=1e-7)
+        ev = _admits_with_the_evaluators_objective(m, w, plan, opt, m.obj)
         for k in (1, 2):
             p = np.array([*ev.xy[0, 0, k], w.uavs[0].altitude_m])
             for j in range(w.n_targets):
@@ -124,10 +131,7 @@ def test_tightened_model_admits_the_same_solutions_with_the_same_objective(scena
     rng = np.random.default_rng(step)
     for _ in range(5):
         plan = rng.uniform(lo, hi)
-        assign_solution(m, w, plan, opt)
-        ev = evaluate(w, plan)
-        assert max_violation(m)[0] < 1e-7
-        assert pyo.value(m.obj_tight) == pytest.approx(ev.objective[0], rel=1e-7)
+        _admits_with_the_evaluators_objective(m, w, plan, opt, m.obj_tight)
         for v in m.component_data_objects(pyo.Var):
             if v.value is not None and v.lb is not None:
                 assert v.value >= v.lb - 1e-6 * (1 + abs(v.lb)), v.name
