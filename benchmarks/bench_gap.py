@@ -30,8 +30,8 @@ import time
 import numpy as np
 
 from minlp_track import default_scenario
-from minlp_track.bounds import information_bound
-from minlp_track.branch_bound import branch_and_bound
+from minlp_track.exact.information_bound import information_bound
+from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact import MethodResult, relative_gap, solve_scip
 from minlp_track.gap import reducible_gap
 from minlp_track.objective import no_information_objective
@@ -73,7 +73,7 @@ def row(n: int, h: int, step: int, time_limit: float, scip: bool, out: list[str]
         wall = time.perf_counter() - t0
         if r.bound_certified and r.bound is not None:
             bounds.append(r.bound)
-        if r.objective is not None and r.solution != "fails the window's check":
+        if r.objective is not None and r.solution != "infeasible":
             incumbents.append(r.objective)
         cells.append(f"{'-' if r.bound is None else f'{r.bound:.5g}'} ({r.termination}, {wall:.0f} s, "
                      f"{r.nodes} nodes)")

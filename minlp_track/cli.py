@@ -123,7 +123,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
     planner: Any = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
     if args.planner != "heuristic":
-        from .exact import ExactPlanner
+        from .exact.planner import ExactPlanner
 
         if args.exact_time_limit <= 0:
             raise CliError(f"--exact-time-limit {args.exact_time_limit}: must be > 0")
@@ -182,7 +182,8 @@ def cmd_window(args: argparse.Namespace) -> int:
 
 
 def cmd_gap(args: argparse.Namespace) -> int:
-    from .exact import SolverMissingError, read_scip_settings
+    from .errors import SolverMissingError
+    from .exact.options import read_scip_settings
     from .gap import run_gap
 
     json_out = _output_path(args.json, "--json") if args.json else None

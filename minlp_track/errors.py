@@ -31,3 +31,7 @@ class ScenarioError(ValueError):
 def _short(value: Any, limit: int = 120) -> str:
     text = repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class SolverMissingError(RuntimeError):
+    """A solver is not installed; the message says how to install it."""

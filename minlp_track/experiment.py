@@ -118,7 +118,7 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
     scenario = scenario_from_dict(tomllib.loads(scenario_toml), "<experiment scenario>")
     planner: Any = NelderMeadPlanner(starts=spec.starts, max_evaluations=spec.evaluations)
     if spec.planner != "heuristic":
-        from .exact import ExactPlanner
+        from .exact.planner import ExactPlanner
 
         planner = ExactPlanner(spec.planner, spec.exact_time_limit_s, heuristic=planner)
     run = simulate(scenario, n_uavs, spec.steps, seed, planner, LoopOptions(horizon_steps=spec.horizon_steps),

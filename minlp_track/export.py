@@ -1,7 +1,7 @@
 """Export windows as standard MINLP files (``.nl``, ``.gms``) with a table of best known bounds.
 
 So that any MINLP solver (BARON, Couenne, SCIP, Octeract, …) can be run on exactly our
-problems: each instance is the literal model of :mod:`minlp_track.formulations.pyomo_literal`,
+problems: each instance is the literal model of :mod:`minlp_track.exact.formulations.pyomo_literal`,
 written by Pyomo with symbolic names (equation numbers in the constraint names), beside the
 window's JSON. ``bounds.csv`` lists, MINLPLib-style, the best known primal value (a plan
 re-checked by the evaluator) and the best known certified dual bound, each with its source.
@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .bounds import information_bound
-from .branch_bound import branch_and_bound
+from .exact.branch_bound import branch_and_bound
+from .exact.formulations.pyomo_literal import FormulationOptions, build_model
+from .exact.information_bound import information_bound
 from .fileio import atomic_files, atomic_path
-from .formulations.pyomo_literal import FormulationOptions, build_model
 from .planning import NelderMeadPlanner
 from .window import Window
 

@@ -12,13 +12,22 @@ from typing import Any
 
 import numpy as np
 
-from .bounds import information_bound
-from .branch_bound import branch_and_bound
-from .exact import MethodResult, from_plan, relative_gap, solve_casadi, solve_scip
+from .exact.branch_bound import branch_and_bound
+from .exact.casadi_local import CASADI_METHODS, solve_casadi
+from .exact.information_bound import BoundResult, information_bound
+from .exact.results import MethodResult, from_plan, relative_gap
+from .exact.scip import solve_scip
 from .fileio import atomic_path
 from .objective import no_information_objective
 from .planning import NelderMeadPlanner
+from .status import SolutionStatus, TerminationCondition
 from .window import Window
+
+
+def bound_row(ib: BoundResult) -> MethodResult:
+    """The information bound as a report row (a value, no plan)."""
+    return MethodResult(ib.name, TerminationCondition.COMPLETED, SolutionStatus.NONE, None, ib.bound,
+                        ib.certified, ib.wall_s, None, "minlp-track", ib.note)
 
 
 def reducible_gap(incumbent: float, bound: float, no_information: float) -> float:
@@ -122,10 +131,8 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
     say("information bound")
-    ib = information_bound(window)
-    rows = [heuristic, MethodResult(ib.name, "done", "none", None, ib.bound, ib.certified, ib.wall_s,
-                                    None, "minlp-track", ib.note)]
-    start = heuristic.controls if heuristic.solution == "feasible" else None
+    rows = [heuristic, bound_row(information_bound(window))]
+    start = heuristic.controls if heuristic.has_plan else None
     if branch_bound:
         say(f"branch and bound on the controls (time limit {time_limit_s:g} s, "
             f"gap tolerance {100 * gap_tol:g} %)")
@@ -140,14 +147,14 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
 
         rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit,
                                      progress=report)[0])
-        if rows[-1].termination == "interrupted":  # Ctrl-C: report what there is, run nothing more
+        if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is
             say("interrupted: the remaining methods are skipped")
             return GapReport(window, tuple(rows))
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
     if casadi:
-        for method in ("ipopt", "bonmin"):
+        for method in CASADI_METHODS:
             say(f"{method} through CasADi (local)")
             rows.append(solve_casadi(window, method, min(30.0, time_limit_s)))
     return GapReport(window, tuple(rows))

@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 from .dynamics import loiter_violation
 from .objective import Evaluation, evaluate, no_information_objective
+from .status import SolutionStatus
 from .window import Window
 
 
@@ -48,12 +49,15 @@ from .window import Window
 class PlanResult:
     """One planner's answer for one window, as re-checked by the evaluator.
 
-    ``status`` is ``"feasible"`` (every constraint within tolerance) or ``"infeasible"`` (the
-    least-violating plan found is returned, with its violations).
+    ``solution`` is :attr:`~minlp_track.status.SolutionStatus.FEASIBLE` (every constraint within
+    the evaluator's tolerance) or :attr:`~minlp_track.status.SolutionStatus.INFEASIBLE` (the
+    least-violating plan found is returned, with its violations). A planner always returns a
+    plan; :class:`minlp_track.exact.results.MethodResult` is the record of one method's row in a
+    gap report, :func:`minlp_track.exact.results.from_plan` converts.
     """
 
     method: str
-    status: str
+    solution: SolutionStatus
     objective: float
     violations: dict[str, float]
     controls: NDArray[np.float64]  # (U, H, 2)
@@ -63,13 +67,18 @@ class PlanResult:
     message: str = ""
     extra: dict[str, float] = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "solution", SolutionStatus(self.solution))
+
     @property
     def feasible(self) -> bool:
-        return self.status == "feasible"
+        """The evaluator accepts the plan."""
+        return self.solution.has_plan
 
 
 class Planner(Protocol):
-    """Anything that plans a window: the heuristic now, the exact solvers later."""
+    """Anything that plans a window: the heuristic (:class:`NelderMeadPlanner`) and the exact
+    methods (:class:`minlp_track.exact.ExactPlanner`, SCIP or the branch and bound)."""
 
     @property
     def name(self) -> str: ...
@@ -82,7 +91,7 @@ def result_from_evaluation(method: str, window: Window, controls: NDArray[np.flo
     """Re-check ``controls`` with the evaluator and wrap the verdict (used by every planner)."""
     ev = evaluate(window, controls)
     viol = {k: float(v[0]) for k, v in ev.violations.items()}
-    status = "feasible" if bool(ev.feasible[0]) else "infeasible"
+    status = SolutionStatus.FEASIBLE if bool(ev.feasible[0]) else SolutionStatus.INFEASIBLE
     return PlanResult(method, status, float(ev.objective[0]), viol, np.array(controls, dtype=float),
                       ev.xy[0], evaluations, wall_s, message)
 
@@ -164,7 +173,7 @@ class NelderMeadPlanner:
         best = enc.decode(counter.best_z)
         res = result_from_evaluation(self.name, window, best, counter.evaluations,
                                      time.perf_counter() - t0)
-        return PlanResult(res.method, res.status, res.objective, res.violations, res.controls, res.xy,
+        return PlanResult(res.method, res.solution, res.objective, res.violations, res.controls, res.xy,
                           res.evaluations, res.wall_s,
                           "" if res.feasible else "no feasible plan found: least violation returned",
                           {"starts": float(len(x0)), "no_information_objective": float(cap)})

@@ -231,7 +231,7 @@ class RunResult:
     measured: NDArray[np.bool_]  # (U, J, K+1) UAV measured target at step
     track_xy_m: NDArray[np.float64]  # (U, J, K+1, 2) fused track position means, NaN if none
     track_cov_xy: NDArray[np.float64]  # (U, J, K+1, 2, 2) their position covariances
-    plan_status: tuple[tuple[str, ...], ...]  # (K, U)
+    plan_status: tuple[tuple[str, ...], ...]  # (K, U) each plan's SolutionStatus word
     plan_objective: NDArray[np.float64]  # (K, U)
     plan_wall_s: NDArray[np.float64]  # (K, U)
     plan_window_uavs: NDArray[np.int64]  # (K, U) size of each window
@@ -376,7 +376,7 @@ def simulate(
             res = planner.plan(win, rng)
             committed[i] = res.controls[0]
             results.append(res)
-            row.append(res.status)
+            row.append(str(res.solution))
             plan_obj[k, i], plan_wall[k, i], plan_size[k, i] = res.objective, res.wall_s, len(members)
         status.append(tuple(row))
         shared = {i: committed[i] for i in range(n_uavs)}

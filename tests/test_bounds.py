@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track.bounds import information_bound, min_eigenvalue_bound
+from minlp_track.exact.information_bound import information_bound, min_eigenvalue_bound
 from minlp_track.objective import evaluate
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.scenario import Radar
@@ -39,7 +39,7 @@ def test_bound_is_below_every_plan(scenario, n_uavs, step):
 
 def test_discs_proved_hidden_are_hidden_everywhere(scenario):
     """Points sampled in every disc that sight_possible declares hidden have no line of sight."""
-    from minlp_track.bounds import reachable_discs, sight_possible
+    from minlp_track.exact.shadows import reachable_discs, sight_possible
     from minlp_track.geometry import line_of_sight
 
     rng = np.random.default_rng(3)

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track.branch_bound import (
+from minlp_track.exact.branch_bound import (
     BoxContext,
     _variance_lower_bounds,
     box_lower_bounds,
@@ -173,7 +173,7 @@ def test_an_unavoidable_wall_is_proved_infeasible(tiny):
 
 def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):
     """Ctrl-C in the middle of a batch (boxes off the heap, children not yet in) loses nothing."""
-    import minlp_track.branch_bound as bb
+    import minlp_track.exact.branch_bound as bb
 
     real = bb.box_lower_bounds
     calls = {"n": 0}

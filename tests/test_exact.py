@@ -51,7 +51,7 @@ def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
 
 
 def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path):
-    import minlp_track.exact as exact
+    import minlp_track.exact.scip as exact
 
     class Missing:
         def available(self) -> bool:
@@ -75,7 +75,7 @@ def test_gap_report_orders_bound_incumbent_heuristic(tiny):
     best = rep.best_bound
     assert best is not None and best <= rep.heuristic.objective + 1e-12
     for m in rep.methods:
-        if m.objective is not None and m.solution != "fails the window's check":
+        if m.objective is not None and m.solution != "infeasible":
             assert best <= m.objective + 1e-6 * abs(m.objective)
     assert 0.0 <= rep.gap <= 1.0
     assert "heuristic gap" in rep.table()
@@ -87,7 +87,7 @@ def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
     data = json.loads(out.read_text())
     assert {"methods", "best_bound", "gap"} <= set(data)
     for m in data["methods"]:
-        assert {"name", "status", "objective", "bound", "bound_certified", "wall_s"} <= set(m)
+        assert {"name", "termination", "solution", "objective", "bound", "bound_certified", "wall_s"} <= set(m)
     assert data["best_bound"] is not None and 0 <= data["gap"] <= 1
     assert "information bound" in capsys.readouterr().out
 
@@ -134,7 +134,7 @@ def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
         assert res.objective is not None and res.objective <= heur.objective * (1 + 1e-9)
         assert res.bound <= res.objective + 1e-9
     tight_bound = solve_scip(w, 3.0, tight=True).bound
-    from minlp_track.bounds import information_bound
+    from minlp_track.exact.information_bound import information_bound
 
     assert tight_bound >= information_bound(w).bound * (1 - 1e-9)  # starts at the cheap bound
 
@@ -195,7 +195,7 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     be measured, so the optimum is the no-information objective, for every plan. SCIP must find
     it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
     bound <= optimum <= heuristic for every method."""
-    from minlp_track.bounds import sight_possible
+    from minlp_track.exact.shadows import sight_possible
     from minlp_track.branch_bound import branch_and_bound
     from minlp_track.objective import no_information_objective
 
@@ -208,7 +208,7 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     assert not sight_possible(w).any()
     known = no_information_objective(w)
     res = solve_scip(w, time_limit_s=20.0)
-    assert res.termination == "optimal" and res.solution == "globally optimal"
+    assert res.termination == "optimal" and res.solution == "optimal"
     assert res.objective == pytest.approx(known, rel=1e-9) and res.bound == pytest.approx(known, rel=1e-6)
     heur = NelderMeadPlanner(starts=3, max_evaluations=150).plan(w, np.random.default_rng(0))
     assert heur.objective == pytest.approx(known, rel=1e-12)
@@ -217,7 +217,7 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
 
 
 def test_ctrl_c_in_the_gap_job_keeps_what_it_has_and_runs_nothing_more(tiny, monkeypatch):
-    import minlp_track.branch_bound as bb
+    import minlp_track.exact.branch_bound as bb
 
     real, calls = bb.box_lower_bounds, []
 

@@ -7,7 +7,7 @@ import pyomo.environ as pyo
 import pytest
 
 from minlp_track import load_scenario
-from minlp_track.formulations.pyomo_literal import (
+from minlp_track.exact.formulations.pyomo_literal import (
     FormulationOptions,
     assign_solution,
     build_model,

@@ -83,7 +83,7 @@ def test_an_unavoidable_wall_is_reported_infeasible(scenario):
     uav = replace(w.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
     w = replace(w, uavs=(uav,), buildings=box, area_m=None)
     res = NelderMeadPlanner(starts=4, max_evaluations=300).plan(w, np.random.default_rng(0))
-    assert res.status == "infeasible"
+    assert res.solution == "infeasible"
     assert res.violations["(8)-(9) buildings"] > 0
     assert "no feasible plan" in res.message
 

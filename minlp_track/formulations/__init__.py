@@ -1,1 +1,1 @@
-"""Transcriptions of a planning window into optimisation models (Pyomo, CasADi)."""
+"""Moved: :mod:`minlp_track.exact.formulations`. This package keeps the old import paths working."""

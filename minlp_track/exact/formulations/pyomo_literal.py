@@ -1,0 +1,560 @@
+r"""The literal Pyomo transcription of problem (1)–(30) for one :class:`~minlp_track.window.Window`.
+
+Every constraint family is a Pyomo component named by its equation number (``c03_x``,
+``c08_face``, ``c15``, …) so that a reader can check it against the paper. The model reproduces
+the window's evaluator (:mod:`minlp_track.objective`) at fixed controls — a test — with these
+transcription choices, each stated where the paper is silent:
+
+Kinematics (2)–(6)
+    Exact arcs, as the evaluator: :math:`x_{k+1} = x_k + S_k\Delta t\,\mathrm{sinc}(\delta_k/2)
+    \cos(\theta_k + \delta_k/2)`. ``sinc`` is its Taylor polynomial to :math:`u^6` (error below
+    :math:`u^8/9! < 2\cdot10^{-10}` for :math:`|u| \le 15°`). Heading unwrapped unless
+    ``heading="literal"`` (then (28) :math:`\theta \in [-\pi, \pi]` is imposed as printed).
+Buildings (8)–(9)
+    :math:`\nu_{h\ell}\cdot P + d_{h\ell} \ge -\mu_{h\ell}M_{h\ell}`, :math:`\sum_\ell \mu_{h\ell}
+    \le |\text{faces}| - 1`, with :math:`M_{h\ell}` the largest violation over the position's
+    reachable box (not one huge constant). Samples only, as in the paper.
+Line of sight (15)–(25)
+    With our edge orientation (counter-clockwise seen from outside) and the sight line directed
+    from UAV to target, the line *enters* a face exactly when all side products of its edges are
+    :math:`\le 0` (the paper does not fix the orientation; a convex building is entered through
+    some face whenever the line meets it, so one sign pattern suffices). So (15)–(16) are written
+    for :math:`g = -G`: :math:`\bar\varphi = 1 \Rightarrow g \ge 0`, :math:`\bar\varphi = 0
+    \Rightarrow g \le -\varepsilon` — *closed* faces, so a sight line through an edge is blocked
+    and cannot be exploited. :math:`G` is affine in the UAV position (the target's predicted
+    position is data): :math:`G(p) = (t\times(b-a) - a\times b)\cdot p + t\cdot(a\times b)`.
+    ``los="segment"`` (the simulator's and evaluator's default) adds :math:`\omega = 1
+    \Leftrightarrow` the UAV is on the outer side of the face's plane and drops faces whose plane
+    the target is not strictly inside of (the entry would lie beyond the target): exact for
+    segments. ``los="line"`` is the literal infinite-line test.
+Fusion and covariances (10)–(14)
+    The evaluator's integration rule (the exact discrete equivalent): per target and step
+    :math:`\Sigma^- = \Phi\Sigma^+_{k-1}\Phi^\top + Q_d` (linear), :math:`\Sigma^- Y^- = I`,
+    :math:`Y^+ = Y^- + H^\top\big(\sum_u \psi_u R_u^{-1}\big)H`, :math:`\Sigma^+ Y^+ = I`
+    (bilinear), with :math:`R_u` the rational measurement covariance of
+    :func:`minlp_track.sensing.ground_covariance_entries`. Bounds that are valid by construction:
+    :math:`\Sigma^\pm \preceq` the no-information covariances and :math:`Y^- \preceq Q_d^{-1}`.
+Objective (1)
+    :math:`\sum_k\sum_j \Delta t\,\gamma_{jk}\,(\Sigma^+_{xx}\Sigma^+_{yy} - (\Sigma^+_{xy})^2)`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+import pyomo.environ as pyo
+
+from ...geometry import building_faces, plucker
+from ...objective import no_information_objective, propagate
+from ...sensing import RHO2_FLOOR_M2, expected_ground_covariance, ground_covariance_from_parts
+from ...window import Window
+
+EPS_SIDE = 1e-6  # strictness of (16), relative to each side product's coefficient norm
+SINC_COEFFS = (1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0)  # sinc(u) = Σ c_i u^(2i)
+
+
+def sinc_poly(u: Any) -> Any:
+    """Taylor polynomial of sin(u)/u to u⁶ (works on floats and on model expressions)."""
+    u2 = u * u
+    return SINC_COEFFS[0] + u2 * (SINC_COEFFS[1] + u2 * (SINC_COEFFS[2] + u2 * SINC_COEFFS[3]))
+
+
+@dataclass(frozen=True)
+class FormulationOptions:
+    """How the window is transcribed (see the module docstring)."""
+
+    los: Literal["segment", "line"] = "segment"
+    heading: Literal["unwrapped", "literal"] = "unwrapped"
+    tight: bool = False  # add the valid tightenings of tighten() (same optimum)
+
+
+def _reachable_boxes(window: Window) -> np.ndarray:
+    """``(U, H+1, 2, 2)``: per UAV and sample, [[x_lo, x_hi], [y_lo, y_hi]] it can reach."""
+    out = np.empty((window.n_uavs, window.horizon_steps + 1, 2, 2))
+    for a, u in enumerate(window.uavs):
+        for k in range(window.horizon_steps + 1):
+            reach = u.speed_max_mps * window.dt_s * k
+            out[a, k, 0] = (u.xy_m[0] - reach, u.xy_m[0] + reach)
+            out[a, k, 1] = (u.xy_m[1] - reach, u.xy_m[1] + reach)
+    return out
+
+
+def _affine_range(coef: np.ndarray, const: float, box: np.ndarray, z: float) -> tuple[float, float]:
+    """Min and max of ``coef·(x, y, z) + const`` over the box × {z}."""
+    lo = const + coef[2] * z + sum(min(coef[i] * box[i, 0], coef[i] * box[i, 1]) for i in range(2))
+    hi = const + coef[2] * z + sum(max(coef[i] * box[i, 0], coef[i] * box[i, 1]) for i in range(2))
+    return float(lo), float(hi)
+
+
+def build_model(window: Window, options: FormulationOptions | None = None) -> pyo.ConcreteModel:
+    """The literal MINLP of ``window`` as a Pyomo model (components named by equation number)."""
+    opt = options or FormulationOptions()
+    m = pyo.ConcreteModel(name=f"minlp-track window step {window.step} ({window.uavs[0].name})")
+    n_u, n_h, n_j = window.n_uavs, window.horizon_steps, window.n_targets
+    dt = window.dt_s
+    m.U = pyo.RangeSet(0, n_u - 1)
+    m.K = pyo.RangeSet(0, n_h - 1)  # controls
+    m.T = pyo.RangeSet(0, n_h)  # samples
+    m.T1 = pyo.RangeSet(1, n_h)
+    m.J = pyo.RangeSet(0, n_j - 1)
+    boxes = _reachable_boxes(window)
+    lo, hi = window.control_bounds()
+
+    # -- controls and kinematics (2)–(6), (26)–(28) -----------------------------------------
+    m.S = pyo.Var(m.U, m.K, bounds=lambda _, a, k: (lo[a, k, 0], hi[a, k, 0]))  # (6), (27)
+    m.delta = pyo.Var(m.U, m.K, bounds=lambda _, a, k: (lo[a, k, 1], hi[a, k, 1]))  # (5)
+    m.x = pyo.Var(m.U, m.T, bounds=lambda _, a, k: tuple(boxes[a, k, 0]))
+    m.y = pyo.Var(m.U, m.T, bounds=lambda _, a, k: tuple(boxes[a, k, 1]))
+    theta_bounds = ((lambda _, a, k: (-math.pi, math.pi)) if opt.heading == "literal" else None)
+    m.theta = pyo.Var(m.U, m.T, bounds=theta_bounds)  # (28) only in the literal heading form
+    uav = window.uavs
+    m.c02 = pyo.ConstraintList()  # (2): the window's initial state
+    for a in m.U:
+        m.c02.add(m.x[a, 0] == uav[a].xy_m[0])
+        m.c02.add(m.y[a, 0] == uav[a].xy_m[1])
+        if opt.heading == "literal":
+            wrapped = math.atan2(math.sin(uav[a].heading_rad), math.cos(uav[a].heading_rad))
+            m.c02.add(m.theta[a, 0] == wrapped)
+        else:
+            m.c02.add(m.theta[a, 0] == uav[a].heading_rad)
+
+    def chord(mdl: Any, a: int, k: int) -> Any:
+        return mdl.S[a, k] * dt * sinc_poly(mdl.delta[a, k] / 2)
+
+    m.c03_x = pyo.Constraint(m.U, m.K, rule=lambda mdl, a, k: mdl.x[a, k + 1] == mdl.x[a, k] + chord(
+        mdl, a, k) * pyo.cos(mdl.theta[a, k] + mdl.delta[a, k] / 2))
+    m.c04_y = pyo.Constraint(m.U, m.K, rule=lambda mdl, a, k: mdl.y[a, k + 1] == mdl.y[a, k] + chord(
+        mdl, a, k) * pyo.sin(mdl.theta[a, k] + mdl.delta[a, k] / 2))
+    m.c05_heading = pyo.Constraint(m.U, m.K, rule=lambda mdl, a, k:
+                                   mdl.theta[a, k + 1] == mdl.theta[a, k] + mdl.delta[a, k])
+
+    # -- separation (7) ----------------------------------------------------------------------
+    pairs = [(a, b) for a in range(n_u) for b in range(a + 1, n_u)]
+    m.c07_separation = pyo.ConstraintList()
+    for a, b in pairs:
+        for k in range(1, n_h + 1):
+            m.c07_separation.add((m.x[a, k] - m.x[b, k]) ** 2 + (m.y[a, k] - m.y[b, k]) ** 2
+                                 >= window.separation_min_m ** 2)
+
+    # -- buildings (8)–(9) -------------------------------------------------------------------
+    faces = building_faces(window.buildings)
+    n_f = faces.n_faces
+    m.F = pyo.RangeSet(0, n_f - 1) if n_f else pyo.Set(initialize=[])
+    per_building = {h: [int(f) for f in np.flatnonzero(faces.building == h)]
+                    for h in range(len(window.buildings))}
+    m.mu = pyo.Var(m.U, m.T1, m.F, domain=pyo.Binary)  # (30)
+    m.c08_face = pyo.ConstraintList()
+    m.c09_outside = pyo.ConstraintList()
+    for a in m.U:
+        z = uav[a].altitude_m
+        for k in m.T1:
+            for f in range(n_f):
+                nu, d = faces.normal[f], float(faces.offset[f])
+                lo_f, _ = _affine_range(nu, d, boxes[a, k], z)
+                big_m = max(0.0, -lo_f)
+                side = m.x[a, k] * nu[0] + m.y[a, k] * nu[1] + nu[2] * z + d
+                m.c08_face.add(side >= -m.mu[a, k, f] * big_m)
+            for fs in per_building.values():
+                m.c09_outside.add(sum(m.mu[a, k, f] for f in fs) <= len(fs) - 1)
+
+    # -- line of sight (15)–(25) and comms ---------------------------------------------------
+    los_faces = building_faces(window.buildings, window.los_margin_m)
+    tgt = window.predicted_xyz  # (J, H+1, 3)
+    m.psi = pyo.Var(m.U, m.T1, m.J, domain=pyo.Binary)  # (30): line of sight counts
+    m.phi_bar = pyo.Var(m.U, m.T1, m.J, m.F, pyo.RangeSet(0, los_faces.edge_mask.shape[1] - 1),
+                        domain=pyo.Binary)
+    m.beta = pyo.Var(m.U, m.T1, m.J, m.F, domain=pyo.Binary)
+    m.omega = pyo.Var(m.U, m.T1, m.J, m.F, domain=pyo.Binary)
+    n_b = len(window.buildings)
+    m.Hb = pyo.RangeSet(0, n_b - 1) if n_b else pyo.Set(initialize=[])
+    m.psi_bar = pyo.Var(m.U, m.T1, m.J, m.Hb, domain=pyo.Binary)
+    m.c15 = pyo.ConstraintList()
+    m.c16 = pyo.ConstraintList()
+    m.c17_19 = pyo.ConstraintList()
+    m.c21_22 = pyo.ConstraintList()
+    m.c24_25 = pyo.ConstraintList()
+    m.segment_side = pyo.ConstraintList()
+    de, me = plucker(los_faces.edge_a, los_faces.edge_b)
+    los_per_building = {h: [int(f) for f in np.flatnonzero(los_faces.building == h)] for h in range(n_b)}
+    for a in m.U:
+        z = uav[a].altitude_m
+        for k in m.T1:
+            box = boxes[a, k]
+            for j in m.J:
+                t = tgt[j, k]
+                for h, fs in los_per_building.items():
+                    for f in fs:
+                        n_e = int(los_faces.edge_mask[f].sum())
+                        s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
+                        if opt.los == "segment" and s_t >= 0:
+                            m.beta[a, k, j, f].fix(1)  # the entry would lie beyond the target
+                            m.omega[a, k, j, f].fix(0)
+                            for e in range(los_faces.edge_mask.shape[1]):
+                                m.phi_bar[a, k, j, f, e].fix(0)
+                            continue
+                        for e in range(los_faces.edge_mask.shape[1]):
+                            if e >= n_e:
+                                m.phi_bar[a, k, j, f, e].fix(0)
+                                continue
+                            # G(p) = (t × (b − a) − a × b)·p + t·(a × b);  g = −G enters-positive
+                            coef = -(np.cross(t, de[f, e]) - me[f, e])
+                            const = -float(t @ me[f, e])
+                            g_lo, g_hi = _affine_range(coef, const, box, z)
+                            size = float(np.linalg.norm(coef[:2]) + abs(coef[2] * z) + abs(const))
+                            eps = EPS_SIDE * size / (1.0 + float(np.linalg.norm(t)))
+                            g = coef[0] * m.x[a, k] + coef[1] * m.y[a, k] + coef[2] * z + const
+                            # (15) φ̄ = 1 ⇒ g ≥ 0 ;  (16) φ̄ = 0 ⇒ g ≤ −ε  (closed faces)
+                            m.c15.add(g >= -(1 - m.phi_bar[a, k, j, f, e]) * max(0.0, -g_lo))
+                            m.c16.add(g <= -eps + m.phi_bar[a, k, j, f, e] * (max(0.0, g_hi) + eps))
+                        phi_sum = sum(m.phi_bar[a, k, j, f, e] for e in range(n_e))  # (17)
+                        if opt.los == "segment":
+                            nu, d = los_faces.normal[f], float(los_faces.offset[f])
+                            s_lo, s_hi = _affine_range(nu, d, box, z)
+                            s = m.x[a, k] * nu[0] + m.y[a, k] * nu[1] + nu[2] * z + d
+                            m.segment_side.add(s >= -(1 - m.omega[a, k, j, f]) * max(0.0, -s_lo))
+                            m.segment_side.add(
+                                s <= -EPS_SIDE + m.omega[a, k, j, f] * (max(0.0, s_hi) + EPS_SIDE))
+                            need = n_e + 1
+                            agree = phi_sum + m.omega[a, k, j, f]
+                        else:
+                            m.omega[a, k, j, f].fix(0)
+                            need, agree = n_e, phi_sum
+                        m.c17_19.add(m.beta[a, k, j, f] <= need - agree)  # (18)
+                        m.c17_19.add(m.beta[a, k, j, f] * need >= need - agree)  # (19)
+                    for f in fs:  # (20)–(22): ψ̄_h = 1 iff no face of building h is entered
+                        m.c21_22.add(m.psi_bar[a, k, j, h] <= m.beta[a, k, j, f])
+                    m.c21_22.add(1 - m.psi_bar[a, k, j, h] <= len(fs) - sum(m.beta[a, k, j, f] for f in fs))
+                    m.c24_25.add(m.psi[a, k, j] <= m.psi_bar[a, k, j, h])  # (24)
+                if n_b:  # (23), (25)
+                    m.c24_25.add(1 - m.psi[a, k, j] <= n_b - sum(m.psi_bar[a, k, j, h] for h in range(n_b)))
+    # comms: a neighbour's information counts while it is within the planning UAV's radius
+    m.link = pyo.Var(m.U, m.T1, domain=pyo.Binary)
+    m.comms = pyo.ConstraintList()
+    c0 = uav[0].comm_radius_m
+    for a in m.U:
+        for k in m.T1:
+            if a == 0 or not window.comm_limited:
+                m.link[a, k].fix(1)
+                continue
+            span = (boxes[a, k, :, 1] - boxes[0, k, :, 0], boxes[0, k, :, 1] - boxes[a, k, :, 0])
+            big = float(np.sum(np.maximum(np.abs(span[0]), np.abs(span[1])) ** 2))
+            m.comms.add((m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2
+                        <= c0 ** 2 + (1 - m.link[a, k]) * big)
+    m.counts = pyo.Var(m.U, m.T1, m.J, domain=pyo.Binary)  # ψ ∧ link: the measurement is fused
+    m.c10_select = pyo.ConstraintList()
+    for a in m.U:
+        for k in m.T1:
+            for j in m.J:
+                m.c10_select.add(m.counts[a, k, j] <= m.psi[a, k, j])
+                m.c10_select.add(m.counts[a, k, j] <= m.link[a, k])
+                if uav[a].radar.range_max_m is not None:
+                    t = tgt[j, k]
+                    dz2 = (uav[a].altitude_m - t[2]) ** 2
+                    dist2 = (m.x[a, k] - t[0]) ** 2 + (m.y[a, k] - t[1]) ** 2 + dz2
+                    far2 = float(np.sum(np.max(np.abs(boxes[a, k] - t[:2, None]), axis=1) ** 2)) + dz2
+                    big = max(0.0, far2 - uav[a].radar.range_max_m ** 2)  # from the reachable box
+                    m.c10_select.add(dist2 <= uav[a].radar.range_max_m ** 2 + (1 - m.counts[a, k, j]) * big)
+
+    # -- covariances (10)–(14): the exact discrete equivalent, bilinear inverses -------------
+    _covariance_block(m, window)
+    # -- objective (1) ----------------------------------------------------------------------
+    gam = window.gamma  # (J, H)
+    m.obj = pyo.Objective(expr=sum(
+        dt * float(gam[j, k - 1]) * (m.Sp[j, k, 0, 0] * m.Sp[j, k, 1, 1] - m.Sp[j, k, 0, 1] ** 2)
+        for j in m.J for k in m.T1), sense=pyo.minimize)
+    m.no_information_objective = no_information_objective(window)
+    if opt.tight:
+        tighten(m, window)
+    return m
+
+
+def tighten(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""Valid tightenings that keep the optimum (and every plan's objective):
+
+    - ``reach``: :math:`\|P_k - P_0\| \le k\,S_{\max}\Delta t` (a convex cut; the boxes are looser);
+    - hidden measurements fixed to 0 where :func:`minlp_track.exact.shadows.sight_possible` proves that
+      no reachable point sees the target (or talks to the planning UAV);
+    - ``D``: the objective's determinants as variables, bounded below by those of the
+      information bound's covariances :math:`\Sigma^{lb} \preceq \Sigma^+` (Loewner, so their
+      diagonals also bound :math:`\Sigma^+`'s), with a linear objective
+      :math:`\sum \Delta t\,\gamma_{jk} D_{jk}`: SCIP's dual bound then starts at the
+      information bound instead of a negative McCormick value.
+    """
+    from ..information_bound import lower_covariances
+    from ..shadows import reachable_discs
+
+    cov_lb, possible = lower_covariances(window)
+    centres, radii = reachable_discs(window)
+    m.reach = pyo.ConstraintList()
+    for a in m.U:
+        for k in m.T1:
+            m.reach.add((m.x[a, k] - centres[a, 0]) ** 2 + (m.y[a, k] - centres[a, 1]) ** 2
+                        <= radii[a, k - 1] ** 2)
+            for j in m.J:
+                if not possible[a, k - 1, j]:
+                    m.counts[a, k, j].fix(0)
+    det_lb = cov_lb[..., 0, 0] * cov_lb[..., 1, 1] - cov_lb[..., 0, 1] ** 2  # (H, J)
+    m.D = pyo.Var(m.J, m.T1, bounds=lambda _, j, k: (max(0.0, float(det_lb[k - 1, j])), None))
+    m.D_def = pyo.Constraint(m.J, m.T1, rule=lambda mdl, j, k: mdl.D[j, k] == (
+        mdl.Sp[j, k, 0, 0] * mdl.Sp[j, k, 1, 1] - mdl.Sp[j, k, 0, 1] ** 2))
+    for j in m.J:
+        for k in m.T1:
+            for r in range(4):
+                var = m.Sp[j, k, r, r]
+                lo = float(cov_lb[k - 1, j, r, r])
+                if var.ub is not None:
+                    lo = min(lo, var.ub)
+                if var.lb is None or var.lb < lo:
+                    var.setlb(lo)
+    gam = window.gamma
+    m.obj.deactivate()
+    m.obj_tight = pyo.Objective(expr=sum(window.dt_s * float(gam[j, k - 1]) * m.D[j, k]
+                                         for j in m.J for k in m.T1), sense=pyo.minimize)
+
+
+def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
+    """Σ⁻, Y⁻, Σ⁺ per target and sample with (10)–(14) in the evaluator's discrete rule."""
+    phi, qd = window.transition
+    n_h = window.horizon_steps
+    zero = np.zeros((1, n_h, window.n_targets, 2, 2))
+    post_max = propagate(window, zero)[0]  # (H, J, 4, 4): no-information posteriors (= priors)
+    prior_max = np.empty_like(post_max)
+    prev = np.asarray(window.track_cov)
+    for k in range(n_h):
+        prior_max[k] = phi @ prev @ phi.T + qd
+        prev = post_max[k]
+    yq = np.linalg.inv(qd)
+    idx = pyo.RangeSet(0, 3)
+    m.A = idx
+
+    def sym_bounds(mat: np.ndarray) -> Any:
+        def rule(_: Any, j: int, k: int, r: int, c: int) -> tuple[float, float]:
+            v = mat[k - 1, j] if mat.ndim == 4 else mat
+            lim = math.sqrt(max(v[r, r], 0.0) * max(v[c, c], 0.0))
+            return ((0.0, lim) if r == c else (-lim, lim))
+        return rule
+
+    m.Sm = pyo.Var(m.J, m.T1, idx, idx, bounds=sym_bounds(prior_max))  # Σ⁻
+    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=sym_bounds(post_max))  # Σ⁺ ⪯ no-information
+    m.Ym = pyo.Var(m.J, m.T1, idx, idx, bounds=lambda _, j, k, r, c: (
+        (0.0, yq[r, r]) if r == c else (-math.sqrt(yq[r, r] * yq[c, c]), math.sqrt(yq[r, r] * yq[c, c]))))
+    m.c13_symmetry = pyo.ConstraintList()
+    for j in m.J:
+        for k in m.T1:
+            for r in range(4):
+                for c in range(r + 1, 4):
+                    for v in (m.Sm, m.Sp, m.Ym):
+                        m.c13_symmetry.add(v[j, k, r, c] == v[j, k, c, r])
+
+    def prior(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
+        # Σ⁻_k = Φ Σ⁺_{k−1} Φᵀ + Q_d  (the exact solution of (13) without measurements)
+        if k == 1:
+            base = np.asarray(window.track_cov[j])
+            return mdl.Sm[j, k, r, c] == float((phi @ base @ phi.T + qd)[r, c])
+        return mdl.Sm[j, k, r, c] == sum(phi[r, a] * mdl.Sp[j, k - 1, a, b] * phi[c, b]
+                                         for a in range(4) for b in range(4)) + float(qd[r, c])
+
+    m.c13_predict = pyo.Constraint(m.J, m.T1, idx, idx, rule=prior)
+    m.c13_prior_inverse = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: sum(
+        mdl.Sm[j, k, r, a] * mdl.Ym[j, k, a, c] for a in range(4)) == (1.0 if r == c else 0.0))
+
+    # measurement information per (u, k, j): W = R⁻¹ of the measurement covariance, lifted:
+    # ρ², cos 2θ, sin 2θ, E cos²φ and W are bounded variables defined by bilinear equations, so
+    # the model never divides (dividing over a box that nears the nadir misled SCIP into a false
+    # "infeasible")
+    boxes = _reachable_boxes(window)
+    m.lift = pyo.ConstraintList()
+    keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
+            for j in range(window.n_targets)]
+    bounds: dict[str, dict[tuple[int, int, int], tuple[float, float]]] = {n: {} for n in ("q", "e", "w")}
+    for a, k, j in keys:
+        u = window.uavs[a]
+        t = window.predicted_xyz[j, k]
+        dz = float(t[2] - u.altitude_m)
+        gap = np.maximum(np.maximum(boxes[a, k, :, 0] - t[:2], t[:2] - boxes[a, k, :, 1]), 0.0)
+        far = np.max(np.abs(boxes[a, k] - t[:2, None]), axis=1)
+        q_lo, q_hi = float(gap @ gap) + RHO2_FLOOR_M2, float(far @ far) + RHO2_FLOOR_M2
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        lt = math.exp(-(u.radar.azimuth_std_rad**2) / 2)
+        lp = lp4**0.25
+
+        def e_of(q: float, lp4: float = lp4, dz: float = dz) -> float:
+            return 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz))
+
+        bounds["q"][a, k, j] = (q_lo, q_hi)
+        bounds["e"][a, k, j] = (e_of(q_lo), e_of(q_hi))
+        # λ_min(R) ≥ min(σ_r² L² cos²φ, ρ² λ_φ² (1 − λ_θ⁴)/2): first-order (Hoeffding) terms of the
+        # range and azimuth noise, both increasing in ρ; so ‖W‖ ≤ 1/that at the nearest point
+        lam = min(u.radar.range_std_m**2 * (lt * lp) ** 2 * q_lo / (q_lo + dz * dz),
+                  q_lo * lp**2 * 0.5 * (1.0 - lt**4))
+        bounds["w"][a, k, j] = (0.0, 1.0 / lam)
+    m.q = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["q"][a, k, j])
+    m.c2t = pyo.Var(keys, bounds=(-1.0, 1.0))
+    m.s2t = pyo.Var(keys, bounds=(-1.0, 1.0))
+    m.ecc = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["e"][a, k, j])
+    m.W = pyo.Var(keys, pyo.RangeSet(0, 2), bounds=lambda _, a, k, j, i: (
+        bounds["w"][a, k, j] if i != 1 else (-bounds["w"][a, k, j][1], bounds["w"][a, k, j][1])))
+    for a, k, j in keys:
+        u = window.uavs[a]
+        t = window.predicted_xyz[j, k]
+        dx, dy, dz = t[0] - m.x[a, k], t[1] - m.y[a, k], float(t[2] - u.altitude_m)
+        q = m.q[a, k, j]
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
+        m.lift.add(m.c2t[a, k, j] * q == dx * dx - dy * dy)
+        m.lift.add(m.s2t[a, k, j] * q == 2.0 * dx * dy)
+        m.lift.add(m.ecc[a, k, j] * (q + dz * dz) == 0.5 * ((q + dz * dz) + lp4 * (q - dz * dz)))
+        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
+                                                     m.ecc[a, k, j], u.radar)
+        w11, w12, w22 = (m.W[a, k, j, i] for i in range(3))
+        m.lift.add(rxx * w11 + rxy * w12 == 1.0)  # R W = I
+        m.lift.add(rxx * w12 + rxy * w22 == 0.0)
+        m.lift.add(rxy * w12 + ryy * w22 == 1.0)
+
+    def info(mdl: Any, j: int, k: int) -> list[list[Any]]:
+        total: list[list[Any]] = [[0.0, 0.0], [0.0, 0.0]]
+        for a in range(window.n_uavs):
+            w = mdl.counts[a, k, j]
+            total[0][0] = total[0][0] + w * mdl.W[a, k, j, 0]
+            total[0][1] = total[0][1] + w * mdl.W[a, k, j, 1]
+            total[1][1] = total[1][1] + w * mdl.W[a, k, j, 2]
+        total[1][0] = total[0][1]
+        return total
+
+    m.c10_14_update = pyo.ConstraintList()
+    for j in m.J:
+        for k in m.T1:
+            s = info(m, j, k)
+            for r in range(4):
+                for c in range(4):
+                    # Σ⁺ (Y⁻ + Hᵀ S H) = I
+                    expr = sum(m.Sp[j, k, r, a] * (m.Ym[j, k, a, c] + (s[a][c] if a < 2 and c < 2 else 0.0))
+                               for a in range(4))
+                    m.c10_14_update.add(expr == (1.0 if r == c else 0.0))
+
+
+def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
+                    options: FormulationOptions | None = None) -> None:
+    """Set every variable of ``m`` to the values the evaluator implies for ``controls`` ``(U, H, 2)``.
+
+    Used to warm-start a solver with a heuristic plan and, in the tests, to show that the model
+    admits the evaluator's solution with the evaluator's objective.
+    """
+    from ...objective import evaluate
+
+    opt = options or FormulationOptions()
+    ev = evaluate(window, controls)
+    c = np.asarray(controls, dtype=float)
+    phi, qd = window.transition
+    for a in m.U:
+        for k in m.K:
+            _set(m.S[a, k], c[a, k, 0])
+            _set(m.delta[a, k], c[a, k, 1])
+        for k in m.T:
+            _set(m.x[a, k], ev.xy[0, a, k, 0])
+            _set(m.y[a, k], ev.xy[0, a, k, 1])
+            th = ev.heading[0, a, k]
+            _set(m.theta[a, k], math.atan2(math.sin(th), math.cos(th)) if opt.heading == "literal" else th)
+    faces = building_faces(window.buildings)
+    los_faces = building_faces(window.buildings, window.los_margin_m)
+    de, me = plucker(los_faces.edge_a, los_faces.edge_b)
+    for a in m.U:
+        z = window.uavs[a].altitude_m
+        for k in m.T1:
+            p = np.array([ev.xy[0, a, k, 0], ev.xy[0, a, k, 1], z])
+            s_face = faces.normal @ p + faces.offset
+            for h in range(len(window.buildings)):
+                fs = np.flatnonzero(faces.building == h)
+                outside = int(fs[np.argmax(s_face[fs])])
+                for face in fs.tolist():
+                    _set(m.mu[a, k, face], 0.0 if face == outside else 1.0)
+            linked = a == 0 or not window.comm_limited or (
+                np.linalg.norm(ev.xy[0, a, k] - ev.xy[0, 0, k]) <= window.uavs[0].comm_radius_m)
+            _set(m.link[a, k], float(linked))
+            for j in m.J:
+                t = window.predicted_xyz[j, k]
+                clear = True
+                for h in range(len(window.buildings)):
+                    building_clear = True
+                    for f_np in np.flatnonzero(los_faces.building == h):
+                        f = int(f_np)
+                        n_e = int(los_faces.edge_mask[f].sum())
+                        s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
+                        if opt.los == "segment" and s_t >= 0:
+                            continue  # fixed in the model
+                        agree = 0
+                        for e in range(n_e):
+                            g = -float((np.cross(t, de[f, e]) - me[f, e]) @ p + t @ me[f, e])
+                            _set(m.phi_bar[a, k, j, f, e], float(g >= 0))
+                            agree += g >= 0
+                        if opt.los == "segment":
+                            s = float(los_faces.normal[f] @ p + los_faces.offset[f])
+                            _set(m.omega[a, k, j, f], float(s >= 0))
+                            entered = agree == n_e and s >= 0
+                        else:
+                            entered = agree == n_e
+                        _set(m.beta[a, k, j, f], 0.0 if entered else 1.0)
+                        building_clear &= not entered
+                    _set(m.psi_bar[a, k, j, h], float(building_clear))
+                    clear &= building_clear
+                _set(m.psi[a, k, j], float(clear))
+                _set(m.counts[a, k, j], float(bool(ev.psi[0, a, k - 1, j])))
+    for (a, k, j) in m.q.index_set():
+        u = window.uavs[a]
+        t = window.predicted_xyz[j, k]
+        dx, dy, dz = t[0] - ev.xy[0, a, k, 0], t[1] - ev.xy[0, a, k, 1], t[2] - u.altitude_m
+        q = dx * dx + dy * dy + RHO2_FLOOR_M2
+        lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        _set(m.q[a, k, j], q)
+        _set(m.c2t[a, k, j], (dx * dx - dy * dy) / q)
+        _set(m.s2t[a, k, j], 2 * dx * dy / q)
+        _set(m.ecc[a, k, j], 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz)))
+        r_cov = expected_ground_covariance(np.array([*ev.xy[0, a, k], u.altitude_m]), t, u.radar)
+        w_inv = np.linalg.inv(r_cov)
+        for i, (rr, cc) in enumerate(((0, 0), (0, 1), (1, 1))):
+            _set(m.W[a, k, j, i], w_inv[rr, cc])
+    cov = ev.cov[0]  # (H, J, 4, 4)
+    for j in m.J:
+        prev = np.asarray(window.track_cov[j])
+        for k in m.T1:
+            prior = phi @ prev @ phi.T + qd
+            ym = np.linalg.inv(prior)
+            for r in range(4):
+                for cc in range(4):
+                    _set(m.Sm[j, k, r, cc], prior[r, cc])
+                    _set(m.Ym[j, k, r, cc], ym[r, cc])
+                    _set(m.Sp[j, k, r, cc], cov[k - 1, j, r, cc])
+            prev = cov[k - 1, j]
+    if hasattr(m, "D"):
+        for j in m.J:
+            for k in m.T1:
+                c = cov[k - 1, j]
+                _set(m.D[j, k], c[0, 0] * c[1, 1] - c[0, 1] ** 2)
+
+
+def _set(var: Any, value: float) -> None:
+    if not var.fixed:
+        var.set_value(float(value), skip_validation=True)
+
+
+def max_violation(m: pyo.ConcreteModel, relative: bool = True) -> tuple[float, str]:
+    """Largest constraint violation of the model's current values (relative to the size of the
+    constraint's terms if ``relative``) and the name of the constraint where it occurs."""
+    worst, name = 0.0, ""
+    for con in m.component_data_objects(pyo.Constraint, active=True):
+        body = pyo.value(con.body, exception=False)
+        if body is None:
+            return math.inf, con.name
+        v = 0.0
+        if con.has_lb():
+            v = max(v, pyo.value(con.lower) - body)
+        if con.has_ub():
+            v = max(v, body - pyo.value(con.upper))
+        if relative:
+            v /= 1.0 + abs(body)
+        if v > worst:
+            worst, name = v, con.name
+    return worst, name

@@ -1,0 +1,62 @@
+"""Solver option files in each solver's native format (``solvers/README.md`` explains them).
+
+The packaged defaults live in ``minlp_track/data/`` so that they exist after a plain
+``pip install .``; a user tunes a solver by pointing a driver to a copy.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+
+def _option_file(path: str | Path | None, packaged: str) -> list[tuple[str, int, str]]:
+    """``(source, line number, text)`` of the non-comment lines of an option file (the packaged
+    ``minlp_track/data/<packaged>`` when ``path`` is None)."""
+    if path is None:
+        text = resources.files("minlp_track").joinpath("data", packaged).read_text("utf-8")
+        source = f"<built-in {packaged}>"
+    else:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ValueError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        source = str(path)
+    lines = [(source, n, raw.split("#", 1)[0].strip()) for n, raw in enumerate(text.splitlines(), 1)]
+    return [line for line in lines if line[2]]
+
+
+def read_scip_settings(path: str | Path | None = None) -> dict[str, Any]:
+    """Parameters from a SCIP ``.set`` file (``name = value`` lines, ``#`` comments); the packaged
+    defaults (``minlp_track/data/scip.set``) when ``path`` is None."""
+    out: dict[str, Any] = {}
+    for source, n, line in _option_file(path, "scip.set"):
+        if "=" not in line:
+            raise ValueError(f"{source}:{n}: {line!r}: expected 'name = value'")
+        key, value = (part.strip() for part in line.split("=", 1))
+        low = value.lower()
+        out[key] = (low == "true") if low in ("true", "false") else _number_or_text(value)
+    return out
+
+
+def read_ipopt_options(path: str | Path | None = None) -> dict[str, Any]:
+    """Options from an Ipopt ``.opt`` file (``name value`` lines, ``#`` comments); the packaged
+    defaults (``minlp_track/data/ipopt.opt``) when ``path`` is None."""
+    out: dict[str, Any] = {}
+    for source, n, line in _option_file(path, "ipopt.opt"):
+        parts = line.split()
+        if len(parts) != 2:
+            raise ValueError(f"{source}:{n}: {line!r}: expected 'name value'")
+        out[parts[0]] = _number_or_text(parts[1])
+    return out
+
+
+def _number_or_text(value: str) -> Any:
+    try:
+        return int(value)
+    except ValueError:
+        try:
+            return float(value)
+        except ValueError:
+            return value.strip('"')

@@ -1,0 +1,163 @@
+"""The one result record every method reports in, and the status vocabulary it uses.
+
+This module sits below every driver (SCIP, CasADi, the branch and bound, the information bound,
+the heuristic's adapter): each imports it, it imports none of them.
+
+Statuses are the two enumerations of :mod:`minlp_track.status` (why a method stopped; what came
+back), re-exported here with their per-backend tables.
+
+How the result records relate
+-----------------------------
+* :class:`minlp_track.planning.PlanResult` — a *planner's* answer (the heuristic, or
+  :class:`~minlp_track.exact.planner.ExactPlanner`) as the closed loop consumes it: always a plan,
+  with its :class:`SolutionStatus` (feasible or infeasible) and violations.
+* :class:`MethodResult` (here) — one *method's* row for one window in ``minlp-track gap``: a plan
+  or none, a bound or none, both statuses; :func:`from_plan` turns a PlanResult into one.
+* :class:`minlp_track.exact.information_bound.BoundResult` — the information bound's value
+  alone (no plan); :func:`minlp_track.gap.run_gap` reports it as a MethodResult row.
+* :class:`minlp_track.simulation.RunResult` — a whole closed-loop run (many windows' PlanResults
+  flown).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..objective import FEASIBILITY_TOL, evaluate
+from ..status import (
+    BACKEND_TERMINATIONS,
+    BONMIN_TERMINATION,
+    IPOPT_TERMINATION,
+    SCIP_TERMINATION,
+    SolutionStatus,
+    TerminationCondition,
+    termination_from,
+)
+
+if TYPE_CHECKING:
+    from ..planning import PlanResult
+    from ..window import Window
+
+
+@dataclass(frozen=True, eq=False)
+class MethodResult:
+    """One method's answer for one window (a row of ``minlp-track gap``).
+
+    Attributes
+    ----------
+    name:
+        What ran, for people ("SCIP (tightened MINLP)").
+    termination, solution:
+        Why it stopped; what came back, as re-checked by the window's evaluator.
+    objective:
+        The evaluator's value of the returned plan (None: no plan).
+    bound:
+        A lower bound on the window's optimum (None: none); ``+inf`` for a proved infeasibility.
+    bound_certified:
+        True only for a proved bound (SCIP's global dual bound, the information bound, the branch
+        and bound's least open-box bound). A local method's value is never one.
+    wall_s, nodes:
+        Wall time; branched nodes or boxes (None where the method has none).
+    solver, interface:
+        The solver and its version ("SCIP 10.0.1"), and the interface it was reached through
+        ("PySCIPOpt 6.3.0 via Pyomo 6.9"), empty where there is none.
+    message:
+        The details: the backend's own status word, what a rejected plan violates, ...
+    controls:
+        The plan ``(U, H, 2)`` (None: no plan).
+    """
+
+    name: str
+    termination: TerminationCondition
+    solution: SolutionStatus
+    objective: float | None
+    bound: float | None
+    bound_certified: bool
+    wall_s: float
+    nodes: int | None = None
+    solver: str = ""
+    message: str = ""
+    controls: NDArray[np.float64] | None = None
+    interface: str = ""
+
+    def __post_init__(self) -> None:  # a plain string is coerced, a wrong one refused
+        object.__setattr__(self, "termination", TerminationCondition(self.termination))
+        object.__setattr__(self, "solution", SolutionStatus(self.solution))
+
+    @property
+    def has_plan(self) -> bool:
+        """A plan came back and the window's evaluator accepts it."""
+        return self.controls is not None and self.solution.has_plan
+
+    @property
+    def proved_optimal(self) -> bool:
+        """The plan is proved globally optimal (to the method's tolerance)."""
+        return self.termination is TerminationCondition.OPTIMAL and self.solution is SolutionStatus.OPTIMAL
+
+    @property
+    def proved_infeasible(self) -> bool:
+        """The method proved that no plan is feasible."""
+        return self.termination is TerminationCondition.INFEASIBLE
+
+    def to_dict(self) -> dict[str, Any]:
+        """The record as plain JSON types (the plan left out), one key per attribute."""
+        return {"name": self.name, "termination": str(self.termination), "solution": str(self.solution),
+                "objective": self.objective, "bound": self.bound,
+                "bound_certified": self.bound_certified, "wall_s": self.wall_s, "nodes": self.nodes,
+                "solver": self.solver, "interface": self.interface, "message": self.message}
+
+
+def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
+    """The one gap formula: (incumbent − bound) / |incumbent| (None when either is missing)."""
+    if incumbent is None or bound is None:
+        return None
+    if incumbent == 0.0:
+        return 0.0 if bound >= 0.0 else math.inf
+    return (incumbent - bound) / abs(incumbent)
+
+
+HEURISTIC_NAME = "heuristic (multi-start Nelder-Mead)"
+
+
+def from_plan(result: PlanResult, name: str = HEURISTIC_NAME) -> MethodResult:
+    """A planner's result as a row: a plan, no bound; an infeasible one names what it breaks."""
+    message = f"{result.evaluations} evaluations"
+    if not result.feasible:
+        broken = ", ".join(f"{k} by {v:.3g}" for k, v in result.violations.items() if v > FEASIBILITY_TOL)
+        message += f"; no feasible plan found, the least violating one breaks {broken}"
+    return MethodResult(name, TerminationCondition.EVALUATION_LIMIT, result.solution, result.objective,
+                        None, False, result.wall_s, None, "minlp-track", message, result.controls)
+
+
+@dataclass(frozen=True)
+class Recheck:
+    """The window evaluator's verdict on a method's plan."""
+
+    objective: float
+    feasible: bool
+    broken: str  # the violated constraints' names, comma separated
+
+    def solution(self, proved_optimal: bool = False) -> SolutionStatus:
+        """The plan's :class:`SolutionStatus`."""
+        if not self.feasible:
+            return SolutionStatus.INFEASIBLE
+        return SolutionStatus.OPTIMAL if proved_optimal else SolutionStatus.FEASIBLE
+
+
+def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
+    """Re-evaluate ``controls`` with the window's evaluator (every driver's last step)."""
+    ev = evaluate(window, controls)
+    broken = [k for k, v in ev.violations.items() if v[0] > FEASIBILITY_TOL]
+    return Recheck(float(ev.objective[0]), bool(ev.feasible[0]), ", ".join(broken))
+
+
+__all__ = [
+    "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "HEURISTIC_NAME", "IPOPT_TERMINATION",
+    "SCIP_TERMINATION", "MethodResult", "Recheck", "SolutionStatus", "TerminationCondition",
+    "from_plan", "recheck", "relative_gap", "termination_from",
+]

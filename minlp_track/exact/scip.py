@@ -1,0 +1,130 @@
+"""SCIP on the window's MINLP (1)–(30), through Pyomo's persistent SCIP interface.
+
+The dual bound reported is SCIP's global bound for the model; the model leaves out the window's
+stricter additions (arcs, area, terminal loiter), so it is a valid lower bound for the window
+too. The model's only approximation is the Taylor ``sinc`` (error below 2e-10).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import SolverMissingError
+from ..window import Window
+from .options import read_scip_settings
+from .results import (
+    SCIP_TERMINATION,
+    MethodResult,
+    SolutionStatus,
+    TerminationCondition,
+    recheck,
+    termination_from,
+)
+
+
+def _scip_solver() -> Any:
+    """Pyomo's persistent SCIP interface (it exposes the PySCIPOpt model: status, node count)."""
+    from pyomo.contrib.solver.common.factory import SolverFactory
+
+    return SolverFactory("scip_persistent")
+
+
+def scip_versions(scip: Any) -> tuple[str, str]:
+    """``("SCIP 10.0.1", "PySCIPOpt 6.3.0 via Pyomo 6.9.2")``: the solver's version and the
+    interface's, named separately."""
+    import pyomo
+
+    try:
+        import pyscipopt
+
+        iface = f"PySCIPOpt {pyscipopt.__version__} via Pyomo {pyomo.__version__}"
+    except ImportError:  # pragma: no cover - the driver needs it
+        iface = f"Pyomo {pyomo.__version__}"
+    try:
+        major, minor, tech = scip.getMajorVersion(), scip.getMinorVersion(), scip.getTechVersion()
+        solver = f"SCIP {major}.{minor}.{tech}"
+    except AttributeError:
+        solver = f"SCIP {scip.version()}" if hasattr(scip, "version") else "SCIP"
+    return solver, iface
+
+
+def _add_warm_start(solver: Any, model: Any) -> None:
+    """Hand the model's current variable values to SCIP as a full solution (objective auxiliary
+    included; fixed variables too, since unset means 0)."""
+    import pyomo.environ as pyo
+
+    solver.set_instance(model)
+    scip = solver._solver_model
+    sol = scip.createSol()
+    for var in model.component_data_objects(pyo.Var):
+        svar = solver._pyomo_var_to_solver_var_map.get(var)
+        if svar is not None and var.value is not None:
+            scip.setSolVal(sol, svar, float(var.value))
+    if solver._obj_var is not None:
+        active = next(model.component_data_objects(pyo.Objective, active=True))
+        scip.setSolVal(sol, solver._obj_var, float(pyo.value(active)))
+    scip.addSol(sol, free=True)
+
+
+def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
+               warm_start: NDArray[np.float64] | None = None, tight: bool = True) -> MethodResult:
+    """Solve the window's MINLP (1)–(30) globally with SCIP (through Pyomo).
+
+    ``tight`` uses the tightened formulation (same optimum, see
+    :func:`minlp_track.exact.formulations.pyomo_literal.tighten`), otherwise the literal one.
+    ``warm_start`` (controls ``(U, H, 2)``, e.g. the heuristic's plan) is completed to a full
+    solution and handed to SCIP before it starts. ``settings`` are SCIP parameters (default:
+    :func:`~minlp_track.exact.options.read_scip_settings`, i.e. the packaged ``scip.set``).
+
+    SCIP's log is silenced: through Pyomo's output capture a long log can hang the process
+    (see ``solvers/README.md``).
+    """
+    from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
+
+    solver = _scip_solver()
+    if not solver.available():
+        raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
+    t0 = time.perf_counter()
+    opt = FormulationOptions(los=window.los_mode, tight=tight)
+    model = build_model(window, opt)
+    name = "SCIP (tightened MINLP)" if tight else "SCIP (literal MINLP)"
+    if warm_start is not None:
+        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
+        _add_warm_start(solver, model)
+    build_s = time.perf_counter() - t0
+    res = solver.solve(model, time_limit=max(1.0, time_limit_s - build_s),
+                       solver_options={**(read_scip_settings() if settings is None else settings),
+                                       "display/verblevel": 0},
+                       raise_exception_on_nonoptimal_result=False, load_solutions=False)
+    wall = time.perf_counter() - t0
+    scip = getattr(solver, "_solver_model", None)
+    word = scip.getStatus() if scip is not None else str(res.termination_condition)
+    nodes = int(scip.getNNodes()) if scip is not None else None
+    version, iface = scip_versions(scip) if scip is not None else ("SCIP", "")
+    termination = termination_from(SCIP_TERMINATION, word)
+    status_note = f"SCIP status {word!r}"
+    bound = res.objective_bound
+    bound = None if bound is None or not math.isfinite(bound) else float(bound)
+
+    def row(solution: SolutionStatus, objective: float | None, bound: float | None, certified: bool,
+            message: str, controls: NDArray[np.float64] | None = None) -> MethodResult:
+        return MethodResult(name, termination, solution, objective, bound, certified, wall, nodes,
+                            version, f"{status_note}; {message}", controls, iface)
+
+    if termination is TerminationCondition.INFEASIBLE:
+        return row(SolutionStatus.NONE, None, math.inf, True, "no plan satisfies (2)-(30)")
+    if res.incumbent_objective is None:
+        return row(SolutionStatus.NONE, None, bound, bound is not None, "no solution found")
+    res.solution_loader.load_vars()
+    controls = np.array([[[model.S[a, k].value, model.delta[a, k].value] for k in model.K] for a in model.U])
+    check = recheck(window, controls)
+    message = f"SCIP incumbent {res.incumbent_objective:.6g}; re-evaluated {check.objective:.6g}"
+    if not check.feasible:
+        message += f"; violates {check.broken}"
+    return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound,
+               bound is not None, message, controls)
