@@ -24,12 +24,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .geometry import footprint_distances, inflate_footprint, inside_buildings
-from .scenario import Building, Point, Scenario, Target, Uav
+
+if TYPE_CHECKING:  # annotations only: scenario validation uses this module (loiter check)
+    from .scenario import Building, Point, Scenario, Target, Uav
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,12 @@ def bound_row(ib: BoundResult) -> MethodResult:
                         ib.certified, ib.wall_s, None, "minlp-track", ib.note)
 
 
+def _solver_label(m: MethodResult) -> str:
+    """`` [SCIP 10.0.2; PySCIPOpt 6.3.0 via Pyomo 6.10.1]``: the solver and the interface apart."""
+    parts = [p for p in (m.solver, m.interface) if p and p != "minlp-track"]
+    return f" [{'; '.join(parts)}]" if parts else ""
+
+
 def reducible_gap(incumbent: float, bound: float, no_information: float) -> float:
     """The gap as a share of what any plan can change: (incumbent − bound) / (no-information
     objective − bound). Much of a window's objective can be out of every plan's reach (targets no
@@ -96,7 +102,7 @@ class GapReport:
         if share is not None:
             lines.append(f"of what a plan can change (no-information objective "
                          f"{self.no_information:.6g} - bound): {100 * share:.2f} %")
-        notes = [f"  {m.name}: {m.message}" for m in self.methods if m.message]
+        notes = [f"  {m.name}{_solver_label(m)}: {m.message}" for m in self.methods if m.message]
         return "\n".join([*lines, "", "notes:", *notes])
 
     def to_json_dict(self) -> dict[str, Any]:
