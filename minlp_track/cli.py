@@ -15,6 +15,7 @@ import numpy as np
 from . import __version__
 from .errors import ScenarioError
 from .scenario import Scenario, default_scenario, load_scenario
+from .status import SolutionStatus
 from .window import Window, WindowFileError
 
 
@@ -133,7 +134,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
               disable=args.quiet or None) as bar:
         run = simulate(sc, args.uavs, steps, args.seed, planner, options,
                        random_starts=args.random_starts, progress=lambda k: bar.update(1))
-    infeasible = sum(s != "feasible" for row in run.plan_status for s in row)
+    infeasible = sum(not SolutionStatus(s).has_plan for row in run.plan_status for s in row)
     plans = sum(len(row) for row in run.plan_status)
     final = run.min_det[:, -1]
     print(f"{sc.name}: {args.uavs} UAV(s), {steps} steps of {run.dt_s:g} s, seed {args.seed}")

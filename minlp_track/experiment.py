@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 
 from .fileio import atomic_path
 from .scenario import Scenario, scenario_from_dict
+from .status import SolutionStatus
 
 LARGE_DET_M4 = (500.0**2) ** 2
 
@@ -152,7 +153,7 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
             "measured": run.measured.astype(np.int8), "best_track_xy_m": best_xy,
             "best_track_cov_m2": best_cov,
             "uav_xy_m": run.uav_xy_m, "target_xy_m": run.target_xy_m,
-            "infeasible_plans": sum(s != "feasible" for row in run.plan_status for s in row),
+            "infeasible_plans": sum(not SolutionStatus(s).has_plan for row in run.plan_status for s in row),
             "building_entries": run.building_entries}
 
 

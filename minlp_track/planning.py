@@ -154,6 +154,22 @@ class NelderMeadPlanner:
             raise ValueError(f"initial_step = {self.initial_step!r}: must be > 0")
 
     def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
+        """The best plan for ``window`` over all starts, as re-checked by the evaluator.
+
+        Every random draw (random starts, simplices) comes from ``rng``: the same generator state
+        gives the same plan.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from minlp_track import default_scenario
+        >>> from minlp_track.simulation import LoopOptions, synthetic_window
+        >>> from minlp_track.planning import NelderMeadPlanner
+        >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=3))
+        >>> res = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
+        >>> res.feasible, res.controls.shape, res.evaluations <= 400
+        (True, (1, 3, 2), True)
+        """
         t0 = time.perf_counter()
         enc = _Encoding(window)
         cap = no_information_objective(window) * (1 + 1e-9) + 1e-300
