@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -61,7 +61,10 @@ class GapReport:
 
     @property
     def gap(self) -> float | None:
-        """The heuristic's gap to the best certified bound."""
+        """The heuristic's gap to the best certified bound (None: no bound, or the heuristic's
+        plan is infeasible — then there is no gap to speak of)."""
+        if not self.heuristic.has_plan:
+            return None
         return relative_gap(self.heuristic.objective, self.best_bound)
 
     @cached_property
@@ -73,7 +76,7 @@ class GapReport:
     def reducible_gap(self) -> float | None:
         """The heuristic's :func:`reducible_gap` to the best certified bound."""
         best, inc = self.best_bound, self.heuristic.objective
-        if best is None or inc is None:
+        if best is None or inc is None or not self.heuristic.has_plan:
             return None
         return reducible_gap(inc, best, self.no_information)
 
@@ -86,18 +89,23 @@ class GapReport:
         for m in self.methods:
             bound = "-" if m.bound is None else (f"{m.bound:.6g}" + (" (certified)" if m.bound_certified
                                                                        else " (not a bound)"))
-            g = relative_gap(m.objective, best)
+            g = relative_gap(m.objective, best) if m.has_plan else None
+            gap_cell = "plan infeasible" if m.objective is not None and not m.has_plan else (
+                "-" if g is None else f"{100 * g:.2f} %")
             rows.append((m.name, f"{m.termination}; {m.solution}",
                          "-" if m.objective is None else f"{m.objective:.6g}", bound,
-                         "-" if g is None else f"{100 * g:.2f} %", f"{m.wall_s:.2f} s",
+                         gap_cell, f"{m.wall_s:.2f} s",
                          "-" if m.nodes is None else str(m.nodes)))
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
         lines = [head, ""] + ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
         gap = self.gap
         lines.append("")
+        if self.heuristic.has_plan:
+            verdict = f"(incumbent - bound) / |incumbent| = {'-' if gap is None else f'{100 * gap:.2f} %'}"
+        else:
+            verdict = "none: the heuristic found no feasible plan (see its note)"
         lines.append(f"best certified bound: {'-' if best is None else f'{best:.6g}'};  heuristic gap "
-                     f"(incumbent - bound) / |incumbent| = "
-                     f"{'-' if gap is None else f'{100 * gap:.2f} %'}")
+                     f"{verdict}")
         share = self.reducible_gap
         if share is not None:
             lines.append(f"of what a plan can change (no-information objective "
@@ -114,6 +122,7 @@ class GapReport:
                            "horizon_steps": self.window.horizon_steps},
                 "methods": [{k: clean(v) for k, v in m.to_dict().items()} for m in self.methods],
                 "best_bound": clean(self.best_bound), "gap": clean(self.gap),
+                "heuristic_feasible": self.heuristic.has_plan,
                 "gap_of_reducible": clean(self.reducible_gap),
                 "no_information_objective": self.no_information}
 
@@ -121,6 +130,33 @@ class GapReport:
         with atomic_path(path) as tmp:
             tmp.write_text(json.dumps(self.to_json_dict(), indent=1), encoding="utf-8")
         return Path(path)
+
+
+#: A certified bound more than this (relative) above a plan the evaluator accepted is refuted.
+CONTRADICTION_RTOL = 1e-6
+
+
+def refute_contradicted(rows: tuple[MethodResult, ...]) -> tuple[MethodResult, ...]:
+    """No certificate may contradict a plan the window's evaluator re-checked as feasible: a row
+    whose certified bound (or proved infeasibility, a bound of +inf) lies above the best such
+    plan is reported as failed (``error``, bound no longer certified) with the reason."""
+    plans = [(m.objective, m.name) for m in rows if m.has_plan and m.objective is not None]
+    if not plans:
+        return rows
+    best, who = min(plans)
+    cap = best + CONTRADICTION_RTOL * abs(best) + 1e-15
+    out = []
+    for m in rows:
+        if m.bound_certified and m.bound is not None and m.bound > cap:
+            claim = "infeasibility" if math.isinf(m.bound) else f"bound {m.bound:.9g}"
+            out.append(replace(
+                m, termination=TerminationCondition.ERROR, bound_certified=False,
+                message=f"refuted: its certified {claim} lies above the plan of {who} that the "
+                        f"window's evaluator accepts ({best:.9g}); reported as failed "
+                        f"(it said: {m.termination}; {m.message})"))
+        else:
+            out.append(m)
+    return tuple(out)
 
 
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
@@ -155,7 +191,7 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
                                      progress=report)[0])
         if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is
             say("interrupted: the remaining methods are skipped")
-            return GapReport(window, tuple(rows))
+            return GapReport(window, refute_contradicted(tuple(rows)))
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
         rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
@@ -163,4 +199,4 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
         for method in CASADI_METHODS:
             say(f"{method} through CasADi (local)")
             rows.append(solve_casadi(window, method, min(30.0, time_limit_s)))
-    return GapReport(window, tuple(rows))
+    return GapReport(window, refute_contradicted(tuple(rows)))

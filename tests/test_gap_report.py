@@ -1,0 +1,62 @@
+"""The gap report: what it certifies, and what it refuses to call a gap or a certificate."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from minlp_track.exact.results import MethodResult
+from minlp_track.gap import GapReport, refute_contradicted
+from minlp_track.status import SolutionStatus, TerminationCondition
+
+PLAN = np.zeros((1, 1, 2))
+
+
+def _heuristic(objective: float, feasible: bool = True) -> MethodResult:
+    return MethodResult("heuristic", "evaluation limit", "feasible" if feasible else "infeasible",
+                        objective, None, False, 0.1, None, "minlp-track", "", PLAN)
+
+
+def test_a_certified_infeasibility_against_an_accepted_plan_is_reported_as_failed():
+    rows = (_heuristic(0.5),
+            MethodResult("SCIP", "infeasible", "none", None, math.inf, True, 1.0),
+            MethodResult("bnb", "gap limit", "feasible", 0.51, 0.49, True, 1.0, controls=PLAN))
+    out = refute_contradicted(rows)
+    scip = out[1]
+    assert scip.termination is TerminationCondition.ERROR and not scip.bound_certified
+    assert "refuted" in scip.message and "infeasibility" in scip.message and "heuristic" in scip.message
+    assert out[2] is rows[2] and out[0] is rows[0]
+    rep = GapReport(None, out)  # type: ignore[arg-type]
+    assert rep.best_bound == 0.49 and abs(rep.gap - 0.02) < 1e-12
+
+
+def test_a_bound_above_a_feasible_plan_is_refuted_but_one_within_tolerance_is_kept():
+    rows = (_heuristic(1.0),
+            MethodResult("A", "optimal", "none", None, 1.0 + 1e-9, True, 1.0),
+            MethodResult("B", "time limit", "none", None, 1.01, True, 1.0))
+    out = refute_contradicted(rows)
+    assert out[1].bound_certified and not out[2].bound_certified
+    assert "bound 1.01" in out[2].message
+
+
+def test_a_plan_the_evaluator_rejects_refutes_nothing_and_gets_no_gap():
+    rows = (_heuristic(0.7, feasible=False),
+            MethodResult("bnb", "time limit", "none", None, 0.9, True, 1.0))
+    assert refute_contradicted(rows) == rows
+    rep = GapReport(None, rows)  # type: ignore[arg-type]
+    assert rep.gap is None and rep.reducible_gap is None
+
+
+def test_the_table_says_infeasible_instead_of_printing_a_gap(tiny):
+    rows = (MethodResult("heuristic", "evaluation limit", SolutionStatus.INFEASIBLE, 0.02, None, False, 0.1,
+                         None, "minlp-track", "breaks separation", PLAN),
+            MethodResult("bnb", "time limit", "none", None, 0.01, True, 1.0))
+    rep = GapReport(tiny, rows)
+    table = rep.table()
+    assert "plan infeasible" in table and "heuristic found no feasible plan" in table
+    assert "%" not in table.split("best certified bound")[1].split("\n")[0]
+    data = rep.to_json_dict()
+    assert data["gap"] is None and data["heuristic_feasible"] is False
+    json.dumps(data, allow_nan=False)
