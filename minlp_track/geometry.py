@@ -36,10 +36,11 @@ point inside a building may go unnoticed: the floor is no face.)
 
 Faces are closed: a sight line that crosses a face's plane on the face's boundary (through an
 edge or a corner) is blocked. This is the conservative reading, and it matters: with strict signs a
-line exactly through two opposite corner edges of a box would see straight through it (the exploit
-an exact solver finds, see DESIGN.md). A strictly positive ``margin_m`` inflates every building by
-that much, which is how the exact models make the strict inequality (16) robust
-(see ``docs/model.md``).
+line exactly through two opposite corner edges of a box would see straight through it — the
+exploit an exact solver finds: given a literal encoding with open sign indicators, SCIP placed
+sight lines exactly through a building's corner edges (see ``docs/model.md``, "Line of sight").
+A strictly positive ``margin_m`` inflates every building by that much, which is how the exact
+models make the strict inequality (16) robust (see ``docs/model.md``).
 """
 
 from __future__ import annotations

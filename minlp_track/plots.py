@@ -1,4 +1,15 @@
-"""Pictures of a scenario (the paper's Fig. 2) and, later, of runs."""
+"""Pictures: the scenario map (the paper's Fig. 2), closed-loop runs, and the experiment's figures.
+
+- :func:`save_scenario_plot` (drawn by :func:`draw_scenario`): buildings, importance contours,
+  target routes, optionally UAVs;
+- :func:`save_run_plot` and :func:`save_run_animation`: one closed-loop run
+  (:class:`~minlp_track.simulation.RunResult`) as a map with, per target, the smallest
+  determinant of a fused covariance, and as a GIF;
+- :func:`save_experiment_figures` and :func:`save_experiment_animation`: the paper's Figs. 3–9
+  from an experiment's NetCDF results, and one of its runs as a GIF.
+
+Every file is written atomically; the format follows the file's suffix.
+"""
 
 from __future__ import annotations
 
@@ -86,7 +97,7 @@ def _save(fig: Figure, path: str | Path) -> Path:
 
 
 def save_run_plot(scenario: Scenario, run: RunResult, path: str | Path) -> Path:
-    """Map (buildings, target paths, UAV paths) and, per target, min |Σ| of fused covariance."""
+    """Map (buildings, target paths, UAV paths) and, per target, min ``|Σ|`` of fused covariance."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)

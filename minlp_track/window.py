@@ -17,6 +17,22 @@ No future measurement value is known inside a window: the targets' predicted mea
 tracks extrapolated with the constant-velocity model, :math:`\hat X_{j,k} = \Phi^k X_j(t_c)`, and
 only whether (line of sight) and how well (the radar's converted covariance at the predicted
 geometry) each UAV would measure them depends on the plan.
+
+Where windows come from
+-----------------------
+The builders are in :mod:`minlp_track.simulation`:
+
+- :func:`~minlp_track.simulation.build_window` — UAV *i*'s window from the loop's state at one
+  step (its fused tracks, its neighbours' states, shared and committed plans); the closed loop
+  calls it for every UAV at every step;
+- :func:`~minlp_track.simulation.window_at` — the window UAV *i* had at step *k* of a seeded
+  closed-loop run (the run is stopped there): the window a solver should be measured on;
+- :func:`~minlp_track.simulation.synthetic_window` — a reproducible window without running the
+  loop (file starts, every target at its true state with a diagonal covariance), for tests and
+  benchmarks.
+
+A saved window is read back with :func:`load_window` (a JSON file written by
+:meth:`Window.save`) or :func:`window_from_dict` (the dictionary of :meth:`Window.to_dict`).
 """
 
 from __future__ import annotations
