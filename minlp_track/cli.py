@@ -27,11 +27,79 @@ def _scenario(path: str | None) -> Scenario:
     return default_scenario() if path is None else load_scenario(path)
 
 
-def _output_path(value: str, option: str) -> Path:
+def _output_path(value: str, option: str, suffixes: tuple[str, ...] = ()) -> Path:
+    """An output file checked before any work starts: its folder exists and is writable, it is
+    not a folder, and its extension is one of ``suffixes`` (any, if empty)."""
     p = Path(value)
-    if not p.parent.exists():
-        raise CliError(f"{option} {value}: directory {p.parent} does not exist")
+    if suffixes and p.suffix.lower() not in suffixes:
+        raise CliError(f"{option} {value}: the file name must end in {' or '.join(suffixes)}")
+    if p.is_dir():
+        raise CliError(f"{option} {value}: is a directory, expected a file name")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise CliError(f"{option} {value}: directory {parent} does not exist")
+    if not os.access(parent, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise CliError(f"{option} {value}: not writable")
     return p
+
+
+def _input_file(value: str, option: str) -> Path:
+    """An input file checked before any work starts."""
+    p = Path(value)
+    if not p.is_file():
+        raise CliError(f"{option} {value}: no such file")
+    if not os.access(p, os.R_OK):
+        raise CliError(f"{option} {value}: not readable")
+    return p
+
+
+def _positive_seconds(name: str) -> Callable[[str], float]:
+    """An argparse type: a finite number of seconds > 0 (nan and inf would never stop)."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a number of seconds") from None
+        if not (math.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a finite number of seconds > 0")
+        return value
+
+    return parse
+
+
+def _fraction(name: str) -> Callable[[str], float]:
+    """An argparse type: a finite number in [0, 1)."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a number") from None
+        if not (math.isfinite(value) and 0.0 <= value < 1.0):
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be in [0, 1)")
+        return value
+
+    return parse
+
+
+class _Progress:
+    """Progress lines on stderr that never cost the results: if stderr goes away (a closed
+    pipe), progress stops and the work goes on."""
+
+    def __init__(self) -> None:
+        self.alive = True
+
+    def __call__(self, text: str) -> None:
+        if not self.alive:
+            return
+        try:
+            print(text, file=sys.stderr, flush=True)
+        except (BrokenPipeError, OSError):
+            self.alive = False
+
+
+PICTURE_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
 
 def scenario_summary(sc: Scenario) -> str:
@@ -81,7 +149,7 @@ def scenario_summary(sc: Scenario) -> str:
 
 def cmd_scenario(args: argparse.Namespace) -> int:
     sc = _scenario(args.scenario)
-    plot = _output_path(args.plot, "--plot") if args.plot else None
+    plot = _output_path(args.plot, "--plot", PICTURE_SUFFIXES) if args.plot else None
     print(scenario_summary(sc))
     if plot is not None:
         from .dynamics import initial_uav_states
@@ -117,8 +185,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     sc = _scenario(args.scenario)
     if args.uavs > len(sc.uavs):
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
-    outputs = {opt: _output_path(v, opt) for opt, v in
-               (("--plot", args.plot), ("--animate", args.animate), ("--json", args.json)) if v}
+    outputs = {opt: _output_path(v, opt, suffixes) for opt, v, suffixes in
+               (("--plot", args.plot, PICTURE_SUFFIXES), ("--animate", args.animate, (".gif",)),
+                ("--json", args.json, ())) if v}
     steps = args.steps if args.steps is not None else sc.time.run_steps
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
@@ -126,8 +195,6 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.planner != "heuristic":
         from .exact.planner import ExactPlanner
 
-        if args.exact_time_limit <= 0:
-            raise CliError(f"--exact-time-limit {args.exact_time_limit}: must be > 0")
         planner = ExactPlanner(args.planner, args.exact_time_limit, heuristic=planner)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
@@ -186,42 +253,60 @@ def cmd_gap(args: argparse.Namespace) -> int:
     from .errors import SolverMissingError
     from .exact.options import read_scip_settings
     from .gap import run_gap
+    from .status import TerminationCondition
 
     json_out = _output_path(args.json, "--json") if args.json else None
-    if args.time_limit <= 0:
-        raise CliError(f"--time-limit {args.time_limit}: must be > 0")
-    if not 0.0 <= args.gap_tol < 1.0:
-        raise CliError(f"--gap-tol {args.gap_tol}: must be in [0, 1)")
-    win = _window_from_args(args)
     try:
-        settings = read_scip_settings(args.scip_settings)
+        settings = read_scip_settings(_input_file(args.scip_settings, "--scip-settings")
+                                      if args.scip_settings else None)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    say = _Progress()
+    win = _window_from_args(args, say)
+    try:
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
-                         progress=lambda what: print(what if what.startswith(" ") else f"running {what} ...",
-                                                   file=sys.stderr),
+                         progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
                          scip_settings=settings, casadi=args.casadi,
                          branch_bound=not args.no_branch_bound, gap_tol=args.gap_tol,
                          node_limit=args.node_limit)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
+    if json_out is not None:  # the results first: nothing printed afterwards can lose them
+        report.save_json(json_out)
     print(report.table())
     if json_out is not None:
-        report.save_json(json_out)
         print(f"wrote {json_out}")
+    if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods):
+        say("minlp-track: interrupted (the table holds what was done)")
+        return 130
     return 0
 
 
-def _window_from_args(args: argparse.Namespace) -> Window:
-    """The window a command works on: ``--window FILE``, or UAV 1's window of a closed-loop run."""
+WINDOW_DEFAULTS = {"horizon": 5, "uavs": 1, "step": 5}
+
+
+def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | None = None) -> Window:
+    """The window a command works on: ``--window FILE``, or UAV 1's window of a closed-loop run.
+    A saved window fixes its UAVs, step, horizon and scenario: options that would choose them
+    are refused beside ``--window`` rather than ignored."""
     from .simulation import LoopOptions, window_at
     from .window import load_window
 
+    say = say or _Progress()
+    chosen = [f"--{k}" for k in ("horizon", "uavs", "step", "scenario") if getattr(args, k) is not None]
     if args.window:
-        return load_window(args.window)
+        if chosen:
+            raise CliError(f"--window {args.window}: cannot be combined with {', '.join(chosen)} "
+                           "(the saved window fixes them)")
+        return load_window(_input_file(args.window, "--window"))
+    for key, default in WINDOW_DEFAULTS.items():
+        if getattr(args, key) is None:
+            setattr(args, key, default)
     sc = _scenario(args.scenario)
     if args.uavs > len(sc.uavs):
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
-    print(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
-          f"(seed {args.seed}) ...", file=sys.stderr)
+    say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
+        f"(seed {args.seed}) ...")
     return window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon))
 
 
@@ -229,10 +314,14 @@ def cmd_export(args: argparse.Namespace) -> int:
     from .export import export_window
 
     out = Path(args.out)
-    if not out.is_dir():
-        raise CliError(f"--out {args.out}: directory does not exist")
-    if args.time_limit <= 0:
-        raise CliError(f"--time-limit {args.time_limit}: must be > 0")
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {args.out}: is a file, expected a directory")
+    if not out.exists():
+        if not (out.parent if str(out.parent) else Path(".")).is_dir():
+            raise CliError(f"--out {args.out}: its parent directory does not exist")
+        out.mkdir()
+    if not os.access(out, os.W_OK):
+        raise CliError(f"--out {args.out}: not writable")
     win = _window_from_args(args)
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
@@ -312,11 +401,10 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
     """The options that choose a window (see :func:`_window_from_args`)."""
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), default=5, help="horizon H (default 5)")
+    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default 5)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
-    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
-                   help="step of the window (default 5)")
+    p.add_argument("--uavs", type=_int_at_least("--uavs", 1), help="UAVs in the run (default 1)")
+    p.add_argument("--step", type=_int_at_least("--step", 0), help="step of the window (default 5)")
     p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
     p.add_argument("--window", metavar="FILE.json", help=f"{verb} this saved window instead")
 
@@ -350,7 +438,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic",
                    help="scip / bnb: SCIP or the branch and bound on the controls (to a 1 %% gap), "
                         "warm-started with the heuristic, the better plan flown")
-    p.add_argument("--exact-time-limit", type=float, default=10.0,
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=10.0,
                    help="time limit per plan of --planner scip / bnb (default 10 s)")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
@@ -377,9 +465,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")
     _window_arguments(p, "solve")
-    p.add_argument("--time-limit", type=float, default=60.0,
+    p.add_argument("--time-limit", type=_positive_seconds("--time-limit"), default=60.0,
                    help="time limit in s of each exact method (default 60)")
-    p.add_argument("--gap-tol", type=float, default=0.01,
+    p.add_argument("--gap-tol", type=_fraction("--gap-tol"), default=0.01,
                    help="branch and bound stops at this certified relative gap (default 0.01)")
     p.add_argument("--node-limit", type=_int_at_least("--node-limit", 1), default=None,
                    help="branch and bound stops after this many boxes: a bound that does not "
@@ -397,8 +485,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("export", help="write a window as .nl and .gms with a table of best known bounds")
     _window_arguments(p, "export")
     p.add_argument("--name", help="instance name (default: from the window)")
-    p.add_argument("--out", default="models/instances", help="directory (default models/instances)")
-    p.add_argument("--time-limit", type=float, default=60.0,
+    p.add_argument("--out", default="exported",
+                   help="directory, created if absent (default ./exported; the committed library is "
+                        "models/instances, whose better known bounds are never replaced by worse ones)")
+    p.add_argument("--time-limit", type=_positive_seconds("--time-limit"), default=60.0,
                    help="branch and bound time for the table's certified dual bound, in s (default 60)")
     p.set_defaults(func=cmd_export)
 
@@ -414,7 +504,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
                    help="evaluation budget per plan")
-    p.add_argument("--exact-time-limit", type=float, default=10.0, help="s per plan (--planner scip / bnb)")
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=10.0,
+                   help="s per plan (--planner scip / bnb)")
     p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_int_at_least("--workers", 1),

@@ -32,8 +32,12 @@ COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", 
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
                   time_limit_s: float = 60.0, gap_tol: float = 1e-4) -> dict[str, str]:
     """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms`` and
-    ``name.window.json`` into ``out_dir`` and update its ``bounds.csv`` row (replacing an older
-    row of the same name). Returns the table row.
+    ``name.window.json`` into ``out_dir`` and update its ``bounds.csv`` row. Returns the table row.
+
+    A better known bound is never replaced by a worse one: when the table already has a row for
+    the same instance (the same window, compared through its JSON), the row keeps the lower
+    primal and the higher dual of the two, each with its source (:func:`merge_rows`). A row of a
+    different window under the same name is replaced.
 
     The primal value is the better of the heuristic's plan and the branch and bound's incumbent
     (both re-checked by the evaluator); the dual is the best certified bound of the information
@@ -45,12 +49,14 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
         raise FileNotFoundError(f"{out}: directory does not exist")
     if not name or any(c in name for c in "/\\ ,"):
         raise ValueError(f"name = {name!r}: use letters, digits, '-', '_' and '.' only")
+    window_file = out / f"{name}.window.json"
+    same_instance = window_file.is_file() and _window_text(window_file) == _window_text(window)
     model = build_model(window, FormulationOptions(los=window.los_mode))
     with atomic_files(out) as tmp:  # the .nl writer adds .row/.col label files beside it
         for suffix, fmt in (("nl", "nl"), ("gms", "gams")):
             model.write(str(tmp / f"{name}.{suffix}"), format=fmt,
                         io_options={"symbolic_solver_labels": True})
-    window.save(out / f"{name}.window.json")
+    window.save(window_file)
     plan = NelderMeadPlanner().plan(window, np.random.default_rng(seed))
     bound = information_bound(window)
     # the exported model leaves out the window's closed-loop additions (arcs between samples, area,
@@ -81,7 +87,11 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     rows: list[dict[str, str]] = []
     if table.exists():
         with table.open(newline="", encoding="utf-8") as fh:
-            rows = [r for r in csv.DictReader(fh) if r.get("instance") != name]
+            rows = list(csv.DictReader(fh))
+    old = next((r for r in rows if r.get("instance") == name), None)
+    if old is not None and same_instance:
+        row = merge_rows(old, row)
+    rows = [r for r in rows if r.get("instance") != name]
     rows.append(row)
     rows.sort(key=lambda r: r["instance"])
     buf = io.StringIO()
@@ -91,3 +101,31 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     with atomic_path(table) as tmp:
         tmp.write_text(buf.getvalue(), encoding="utf-8")
     return row
+
+
+def _window_text(source: Window | Path) -> str:
+    """A window's canonical JSON text (to tell whether two exports are the same instance)."""
+    import json
+
+    data = source.to_dict() if isinstance(source, Window) else json.loads(source.read_text(encoding="utf-8"))
+    return json.dumps(data, sort_keys=True)
+
+
+def _value(text: str | None) -> float | None:
+    try:
+        return float(text) if text else None
+    except ValueError:
+        return None
+
+
+def merge_rows(old: dict[str, str], new: dict[str, str]) -> dict[str, str]:
+    """The better of two table rows of one instance: the lower primal (a plan's value: lower is
+    better) and the higher certified dual, each with its own source and date."""
+    out = dict(new)
+    p_old, p_new = _value(old.get("primal")), _value(new.get("primal"))
+    if p_old is not None and (p_new is None or p_old < p_new):
+        out["primal"], out["primal_source"] = old["primal"], old.get("primal_source", "")
+    d_old, d_new = _value(old.get("dual")), _value(new.get("dual"))
+    if d_old is not None and (d_new is None or d_old > d_new):
+        out["dual"], out["dual_source"] = old["dual"], old.get("dual_source", "")
+    return out

@@ -8,7 +8,7 @@ With UAV-dependent radii the relation need not be symmetric: :math:`i` hears :ma
 :math:`\hat\imath` is within *i's* radius.
 
 Fusion rule (10)–(11), and what happens without line of sight
-------------------------------------------------------------
+-------------------------------------------------------------
 For target :math:`j`, UAV :math:`i` sums information over the neighbours that measured :math:`j` this
 step (:math:`\psi_{\hat\imath j} = 1`, i.e. had line of sight):
 

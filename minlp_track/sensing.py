@@ -13,7 +13,7 @@ scenario's ``radar``), and only when it has line of sight (and is within ``range
 The elevation is negative here: the UAVs fly at 100 m, the targets drive on the ground.
 
 Conversion to Cartesian (the "standard transformation" the paper cites as [27])
-------------------------------------------------------------------------------
+-------------------------------------------------------------------------------
 We use the *unbiased converted measurement* of Longbin, Xiaoquan, Yiyu, Kang and Bar-Shalom,
 "Unbiased converted measurements for tracking", IEEE Trans. AES 34(3):1023–1027, 1998, in its
 3-D form (Suchomski, "Explicit expressions for debiased statistics of 3D converted measurements",

@@ -161,7 +161,7 @@ def is_alive(track: Track, step: int, drop_after_steps: int) -> bool:
 
 
 def covariance_determinant(cov: ArrayLike, which: str = "position") -> NDArray[np.float64]:
-    """|Σ| of (1): of the 2×2 position block (``"position"``) or of the full state (``"full"``)."""
+    """``|Σ|`` of (1): of the 2×2 position block (``"position"``) or of the full state (``"full"``)."""
     c = np.asarray(cov, dtype=float)
     if which == "position":  # closed form: the evaluator calls this for every candidate plan
         return c[..., 0, 0] * c[..., 1, 1] - c[..., 0, 1] * c[..., 1, 0]

@@ -3,18 +3,18 @@ adapter — one layer above the model (:mod:`minlp_track.window`, :mod:`minlp_tr
 
 Layers, lowest first (each imports only those above it in this list, none imports this package):
 
-========================================  ========================================================
-:mod:`minlp_track.status`                 the status vocabulary (why it stopped; what came back)
-:mod:`~minlp_track.exact.results`         :class:`MethodResult`, the gap formula, the re-check
-:mod:`~minlp_track.exact.options`         solver option files (``.set``, ``.opt``)
-:mod:`~minlp_track.exact.shadows`         the shadow test (where no plan can see a target)
-:mod:`~minlp_track.exact.formulations`    the Pyomo transcription of (1)–(30), literal and tightened
-:mod:`~minlp_track.exact.information_bound`  a cheap certified bound
-:mod:`~minlp_track.exact.branch_bound`    certified branch and bound on the controls
-:mod:`~minlp_track.exact.scip`            SCIP (global, certified dual bound)
-:mod:`~minlp_track.exact.casadi_local`    Ipopt and Bonmin through CasADi (local: never a bound)
-:mod:`~minlp_track.exact.planner`         :class:`ExactPlanner`, an exact method in the closed loop
-========================================  ========================================================
+==============================================  ========================================================
+:mod:`minlp_track.status`                       the status vocabulary (why it stopped; what came back)
+:mod:`~minlp_track.exact.results`               :class:`MethodResult`, the gap formula, the re-check
+:mod:`~minlp_track.exact.options`               solver option files (``.set``, ``.opt``)
+:mod:`~minlp_track.exact.shadows`               the shadow test (where no plan can see a target)
+:mod:`~minlp_track.exact.information_bound`     a cheap certified bound
+:mod:`~minlp_track.exact.formulations`          the Pyomo transcription of (1)–(30), literal and tightened
+:mod:`~minlp_track.exact.branch_bound`          certified branch and bound on the controls
+:mod:`~minlp_track.exact.scip`                  SCIP (global, certified dual bound)
+:mod:`~minlp_track.exact.casadi_local`          Ipopt and Bonmin through CasADi (local: never a bound)
+:mod:`~minlp_track.exact.planner`               :class:`ExactPlanner`, an exact method in the closed loop
+==============================================  ========================================================
 """
 
 from ..errors import SolverMissingError

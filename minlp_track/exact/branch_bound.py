@@ -478,7 +478,7 @@ def branch_and_bound(
     window:
         The planning window.
     time_limit_s, gap_tol, max_nodes, max_open:
-        Limits: stops when the gap (incumbent − bound)/|incumbent| is at most ``gap_tol`` (gap
+        Limits: stops when the gap (incumbent − bound)/``|incumbent|`` is at most ``gap_tol`` (gap
         limit; a proof of optimality when every box is pruned: optimal), at ``time_limit_s``
         (time limit), after ``max_nodes`` branched boxes (node limit: a bound that does not
         depend on the machine's speed), with ``max_open`` boxes open (memory limit: about 300

@@ -113,7 +113,7 @@ class MethodResult:
 
 
 def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
-    """The one gap formula: (incumbent − bound) / |incumbent| (None when either is missing)."""
+    """The one gap formula: (incumbent − bound) / ``|incumbent|`` (None when either is missing)."""
     if incumbent is None or bound is None:
         return None
     if incumbent == 0.0:
