@@ -93,16 +93,13 @@ def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
 
 
 def test_gap_refuses_bad_input(capsys, tmp_path):
+    # the full table of bad inputs is tests/test_bad_input.py; main() returns argparse's code too
     assert main(["gap", "--time-limit", "0", "--no-scip"]) == 2
-    assert "--time-limit 0.0: must be > 0" in capsys.readouterr().err
+    assert "--time-limit '0': must be a finite number of seconds > 0" in capsys.readouterr().err
     assert main(["gap", "--gap-tol", "1.5", "--no-scip"]) == 2
-    assert "--gap-tol 1.5: must be in [0, 1)" in capsys.readouterr().err
-    assert main(["simulate", "--planner", "bnb", "--exact-time-limit", "0", "--steps", "1"]) == 2
-    assert "--exact-time-limit 0.0: must be > 0" in capsys.readouterr().err
-    assert main(["export", "--time-limit", "-1", "--out", str(tmp_path)]) == 2
-    assert "--time-limit -1.0: must be > 0" in capsys.readouterr().err
+    assert "--gap-tol '1.5': must be in [0, 1)" in capsys.readouterr().err
     assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
-    assert "cannot be read" in capsys.readouterr().err
+    assert "no such file" in capsys.readouterr().err
 
 
 def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_path):
