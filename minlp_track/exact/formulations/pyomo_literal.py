@@ -47,8 +47,8 @@ from typing import Any, Literal
 import numpy as np
 import pyomo.environ as pyo
 
-from ...geometry import building_faces, plucker
-from ...objective import no_information_objective, propagate
+from ...geometry import Faces, building_faces, plucker
+from ...objective import Evaluation, no_information_objective, propagate
 from ...sensing import RHO2_FLOOR_M2, expected_ground_covariance, ground_covariance_from_parts
 from ...window import Window
 
@@ -90,20 +90,42 @@ def _affine_range(coef: np.ndarray, const: float, box: np.ndarray, z: float) -> 
 
 
 def build_model(window: Window, options: FormulationOptions | None = None) -> pyo.ConcreteModel:
-    """The literal MINLP of ``window`` as a Pyomo model (components named by equation number)."""
+    """The literal MINLP of ``window`` as a Pyomo model (components named by equation number).
+
+    The constraint groups are added in a fixed order (the order of the exported ``.nl`` file):
+    kinematics (2)–(6), separation (7), buildings (8)–(9), line of sight (15)–(25), comms,
+    measurement selection (10), covariances (10)–(14), objective (1); then, if
+    ``options.tight``, the tightenings of :func:`tighten`.
+    """
     opt = options or FormulationOptions()
     m = pyo.ConcreteModel(name=f"minlp-track window step {window.step} ({window.uavs[0].name})")
-    n_u, n_h, n_j = window.n_uavs, window.horizon_steps, window.n_targets
-    dt = window.dt_s
-    m.U = pyo.RangeSet(0, n_u - 1)
+    n_h = window.horizon_steps
+    m.U = pyo.RangeSet(0, window.n_uavs - 1)
     m.K = pyo.RangeSet(0, n_h - 1)  # controls
     m.T = pyo.RangeSet(0, n_h)  # samples
     m.T1 = pyo.RangeSet(1, n_h)
-    m.J = pyo.RangeSet(0, n_j - 1)
+    m.J = pyo.RangeSet(0, window.n_targets - 1)
     boxes = _reachable_boxes(window)
-    lo, hi = window.control_bounds()
+    _kinematics_2_6(m, window, opt, boxes)
+    _separation_7(m, window)
+    _buildings_8_9(m, window, boxes)
+    _line_of_sight_15_25(m, window, opt, boxes)
+    _comms(m, window, boxes)
+    _selection_10(m, window, boxes)
+    _covariance_block(m, window)
+    _objective_1(m, window)
+    m.no_information_objective = no_information_objective(window)
+    if opt.tight:
+        tighten(m, window)
+    return m
 
-    # -- controls and kinematics (2)–(6), (26)–(28) -----------------------------------------
+
+def _kinematics_2_6(m: pyo.ConcreteModel, window: Window, opt: FormulationOptions,
+                    boxes: np.ndarray) -> None:
+    """Controls and kinematics (2)–(6), (26)–(28): ``S``, ``delta``, ``x``, ``y``, ``theta``, the
+    initial state ``c02`` and the exact-arc steps ``c03_x``, ``c04_y``, ``c05_heading``."""
+    lo, hi = window.control_bounds()
+    dt = window.dt_s
     m.S = pyo.Var(m.U, m.K, bounds=lambda _, a, k: (lo[a, k, 0], hi[a, k, 0]))  # (6), (27)
     m.delta = pyo.Var(m.U, m.K, bounds=lambda _, a, k: (lo[a, k, 1], hi[a, k, 1]))  # (5)
     m.x = pyo.Var(m.U, m.T, bounds=lambda _, a, k: tuple(boxes[a, k, 0]))
@@ -131,7 +153,10 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     m.c05_heading = pyo.Constraint(m.U, m.K, rule=lambda mdl, a, k:
                                    mdl.theta[a, k + 1] == mdl.theta[a, k] + mdl.delta[a, k])
 
-    # -- separation (7) ----------------------------------------------------------------------
+
+def _separation_7(m: pyo.ConcreteModel, window: Window) -> None:
+    """Separation (7) between every pair of window UAVs at every sample: ``c07_separation``."""
+    n_u, n_h = window.n_uavs, window.horizon_steps
     pairs = [(a, b) for a in range(n_u) for b in range(a + 1, n_u)]
     m.c07_separation = pyo.ConstraintList()
     for a, b in pairs:
@@ -139,7 +164,10 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
             m.c07_separation.add((m.x[a, k] - m.x[b, k]) ** 2 + (m.y[a, k] - m.y[b, k]) ** 2
                                  >= window.separation_min_m ** 2)
 
-    # -- buildings (8)–(9) -------------------------------------------------------------------
+
+def _buildings_8_9(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
+    """Buildings (8)–(9) at the samples: the face set ``F``, the binaries ``mu`` (30), the big-M
+    face sides ``c08_face`` and "outside some face of every building" ``c09_outside``."""
     faces = building_faces(window.buildings)
     n_f = faces.n_faces
     m.F = pyo.RangeSet(0, n_f - 1) if n_f else pyo.Set(initialize=[])
@@ -149,7 +177,7 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     m.c08_face = pyo.ConstraintList()
     m.c09_outside = pyo.ConstraintList()
     for a in m.U:
-        z = uav[a].altitude_m
+        z = window.uavs[a].altitude_m
         for k in m.T1:
             for f in range(n_f):
                 nu, d = faces.normal[f], float(faces.offset[f])
@@ -160,7 +188,13 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
             for fs in per_building.values():
                 m.c09_outside.add(sum(m.mu[a, k, f] for f in fs) <= len(fs) - 1)
 
-    # -- line of sight (15)–(25) and comms ---------------------------------------------------
+
+def _line_of_sight_15_25(m: pyo.ConcreteModel, window: Window, opt: FormulationOptions,
+                         boxes: np.ndarray) -> None:
+    """Line of sight (15)–(25) from every UAV to every target's predicted position at every
+    sample: the binaries ``psi``, ``phi_bar``, ``beta``, ``omega``, ``psi_bar`` (30), the building
+    set ``Hb`` and the groups ``c15``, ``c16``, ``c17_19``, ``c21_22``, ``c24_25`` and (for
+    ``los="segment"``) ``segment_side``."""
     los_faces = building_faces(window.buildings, window.los_margin_m)
     tgt = window.predicted_xyz  # (J, H+1, 3)
     m.psi = pyo.Var(m.U, m.T1, m.J, domain=pyo.Binary)  # (30): line of sight counts
@@ -180,60 +214,91 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     de, me = plucker(los_faces.edge_a, los_faces.edge_b)
     los_per_building = {h: [int(f) for f in np.flatnonzero(los_faces.building == h)] for h in range(n_b)}
     for a in m.U:
-        z = uav[a].altitude_m
+        z = window.uavs[a].altitude_m
         for k in m.T1:
             box = boxes[a, k]
             for j in m.J:
                 t = tgt[j, k]
                 for h, fs in los_per_building.items():
                     for f in fs:
-                        n_e = int(los_faces.edge_mask[f].sum())
-                        s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
-                        if opt.los == "segment" and s_t >= 0:
-                            m.beta[a, k, j, f].fix(1)  # the entry would lie beyond the target
-                            m.omega[a, k, j, f].fix(0)
-                            for e in range(los_faces.edge_mask.shape[1]):
-                                m.phi_bar[a, k, j, f, e].fix(0)
-                            continue
-                        for e in range(los_faces.edge_mask.shape[1]):
-                            if e >= n_e:
-                                m.phi_bar[a, k, j, f, e].fix(0)
-                                continue
-                            # G(p) = (t × (b − a) − a × b)·p + t·(a × b);  g = −G enters-positive
-                            coef = -(np.cross(t, de[f, e]) - me[f, e])
-                            const = -float(t @ me[f, e])
-                            g_lo, g_hi = _affine_range(coef, const, box, z)
-                            size = float(np.linalg.norm(coef[:2]) + abs(coef[2] * z) + abs(const))
-                            eps = EPS_SIDE * size / (1.0 + float(np.linalg.norm(t)))
-                            g = coef[0] * m.x[a, k] + coef[1] * m.y[a, k] + coef[2] * z + const
-                            # (15) φ̄ = 1 ⇒ g ≥ 0 ;  (16) φ̄ = 0 ⇒ g ≤ −ε  (closed faces)
-                            m.c15.add(g >= -(1 - m.phi_bar[a, k, j, f, e]) * max(0.0, -g_lo))
-                            m.c16.add(g <= -eps + m.phi_bar[a, k, j, f, e] * (max(0.0, g_hi) + eps))
-                        phi_sum = sum(m.phi_bar[a, k, j, f, e] for e in range(n_e))  # (17)
-                        if opt.los == "segment":
-                            nu, d = los_faces.normal[f], float(los_faces.offset[f])
-                            s_lo, s_hi = _affine_range(nu, d, box, z)
-                            s = m.x[a, k] * nu[0] + m.y[a, k] * nu[1] + nu[2] * z + d
-                            m.segment_side.add(s >= -(1 - m.omega[a, k, j, f]) * max(0.0, -s_lo))
-                            m.segment_side.add(
-                                s <= -EPS_SIDE + m.omega[a, k, j, f] * (max(0.0, s_hi) + EPS_SIDE))
-                            need = n_e + 1
-                            agree = phi_sum + m.omega[a, k, j, f]
-                        else:
-                            m.omega[a, k, j, f].fix(0)
-                            need, agree = n_e, phi_sum
-                        m.c17_19.add(m.beta[a, k, j, f] <= need - agree)  # (18)
-                        m.c17_19.add(m.beta[a, k, j, f] * need >= need - agree)  # (19)
-                    for f in fs:  # (20)–(22): ψ̄_h = 1 iff no face of building h is entered
-                        m.c21_22.add(m.psi_bar[a, k, j, h] <= m.beta[a, k, j, f])
-                    m.c21_22.add(1 - m.psi_bar[a, k, j, h] <= len(fs) - sum(m.beta[a, k, j, f] for f in fs))
-                    m.c24_25.add(m.psi[a, k, j] <= m.psi_bar[a, k, j, h])  # (24)
+                        _face_entry_15_19(m, opt, los_faces, (de[f], me[f]), (a, k, j, f), t, box, z)
+                    _building_clear_20_24(m, (a, k, j, h), fs)
                 if n_b:  # (23), (25)
                     m.c24_25.add(1 - m.psi[a, k, j] <= n_b - sum(m.psi_bar[a, k, j, h] for h in range(n_b)))
-    # comms: a neighbour's information counts while it is within the planning UAV's radius
+
+
+def _face_entry_15_19(m: pyo.ConcreteModel, opt: FormulationOptions, los_faces: Faces,
+                      edges: tuple[np.ndarray, np.ndarray], index: tuple[int, int, int, int],
+                      t: np.ndarray, box: np.ndarray, z: float) -> None:
+    """Whether the sight line of ``index = (a, k, j, f)`` (UAV, sample, target, face) enters face
+    ``f``: (15)–(16) per edge, the segment side ``omega`` and (17)–(19) for ``beta`` (1: not
+    entered). ``edges`` are the Plücker coordinates ``(d, m)`` ``(E, 3)`` of the face's edges,
+    ``t`` the target's predicted position, ``box`` the UAV's reachable box, ``z`` its altitude."""
+    a, k, j, f = index
+    n_e = int(los_faces.edge_mask[f].sum())
+    s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
+    if opt.los == "segment" and s_t >= 0:
+        m.beta[a, k, j, f].fix(1)  # the entry would lie beyond the target
+        m.omega[a, k, j, f].fix(0)
+        for e in range(los_faces.edge_mask.shape[1]):
+            m.phi_bar[a, k, j, f, e].fix(0)
+        return
+    de, me = edges
+    for e in range(los_faces.edge_mask.shape[1]):
+        if e >= n_e:
+            m.phi_bar[a, k, j, f, e].fix(0)
+            continue
+        _edge_side_15_16(m, (a, k, j, f, e), de[e], me[e], t, box, z)
+    phi_sum = sum(m.phi_bar[a, k, j, f, e] for e in range(n_e))  # (17)
+    if opt.los == "segment":
+        nu, d = los_faces.normal[f], float(los_faces.offset[f])
+        s_lo, s_hi = _affine_range(nu, d, box, z)
+        s = m.x[a, k] * nu[0] + m.y[a, k] * nu[1] + nu[2] * z + d
+        m.segment_side.add(s >= -(1 - m.omega[a, k, j, f]) * max(0.0, -s_lo))
+        m.segment_side.add(
+            s <= -EPS_SIDE + m.omega[a, k, j, f] * (max(0.0, s_hi) + EPS_SIDE))
+        need = n_e + 1
+        agree = phi_sum + m.omega[a, k, j, f]
+    else:
+        m.omega[a, k, j, f].fix(0)
+        need, agree = n_e, phi_sum
+    m.c17_19.add(m.beta[a, k, j, f] <= need - agree)  # (18)
+    m.c17_19.add(m.beta[a, k, j, f] * need >= need - agree)  # (19)
+
+
+def _edge_side_15_16(m: pyo.ConcreteModel, index: tuple[int, int, int, int, int], de: np.ndarray,
+                     me: np.ndarray, t: np.ndarray, box: np.ndarray, z: float) -> None:
+    """(15)–(16) for edge ``e`` of ``index = (a, k, j, f, e)`` with Plücker coordinates
+    ``(de, me)``: ``phi_bar = 1 ⇒ g ≥ 0``, ``phi_bar = 0 ⇒ g ≤ −ε`` (closed faces)."""
+    a, k, j, f, e = index
+    # G(p) = (t × (b − a) − a × b)·p + t·(a × b);  g = −G enters-positive
+    coef = -(np.cross(t, de) - me)
+    const = -float(t @ me)
+    g_lo, g_hi = _affine_range(coef, const, box, z)
+    size = float(np.linalg.norm(coef[:2]) + abs(coef[2] * z) + abs(const))
+    eps = EPS_SIDE * size / (1.0 + float(np.linalg.norm(t)))
+    g = coef[0] * m.x[a, k] + coef[1] * m.y[a, k] + coef[2] * z + const
+    m.c15.add(g >= -(1 - m.phi_bar[a, k, j, f, e]) * max(0.0, -g_lo))
+    m.c16.add(g <= -eps + m.phi_bar[a, k, j, f, e] * (max(0.0, g_hi) + eps))
+
+
+def _building_clear_20_24(m: pyo.ConcreteModel, index: tuple[int, int, int, int], fs: list[int]) -> None:
+    """(20)–(22): ``psi_bar`` of ``index = (a, k, j, h)`` is 1 iff no face ``fs`` of building ``h``
+    is entered, and (24): the line of sight needs every building clear."""
+    a, k, j, h = index
+    for f in fs:
+        m.c21_22.add(m.psi_bar[a, k, j, h] <= m.beta[a, k, j, f])
+    m.c21_22.add(1 - m.psi_bar[a, k, j, h] <= len(fs) - sum(m.beta[a, k, j, f] for f in fs))
+    m.c24_25.add(m.psi[a, k, j] <= m.psi_bar[a, k, j, h])  # (24)
+
+
+def _comms(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
+    """Comms (:math:`N_i(t)` of (10)): ``link`` is 1 only while a neighbour is within the planning
+    UAV's radius (big-M from the reachable boxes; fixed to 1 for the planning UAV itself and
+    without ``window.comm_limited``): ``comms``."""
     m.link = pyo.Var(m.U, m.T1, domain=pyo.Binary)
     m.comms = pyo.ConstraintList()
-    c0 = uav[0].comm_radius_m
+    c0 = window.uavs[0].comm_radius_m
     for a in m.U:
         for k in m.T1:
             if a == 0 or not window.comm_limited:
@@ -243,32 +308,37 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
             big = float(np.sum(np.maximum(np.abs(span[0]), np.abs(span[1])) ** 2))
             m.comms.add((m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2
                         <= c0 ** 2 + (1 - m.link[a, k]) * big)
+
+
+def _selection_10(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
+    """The measurement selection of the fusion (10): ``counts`` = ψ ∧ link (and within radar
+    range if set): ``c10_select``."""
+    tgt = window.predicted_xyz  # (J, H+1, 3)
     m.counts = pyo.Var(m.U, m.T1, m.J, domain=pyo.Binary)  # ψ ∧ link: the measurement is fused
     m.c10_select = pyo.ConstraintList()
     for a in m.U:
+        radar = window.uavs[a].radar
         for k in m.T1:
             for j in m.J:
                 m.c10_select.add(m.counts[a, k, j] <= m.psi[a, k, j])
                 m.c10_select.add(m.counts[a, k, j] <= m.link[a, k])
-                if uav[a].radar.range_max_m is not None:
+                if radar.range_max_m is not None:
                     t = tgt[j, k]
-                    dz2 = (uav[a].altitude_m - t[2]) ** 2
+                    dz2 = (window.uavs[a].altitude_m - t[2]) ** 2
                     dist2 = (m.x[a, k] - t[0]) ** 2 + (m.y[a, k] - t[1]) ** 2 + dz2
                     far2 = float(np.sum(np.max(np.abs(boxes[a, k] - t[:2, None]), axis=1) ** 2)) + dz2
-                    big = max(0.0, far2 - uav[a].radar.range_max_m ** 2)  # from the reachable box
-                    m.c10_select.add(dist2 <= uav[a].radar.range_max_m ** 2 + (1 - m.counts[a, k, j]) * big)
+                    big = max(0.0, far2 - radar.range_max_m ** 2)  # from the reachable box
+                    m.c10_select.add(dist2 <= radar.range_max_m ** 2 + (1 - m.counts[a, k, j]) * big)
 
-    # -- covariances (10)–(14): the exact discrete equivalent, bilinear inverses -------------
-    _covariance_block(m, window)
-    # -- objective (1) ----------------------------------------------------------------------
+
+def _objective_1(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""Objective (1), right-endpoint rule: ``obj`` :math:`= \sum_k\sum_j \Delta t\,\gamma_{jk}
+    |\Sigma^+_{jk}|_{xy}`."""
     gam = window.gamma  # (J, H)
+    dt = window.dt_s
     m.obj = pyo.Objective(expr=sum(
         dt * float(gam[j, k - 1]) * (m.Sp[j, k, 0, 0] * m.Sp[j, k, 1, 1] - m.Sp[j, k, 0, 1] ** 2)
         for j in m.J for k in m.T1), sense=pyo.minimize)
-    m.no_information_objective = no_information_objective(window)
-    if opt.tight:
-        tighten(m, window)
-    return m
 
 
 def tighten(m: pyo.ConcreteModel, window: Window) -> None:
@@ -316,7 +386,18 @@ def tighten(m: pyo.ConcreteModel, window: Window) -> None:
 
 
 def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
-    """Σ⁻, Y⁻, Σ⁺ per target and sample with (10)–(14) in the evaluator's discrete rule."""
+    """Σ⁻, Y⁻, Σ⁺ per target and sample with (10)–(14) in the evaluator's discrete rule:
+    the covariance variables and their symmetry (13), the prediction and prior inverse (13),
+    the lifted measurement information :math:`W = R^{-1}` and the fused update (10)–(14)."""
+    _covariance_variables_13(m, window)
+    _prediction_13(m, window)
+    _measurement_lift(m, window)
+    _update_10_14(m, window)
+
+
+def _no_information_covariances(window: Window) -> tuple[np.ndarray, np.ndarray]:
+    """``(prior_max, post_max)`` ``(H, J, 4, 4)``: Σ⁻ and Σ⁺ if nothing were measured — upper
+    bounds (Loewner) on every plan's Σ⁻ and Σ⁺."""
     phi, qd = window.transition
     n_h = window.horizon_steps
     zero = np.zeros((1, n_h, window.n_targets, 2, 2))
@@ -326,19 +407,31 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     for k in range(n_h):
         prior_max[k] = phi @ prev @ phi.T + qd
         prev = post_max[k]
+    return prior_max, post_max
+
+
+def _symmetric_bounds(mat: np.ndarray) -> Any:
+    """A bounds rule ``(model, j, k, r, c)`` for a symmetric matrix variable below ``mat``
+    (``(H, J, 4, 4)`` or one ``(4, 4)``): diagonals in ``[0, v_rr]``, off-diagonals by
+    Cauchy–Schwarz."""
+    def rule(_: Any, j: int, k: int, r: int, c: int) -> tuple[float, float]:
+        v = mat[k - 1, j] if mat.ndim == 4 else mat
+        lim = math.sqrt(max(v[r, r], 0.0) * max(v[c, c], 0.0))
+        return ((0.0, lim) if r == c else (-lim, lim))
+    return rule
+
+
+def _covariance_variables_13(m: pyo.ConcreteModel, window: Window) -> None:
+    """The matrix variables of (13): ``Sm`` (Σ⁻), ``Sp`` (Σ⁺) and ``Ym`` (Y⁻ = (Σ⁻)⁻¹) over the
+    index ``A``, bounded by the no-information covariances and :math:`Q_d^{-1}`, with their
+    symmetry ``c13_symmetry``."""
+    _, qd = window.transition
+    prior_max, post_max = _no_information_covariances(window)
     yq = np.linalg.inv(qd)
     idx = pyo.RangeSet(0, 3)
     m.A = idx
-
-    def sym_bounds(mat: np.ndarray) -> Any:
-        def rule(_: Any, j: int, k: int, r: int, c: int) -> tuple[float, float]:
-            v = mat[k - 1, j] if mat.ndim == 4 else mat
-            lim = math.sqrt(max(v[r, r], 0.0) * max(v[c, c], 0.0))
-            return ((0.0, lim) if r == c else (-lim, lim))
-        return rule
-
-    m.Sm = pyo.Var(m.J, m.T1, idx, idx, bounds=sym_bounds(prior_max))  # Σ⁻
-    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=sym_bounds(post_max))  # Σ⁺ ⪯ no-information
+    m.Sm = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(prior_max))  # Σ⁻
+    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(post_max))  # Σ⁺ ⪯ no-information
     m.Ym = pyo.Var(m.J, m.T1, idx, idx, bounds=lambda _, j, k, r, c: (
         (0.0, yq[r, r]) if r == c else (-math.sqrt(yq[r, r] * yq[c, c]), math.sqrt(yq[r, r] * yq[c, c]))))
     m.c13_symmetry = pyo.ConstraintList()
@@ -348,6 +441,14 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
                 for c in range(r + 1, 4):
                     for v in (m.Sm, m.Sp, m.Ym):
                         m.c13_symmetry.add(v[j, k, r, c] == v[j, k, c, r])
+
+
+def _prediction_13(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""(13) between measurements, exactly: the prediction ``c13_predict``
+    :math:`\Sigma^-_k = \Phi\Sigma^+_{k-1}\Phi^\top + Q_d` and the prior inverse
+    ``c13_prior_inverse`` :math:`\Sigma^- Y^- = I` (bilinear)."""
+    phi, qd = window.transition
+    idx = m.A
 
     def prior(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
         # Σ⁻_k = Φ Σ⁺_{k−1} Φᵀ + Q_d  (the exact solution of (13) without measurements)
@@ -361,14 +462,18 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     m.c13_prior_inverse = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: sum(
         mdl.Sm[j, k, r, a] * mdl.Ym[j, k, a, c] for a in range(4)) == (1.0 if r == c else 0.0))
 
-    # measurement information per (u, k, j): W = R⁻¹ of the measurement covariance, lifted:
-    # ρ², cos 2θ, sin 2θ, E cos²φ and W are bounded variables defined by bilinear equations, so
-    # the model never divides (dividing over a box that nears the nadir misled SCIP into a false
-    # "infeasible")
+
+def _eccentricity(q: float, lp4: float, dz: float) -> float:
+    r"""The lifted :math:`E\cos^2\varphi` of the measurement covariance at ``q`` = ρ² (m²)."""
+    return 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz))
+
+
+def _lift_bounds(window: Window, keys: list[tuple[int, int, int]]
+                 ) -> dict[str, dict[tuple[int, int, int], tuple[float, float]]]:
+    r"""Bounds over each UAV's reachable box, per ``(a, k, j)`` of ``keys``, of the lifted
+    variables of the measurement information: ``"q"`` (ρ², m²), ``"e"`` (:math:`E\cos^2\varphi`)
+    and ``"w"`` (the diagonal of :math:`W = R^{-1}`, 1/m²)."""
     boxes = _reachable_boxes(window)
-    m.lift = pyo.ConstraintList()
-    keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
-            for j in range(window.n_targets)]
     bounds: dict[str, dict[tuple[int, int, int], tuple[float, float]]] = {n: {} for n in ("q", "e", "w")}
     for a, k, j in keys:
         u = window.uavs[a]
@@ -380,17 +485,26 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
         lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
         lt = math.exp(-(u.radar.azimuth_std_rad**2) / 2)
         lp = lp4**0.25
-
-        def e_of(q: float, lp4: float = lp4, dz: float = dz) -> float:
-            return 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz))
-
         bounds["q"][a, k, j] = (q_lo, q_hi)
-        bounds["e"][a, k, j] = (e_of(q_lo), e_of(q_hi))
+        bounds["e"][a, k, j] = (_eccentricity(q_lo, lp4, dz), _eccentricity(q_hi, lp4, dz))
         # λ_min(R) ≥ min(σ_r² L² cos²φ, ρ² λ_φ² (1 − λ_θ⁴)/2): first-order (Hoeffding) terms of the
         # range and azimuth noise, both increasing in ρ; so ‖W‖ ≤ 1/that at the nearest point
         lam = min(u.radar.range_std_m**2 * (lt * lp) ** 2 * q_lo / (q_lo + dz * dz),
                   q_lo * lp**2 * 0.5 * (1.0 - lt**4))
         bounds["w"][a, k, j] = (0.0, 1.0 / lam)
+    return bounds
+
+
+def _measurement_lift(m: pyo.ConcreteModel, window: Window) -> None:
+    """The measurement information per ``(u, k, j)``: :math:`W = R^{-1}` of the measurement
+    covariance, lifted — ρ² ``q``, ``c2t`` = cos 2θ, ``s2t`` = sin 2θ, ``ecc`` = E cos²φ and ``W``
+    are bounded variables defined by the bilinear equations ``lift``, so the model never divides
+    (dividing over a box that nears the nadir misled SCIP into a false "infeasible")."""
+    n_h = window.horizon_steps
+    m.lift = pyo.ConstraintList()
+    keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
+            for j in range(window.n_targets)]
+    bounds = _lift_bounds(window, keys)
     m.q = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["q"][a, k, j])
     m.c2t = pyo.Var(keys, bounds=(-1.0, 1.0))
     m.s2t = pyo.Var(keys, bounds=(-1.0, 1.0))
@@ -414,20 +528,27 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
         m.lift.add(rxx * w12 + rxy * w22 == 0.0)
         m.lift.add(rxy * w12 + ryy * w22 == 1.0)
 
-    def info(mdl: Any, j: int, k: int) -> list[list[Any]]:
-        total: list[list[Any]] = [[0.0, 0.0], [0.0, 0.0]]
-        for a in range(window.n_uavs):
-            w = mdl.counts[a, k, j]
-            total[0][0] = total[0][0] + w * mdl.W[a, k, j, 0]
-            total[0][1] = total[0][1] + w * mdl.W[a, k, j, 1]
-            total[1][1] = total[1][1] + w * mdl.W[a, k, j, 2]
-        total[1][0] = total[0][1]
-        return total
 
+def _fused_information(m: pyo.ConcreteModel, window: Window, j: int, k: int) -> list[list[Any]]:
+    r"""The fused information (10) :math:`S_{jk} = \sum_u \mathrm{counts}_{ukj} W_{ukj}` (2 × 2)
+    of target ``j`` at sample ``k``."""
+    total: list[list[Any]] = [[0.0, 0.0], [0.0, 0.0]]
+    for a in range(window.n_uavs):
+        w = m.counts[a, k, j]
+        total[0][0] = total[0][0] + w * m.W[a, k, j, 0]
+        total[0][1] = total[0][1] + w * m.W[a, k, j, 1]
+        total[1][1] = total[1][1] + w * m.W[a, k, j, 2]
+    total[1][0] = total[0][1]
+    return total
+
+
+def _update_10_14(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""The measurement update (10)–(14) as ``c10_14_update``: :math:`\Sigma^+ (Y^- + H^\top S H)
+    = I` (bilinear), with :math:`S` the fused information."""
     m.c10_14_update = pyo.ConstraintList()
     for j in m.J:
         for k in m.T1:
-            s = info(m, j, k)
+            s = _fused_information(m, window, j, k)
             for r in range(4):
                 for c in range(4):
                     # Σ⁺ (Y⁻ + Hᵀ S H) = I
@@ -447,8 +568,17 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
 
     opt = options or FormulationOptions()
     ev = evaluate(window, controls)
+    _assign_kinematics(m, controls, ev, opt)
+    _assign_buildings_and_sight(m, window, ev, opt)
+    _assign_lift(m, window, ev)
+    _assign_covariances(m, window, ev)
+
+
+def _assign_kinematics(m: pyo.ConcreteModel, controls: np.ndarray, ev: Evaluation,
+                       opt: FormulationOptions) -> None:
+    """Controls ``S``, ``delta`` and the states ``x``, ``y``, ``theta`` of (2)–(6) from the
+    evaluator's rollout (heading wrapped to [−π, π] in the literal heading form)."""
     c = np.asarray(controls, dtype=float)
-    phi, qd = window.transition
     for a in m.U:
         for k in m.K:
             _set(m.S[a, k], c[a, k, 0])
@@ -458,6 +588,13 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
             _set(m.y[a, k], ev.xy[0, a, k, 1])
             th = ev.heading[0, a, k]
             _set(m.theta[a, k], math.atan2(math.sin(th), math.cos(th)) if opt.heading == "literal" else th)
+
+
+def _assign_buildings_and_sight(m: pyo.ConcreteModel, window: Window, ev: Evaluation,
+                                opt: FormulationOptions) -> None:
+    """At every UAV sample: the building binaries ``mu`` of (8)–(9) (outside the face it is
+    furthest outside of), the comms ``link``, the line-of-sight binaries of (15)–(25) and the
+    selection ``counts`` of (10) (the evaluator's ψ)."""
     faces = building_faces(window.buildings)
     los_faces = building_faces(window.buildings, window.los_margin_m)
     de, me = plucker(los_faces.edge_a, los_faces.edge_b)
@@ -475,33 +612,49 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
                 np.linalg.norm(ev.xy[0, a, k] - ev.xy[0, 0, k]) <= window.uavs[0].comm_radius_m)
             _set(m.link[a, k], float(linked))
             for j in m.J:
-                t = window.predicted_xyz[j, k]
-                clear = True
-                for h in range(len(window.buildings)):
-                    building_clear = True
-                    for f_np in np.flatnonzero(los_faces.building == h):
-                        f = int(f_np)
-                        n_e = int(los_faces.edge_mask[f].sum())
-                        s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
-                        if opt.los == "segment" and s_t >= 0:
-                            continue  # fixed in the model
-                        agree = 0
-                        for e in range(n_e):
-                            g = -float((np.cross(t, de[f, e]) - me[f, e]) @ p + t @ me[f, e])
-                            _set(m.phi_bar[a, k, j, f, e], float(g >= 0))
-                            agree += g >= 0
-                        if opt.los == "segment":
-                            s = float(los_faces.normal[f] @ p + los_faces.offset[f])
-                            _set(m.omega[a, k, j, f], float(s >= 0))
-                            entered = agree == n_e and s >= 0
-                        else:
-                            entered = agree == n_e
-                        _set(m.beta[a, k, j, f], 0.0 if entered else 1.0)
-                        building_clear &= not entered
-                    _set(m.psi_bar[a, k, j, h], float(building_clear))
-                    clear &= building_clear
-                _set(m.psi[a, k, j], float(clear))
+                _assign_sight(m, window, opt, (los_faces, de, me), (a, k, j), p)
                 _set(m.counts[a, k, j], float(bool(ev.psi[0, a, k - 1, j])))
+
+
+def _assign_sight(m: pyo.ConcreteModel, window: Window, opt: FormulationOptions,
+                  los: tuple[Faces, np.ndarray, np.ndarray], index: tuple[int, int, int],
+                  p: np.ndarray) -> None:
+    """The line-of-sight binaries (15)–(25) ``phi_bar``, ``omega``, ``beta``, ``psi_bar`` and
+    ``psi`` of ``index = (a, k, j)`` for the UAV at ``p`` (m); ``los`` are the grown faces and
+    their edges' Plücker coordinates."""
+    los_faces, de, me = los
+    a, k, j = index
+    t = window.predicted_xyz[j, k]
+    clear = True
+    for h in range(len(window.buildings)):
+        building_clear = True
+        for f_np in np.flatnonzero(los_faces.building == h):
+            f = int(f_np)
+            n_e = int(los_faces.edge_mask[f].sum())
+            s_t = float(los_faces.normal[f] @ t + los_faces.offset[f])
+            if opt.los == "segment" and s_t >= 0:
+                continue  # fixed in the model
+            agree = 0
+            for e in range(n_e):
+                g = -float((np.cross(t, de[f, e]) - me[f, e]) @ p + t @ me[f, e])
+                _set(m.phi_bar[a, k, j, f, e], float(g >= 0))
+                agree += g >= 0
+            if opt.los == "segment":
+                s = float(los_faces.normal[f] @ p + los_faces.offset[f])
+                _set(m.omega[a, k, j, f], float(s >= 0))
+                entered = agree == n_e and s >= 0
+            else:
+                entered = agree == n_e
+            _set(m.beta[a, k, j, f], 0.0 if entered else 1.0)
+            building_clear &= not entered
+        _set(m.psi_bar[a, k, j, h], float(building_clear))
+        clear &= building_clear
+    _set(m.psi[a, k, j], float(clear))
+
+
+def _assign_lift(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
+    """The lifted measurement variables ``q``, ``c2t``, ``s2t``, ``ecc`` and ``W`` = R⁻¹ at the
+    evaluator's positions."""
     for (a, k, j) in m.q.index_set():
         u = window.uavs[a]
         t = window.predicted_xyz[j, k]
@@ -516,6 +669,12 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
         w_inv = np.linalg.inv(r_cov)
         for i, (rr, cc) in enumerate(((0, 0), (0, 1), (1, 1))):
             _set(m.W[a, k, j, i], w_inv[rr, cc])
+
+
+def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
+    """Σ⁻ ``Sm``, Y⁻ ``Ym`` and Σ⁺ ``Sp`` of (10)–(14) from the evaluator's posteriors, and the
+    determinants ``D`` of :func:`tighten` if the model has them."""
+    phi, qd = window.transition
     cov = ev.cov[0]  # (H, J, 4, 4)
     for j in m.J:
         prev = np.asarray(window.track_cov[j])
