@@ -168,8 +168,25 @@ def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[
 
     Only + − × ÷ appear, so the same function builds the exact models' expressions (Pyomo,
     CasADi) from their variables: one source of truth for the measurement model. The azimuth is
-    undefined exactly overhead; the squared ground range carries a floor of ``RHO2_FLOOR_M2``
-    (1e-9 m²: a relative change below 1e-9 beyond 1 mm of ground range), so no model divides by 0.
+    undefined exactly overhead; the squared ground range carries a floor
+    :math:`\varepsilon` = ``RHO2_FLOOR_M2`` (1e-9 m²), so no model divides by 0.
+
+    *What the floor changes.* In the radial/tangential frame the floored :math:`\cos 2\theta`
+    terms are scaled by :math:`c = \rho^2/(\rho^2+\varepsilon)`, so the tangential variance
+    :math:`\tfrac12 s\,(1 - \lambda_\theta^4 c)` grows by the relative amount
+    :math:`\lambda_\theta^4\varepsilon / ((\rho^2+\varepsilon)(1-\lambda_\theta^4))` — large because
+    :math:`1 - \lambda_\theta^4 \approx 2\sigma_\theta^2` is small: for
+    :math:`\sigma_\theta` = 1.5° that is +73 % at 1 mm of ground range, +0.73 % at 1 cm,
+    +7.3e-5 at 10 cm and +7.3e-7 at 1 m (a test pins these), while the radial variance changes by
+    less than 1e-3 relative beyond 1 mm. Exactly overhead (:math:`\rho = 0`) the covariance is
+    isotropic, :math:`\tfrac12 s\,I`, against a tangential variance
+    :math:`1/(1-\lambda_\theta^4)` (≈ 730) times smaller just beside it: the objective of a plan
+    that puts a UAV *exactly* above a predicted target position jumps. The floor only *adds*
+    variance tangentially, and the certified bounds are computed for the floored model
+    (:mod:`minlp_track.exact.branch_bound` keeps :math:`\varepsilon` exactly;
+    the eigenvalue bound of :mod:`minlp_track.exact.information_bound` stays below the floored
+    covariance's eigenvalues, overhead included — tested), so they are valid for what the
+    evaluator computes.
     """
     lp4 = math.exp(-(radar.elevation_std_rad**2) / 2) ** 4
     rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
