@@ -381,9 +381,13 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         raise CliError(str(exc)) from None
     finally:
         bar.close()
-    failed = int((ds["error"].values.astype(str) != "").sum())
+    errors = ds["error"].values.astype(str)
+    failed = int((errors != "").sum())
+    for c, r in zip(*np.nonzero(errors != ""), strict=True):
+        reason = errors[c, r].strip().splitlines()[0] if errors[c, r].strip() else "unknown error"
+        print(f"run {int(r)} with {spec.uav_counts[int(c)]} UAV(s) failed: {reason}", file=sys.stderr)
     print(f"wrote {out}: {int(ds['done'].values.sum())} of {ds['done'].size} runs done, {failed} failed")
-    return 0
+    return 1 if failed else 0
 
 
 def cmd_plot(args: argparse.Namespace) -> int:

@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .fileio import atomic_path
+from .fileio import atomic_path, remove_stale_temporaries
 from .scenario import Scenario, scenario_from_dict
 from .status import SolutionStatus
 
@@ -230,6 +230,7 @@ def run_experiment(
     path = Path(out)
     if max(spec.uav_counts) > len(scenario.uavs):
         raise ValueError(f"uav_counts = {spec.uav_counts!r}: the scenario defines {len(scenario.uavs)} UAVs")
+    remove_stale_temporaries(path)  # left by a killed write of an earlier sweep into this file
     if path.exists():
         with xr.open_dataset(path, engine="scipy") as old:
             ds = old.load()

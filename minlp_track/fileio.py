@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -51,3 +52,25 @@ def atomic_files(directory: str | Path) -> Iterator[Path]:
             os.replace(f, target / f.name)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def stale_temporaries(path: str | Path) -> list[Path]:
+    """The temporary files :func:`atomic_path` leaves beside ``path`` when its process is killed
+    mid-write (``.<name>.<8 random characters><suffix>``)."""
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    if not folder.is_dir():
+        return []
+    pattern = re.compile(re.escape(f".{target.name}.") + r"[A-Za-z0-9_]{8}" + re.escape(target.suffix) + "$")
+    return sorted(p for p in folder.iterdir() if p.is_file() and pattern.match(p.name))
+
+
+def remove_stale_temporaries(path: str | Path) -> list[Path]:
+    """Remove :func:`stale_temporaries` of ``path`` (call it before a job that owns ``path``
+    starts writing it); returns what was removed."""
+    removed = []
+    for p in stale_temporaries(path):
+        with contextlib.suppress(FileNotFoundError):
+            p.unlink()
+            removed.append(p)
+    return removed

@@ -90,8 +90,7 @@ def test_experiment_command_and_bad_input(tmp_path, capsys):
     assert main(["experiment", "--uavs", "1", "--runs", "1", "--steps", "2", "--starts", "2",
                  "--evaluations", "50", "--out", str(out)]) == 0
     assert "1 of 1 runs done, 0 failed" in capsys.readouterr().out
-    with pytest.raises(SystemExit):
-        main(["experiment", "--uavs", "0-2", "--out", str(out)])
+    assert main(["experiment", "--uavs", "0-2", "--out", str(out)]) == 2
     assert "UAV counts must be >= 1" in capsys.readouterr().err
     assert main(["experiment", "--uavs", "1-9", "--runs", "1", "--steps", "2", "--out",
                  str(tmp_path / "x.nc")]) == 2
@@ -99,3 +98,30 @@ def test_experiment_command_and_bad_input(tmp_path, capsys):
     assert not (tmp_path / "x.nc").exists()
     assert main(["plot", str(tmp_path / "none.nc"), "--out", str(tmp_path)]) == 2
     assert Path(out).exists()
+
+
+def test_a_failed_run_prints_its_reason_and_the_command_says_so(tmp_path, capsys, monkeypatch):
+    def broken(toml, spec, n, seed):
+        raise RuntimeError("the radar fell off")
+
+    monkeypatch.setattr(exp, "run_one", broken)
+    assert main(["experiment", "--uavs", "1", "--runs", "2", "--steps", "2", "--starts", "2",
+                 "--evaluations", "50", "--out", str(tmp_path / "r.nc")]) == 1
+    captured = capsys.readouterr()
+    assert "run 0 with 1 UAV(s) failed: RuntimeError: the radar fell off" in captured.err
+    assert "run 1 with 1 UAV(s) failed" in captured.err and "2 failed" in captured.out
+
+
+def test_stale_temporaries_of_a_killed_write_are_removed_on_start(scenario, tmp_path):
+    from minlp_track.fileio import stale_temporaries
+
+    out = tmp_path / "r.nc"
+    stale = tmp_path / ".r.nc.ab12_XYZ.nc"  # what atomic_path leaves when killed mid-write
+    stale.write_bytes(b"half")
+    keep = [tmp_path / ".r.nc.notmine", tmp_path / "other.nc", tmp_path / ".s.nc.ab12_XYZ.nc"]
+    for p in keep:
+        p.write_bytes(b"x")
+    assert stale_temporaries(out) == [stale]
+    run_experiment(scenario, default_scenario_text(), ExperimentSpec((1,), 1, 1, 3, starts=2, evaluations=40),
+                   out)
+    assert not stale.exists() and all(p.exists() for p in keep) and out.exists()
