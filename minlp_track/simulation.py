@@ -50,9 +50,9 @@ from .dynamics import (
 )
 from .fileio import atomic_path
 from .fusion import Message, exchange, fuse_picture, neighbours
-from .geometry import blocked, building_faces, inside_buildings
-from .planning import NelderMeadPlanner, Planner, PlanResult
-from .scenario import Scenario
+from .geometry import Faces, blocked, building_faces, inside_buildings
+from .planning import NelderMeadPlanner, Planner
+from .scenario import Scenario, Uav
 from .sensing import detectable, ground_observation, measure
 from .tracking import Track, covariance_determinant, cv_discrete, init_track, predict_track, update_track
 from .window import Window, WindowUav
@@ -274,6 +274,166 @@ class RunResult:
         return Path(path)
 
 
+@dataclass(eq=False)
+class _Record:
+    """What a run records as it goes (the arrays of :class:`RunResult`, indexed by step)."""
+
+    uav_xy: NDArray[np.float64]  # (U, K+1, 2)
+    uav_th: NDArray[np.float64]  # (U, K+1)
+    tgt_xy: NDArray[np.float64]  # (J, K+1, 2)
+    det_uav: NDArray[np.float64]  # (U, J, K+1)
+    track_xy: NDArray[np.float64]  # (U, J, K+1, 2)
+    track_cov: NDArray[np.float64]  # (U, J, K+1, 2, 2)
+    measured: NDArray[np.bool_]  # (U, J, K+1)
+    plan_obj: NDArray[np.float64]  # (K, U)
+    plan_wall: NDArray[np.float64]  # (K, U)
+    plan_size: NDArray[np.int64]  # (K, U)
+    status: list[tuple[str, ...]] = field(default_factory=list)
+    entries: int = 0
+    min_sep: float = math.inf
+
+    @classmethod
+    def empty(cls, n_uavs: int, n_j: int, steps: int) -> _Record:
+        """A record of ``steps`` steps of ``n_uavs`` UAVs and ``n_j`` targets, nothing filled in."""
+        return cls(
+            uav_xy=np.zeros((n_uavs, steps + 1, 2)), uav_th=np.zeros((n_uavs, steps + 1)),
+            tgt_xy=np.zeros((n_j, steps + 1, 2)), det_uav=np.full((n_uavs, n_j, steps + 1), np.nan),
+            track_xy=np.full((n_uavs, n_j, steps + 1, 2), np.nan),
+            track_cov=np.full((n_uavs, n_j, steps + 1, 2, 2), np.nan),
+            measured=np.zeros((n_uavs, n_j, steps + 1), dtype=bool),
+            plan_obj=np.full((steps, n_uavs), np.nan), plan_wall=np.zeros((steps, n_uavs)),
+            plan_size=np.zeros((steps, n_uavs), dtype=np.int64),
+        )
+
+    def positions(self, k: int, states: list[UavState], truth_xy: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Record the UAVs' and targets' positions at step ``k`` and the closest pair of UAVs;
+        returns the UAVs' positions ``(U, 2)``."""
+        xy_now = np.array([s.xy_m for s in states])
+        self.uav_xy[:, k], self.uav_th[:, k], self.tgt_xy[:, k] = (
+            xy_now, [s.heading_rad for s in states], truth_xy)
+        n_uavs = len(states)
+        if n_uavs > 1:
+            d = np.linalg.norm(xy_now[:, None] - xy_now[None], axis=-1)
+            self.min_sep = min(self.min_sep, float(d[np.triu_indices(n_uavs, 1)].min()))
+        return xy_now
+
+    def tracks(self, k: int, tracks: list[dict[int, Track]], determinant: str) -> None:
+        """Record every UAV's fused tracks at step ``k`` (determinant, position mean and covariance)."""
+        for u, own in enumerate(tracks):
+            for j, t in own.items():
+                self.det_uav[u, j, k] = float(covariance_determinant(t.cov, determinant))
+                self.track_xy[u, j, k] = t.mean[:2]
+                self.track_cov[u, j, k] = t.cov[:2, :2]
+
+    def result(self, scenario: Scenario, seed: int, n_uavs: int, settings: dict[str, Any]) -> RunResult:
+        """The finished run."""
+        return RunResult(
+            scenario=scenario.name, seed=seed, dt_s=scenario.time.dt_s,
+            uav_names=tuple(u.name for u in scenario.uavs[:n_uavs]),
+            target_names=tuple(t.name for t in scenario.targets), uav_xy_m=self.uav_xy,
+            uav_heading_rad=self.uav_th, target_xy_m=self.tgt_xy, det_uav=self.det_uav,
+            measured=self.measured, track_xy_m=self.track_xy, track_cov_xy=self.track_cov,
+            plan_status=tuple(self.status), plan_objective=self.plan_obj, plan_wall_s=self.plan_wall,
+            plan_window_uavs=self.plan_size, building_entries=self.entries,
+            min_separation_m=self.min_sep, settings=settings,
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class _Loop:
+    """What every step of a run uses and does not change: the scenario's first ``n_uavs`` UAVs,
+    the planner and settings, the target model's transition ``(phi, qd)``, the comm radii and the
+    buildings' faces."""
+
+    scenario: Scenario
+    n_uavs: int
+    seed: int
+    planner: Planner
+    options: LoopOptions
+    on_window: Callable[[int, int, Window], None] | None
+    phi: NDArray[np.float64]
+    qd: NDArray[np.float64]
+
+    @property
+    def uav_specs(self) -> tuple[Uav, ...]:
+        """The specifications of the run's UAVs."""
+        return self.scenario.uavs[:self.n_uavs]
+
+    def sense(self, k: int, states: list[UavState], tracks: list[dict[int, Track]],
+              shared: dict[int, NDArray[np.float64]], truth_xy: NDArray[np.float64],
+              noise_rng: np.random.Generator, record: _Record) -> list[Message]:
+        """Step 1, sense: every UAV predicts its own tracks to :math:`t_k` and updates them with its
+        own measurements (drawn from ``noise_rng``); returns the messages the UAVs broadcast."""
+        scenario = self.scenario
+        truth_xyz = np.column_stack([truth_xy, np.zeros(len(scenario.targets))])
+        msgs = []
+        for u, spec in enumerate(self.uav_specs):
+            own = {j: predict_track(t, self.phi, self.qd) for j, t in tracks[u].items()} if k > 0 else {}
+            pos = np.array([*states[u].xy_m, spec.altitude_m])
+            seen = detectable(scenario, pos, truth_xyz, spec.radar)
+            got = set()
+            for jn in np.flatnonzero(seen):
+                jj = int(jn)
+                z = measure(pos, truth_xyz[jj], spec.radar, noise_rng)
+                z_xy, r_xy = ground_observation(pos, z, spec.radar)
+                own[jj] = (update_track(own[jj], z_xy, r_xy, k) if jj in own else
+                           init_track(jj, z_xy, r_xy, k, scenario.tracking.initial_velocity_std_mps))
+                got.add(jj)
+                record.measured[u, jj, k] = True
+            msgs.append(Message(u, k, states[u].xy_m, own, frozenset(got),
+                                shared.get(u)))
+        return msgs
+
+    def exchange_and_fuse(self, k: int, msgs: list[Message],
+                          nbrs: NDArray[np.bool_]) -> list[dict[int, Track]]:
+        """Step 2, exchange and fuse: every UAV's fused picture (10)–(11) of what its neighbours
+        ``nbrs`` sent (stale tracks dropped)."""
+        trk = self.scenario.tracking
+        received = exchange(msgs, nbrs)
+        return [fuse_picture(received[u], k, trk.fusion, trk.drop_after_steps, trk.determinant)
+                for u in range(self.n_uavs)]
+
+    def plan(self, k: int, states: list[UavState], tracks: list[dict[int, Track]],
+             shared: dict[int, NDArray[np.float64]], nbrs: NDArray[np.bool_],
+             record: _Record) -> dict[int, NDArray[np.float64]]:
+        """Step 3, plan in priority order (see the module docstring): every UAV's window from its
+        own picture, planned with its own keyed random stream; returns each UAV's chosen plan."""
+        committed: dict[int, NDArray[np.float64]] = {}
+        row = []
+        for i in range(self.n_uavs):
+            members = [i] + [int(m) for m in np.flatnonzero(nbrs[i]) if m != i]
+            win = build_window(self.scenario, k, i, members, states, tracks[i], shared,
+                               {m: committed[m] for m in members if m in committed}, self.options)
+            rng = np.random.default_rng(np.random.SeedSequence([self.seed, STREAM_PLAN, k, i]))
+            if self.on_window is not None:
+                self.on_window(k, i, win)
+            res = self.planner.plan(win, rng)
+            committed[i] = res.controls[0]
+            row.append(str(res.solution))
+            record.plan_obj[k, i], record.plan_wall[k, i], record.plan_size[k, i] = (
+                res.objective, res.wall_s, len(members))
+        record.status.append(tuple(row))
+        return committed
+
+    def fly(self, states: list[UavState], committed: dict[int, NDArray[np.float64]],
+            faces: Faces, record: _Record) -> list[UavState]:
+        """Step 4, fly: every UAV flies the first step of its own plan; a flown arc that enters a
+        building (``faces``) is counted in ``record.entries``. Returns the new states."""
+        dt = self.scenario.time.dt_s
+        new_states = []
+        for i, spec in enumerate(self.uav_specs):
+            s, (speed, dh) = states[i], committed[i][0]
+            xy1, th1 = dubins_step(np.array(s.xy_m), s.heading_rad, speed, dh, dt)
+            frac = np.linspace(0.0, 1.0, max(self.options.arc_substeps, 1) + 1)
+            path = np.asarray(s.xy_m) + arc_displacement(s.heading_rad, speed, dh, dt, frac[:, None])[:, 0]
+            path3 = np.column_stack([path, np.full(len(path), spec.altitude_m)])
+            hit = blocked(path3[:-1], path3[1:], faces, "segment").any()
+            hit |= bool(inside_buildings(self.scenario.buildings, path3).any())
+            record.entries += int(hit)
+            new_states.append(UavState((float(xy1[0]), float(xy1[1])), float(th1), float(speed)))
+        return new_states
+
+
 def simulate(
     scenario: Scenario, n_uavs: int, steps: int, seed: int, planner: Planner | None = None,
     options: LoopOptions | None = None, random_starts: bool = False,
@@ -301,109 +461,27 @@ def simulate(
         states = initial_uav_states(scenario, n_uavs, start_rng)
     dt = scenario.time.dt_s
     phi, qd = cv_discrete(dt, scenario.tracking.process_noise_psd)
-    n_j = len(scenario.targets)
-    uav_specs = scenario.uavs[:n_uavs]
-    radii = np.array([u.comm_radius_m for u in uav_specs])
+    loop = _Loop(scenario, n_uavs, seed, planner, options, on_window, phi, qd)
+    radii = np.array([u.comm_radius_m for u in loop.uav_specs])
     faces = building_faces(scenario.buildings)
-
+    record = _Record.empty(n_uavs, len(scenario.targets), steps)
     tracks: list[dict[int, Track]] = [{} for _ in range(n_uavs)]
     shared: dict[int, NDArray[np.float64]] = {}
-    uav_xy = np.zeros((n_uavs, steps + 1, 2))
-    uav_th = np.zeros((n_uavs, steps + 1))
-    tgt_xy = np.zeros((n_j, steps + 1, 2))
-    det_uav = np.full((n_uavs, n_j, steps + 1), np.nan)
-    track_xy = np.full((n_uavs, n_j, steps + 1, 2), np.nan)
-    track_cov = np.full((n_uavs, n_j, steps + 1, 2, 2), np.nan)
-    measured = np.zeros((n_uavs, n_j, steps + 1), dtype=bool)
-    status = []
-    plan_obj = np.full((steps, n_uavs), np.nan)
-    plan_wall = np.zeros((steps, n_uavs))
-    plan_size = np.zeros((steps, n_uavs), dtype=np.int64)
-    entries = 0
-    min_sep = math.inf
 
     for k in range(steps + 1):
         truth_xy, _ = targets_at(scenario, k * dt)
-        truth_xyz = np.column_stack([truth_xy, np.zeros(n_j)])
-        xy_now = np.array([s.xy_m for s in states])
-        uav_xy[:, k], uav_th[:, k], tgt_xy[:, k] = xy_now, [s.heading_rad for s in states], truth_xy
-        if n_uavs > 1:
-            d = np.linalg.norm(xy_now[:, None] - xy_now[None], axis=-1)
-            min_sep = min(min_sep, float(d[np.triu_indices(n_uavs, 1)].min()))
-
-        # 1. sense: predict own tracks to t_k, update with own measurements
-        msgs = []
-        for u, spec in enumerate(uav_specs):
-            own = {j: predict_track(t, phi, qd) for j, t in tracks[u].items()} if k > 0 else {}
-            pos = np.array([*states[u].xy_m, spec.altitude_m])
-            seen = detectable(scenario, pos, truth_xyz, spec.radar)
-            got = set()
-            for jn in np.flatnonzero(seen):
-                jj = int(jn)
-                z = measure(pos, truth_xyz[jj], spec.radar, noise_rng)
-                z_xy, r_xy = ground_observation(pos, z, spec.radar)
-                own[jj] = (update_track(own[jj], z_xy, r_xy, k) if jj in own else
-                           init_track(jj, z_xy, r_xy, k, scenario.tracking.initial_velocity_std_mps))
-                got.add(jj)
-                measured[u, jj, k] = True
-            msgs.append(Message(u, k, states[u].xy_m, own, frozenset(got),
-                                shared.get(u)))
-        # 2. exchange and fuse
+        xy_now = record.positions(k, states, truth_xy)
+        msgs = loop.sense(k, states, tracks, shared, truth_xy, noise_rng, record)  # 1. sense
         nbrs = neighbours(xy_now, radii)
-        received = exchange(msgs, nbrs)
-        tracks = [fuse_picture(received[u], k, scenario.tracking.fusion,
-                               scenario.tracking.drop_after_steps, scenario.tracking.determinant)
-                  for u in range(n_uavs)]
-        for u in range(n_uavs):
-            for j, t in tracks[u].items():
-                det_uav[u, j, k] = float(covariance_determinant(t.cov, scenario.tracking.determinant))
-                track_xy[u, j, k] = t.mean[:2]
-                track_cov[u, j, k] = t.cov[:2, :2]
+        tracks = loop.exchange_and_fuse(k, msgs, nbrs)  # 2. exchange and fuse
+        record.tracks(k, tracks, scenario.tracking.determinant)
         if k == steps:
             break
-
-        # 3. plan, in priority order (see the module docstring)
-        committed: dict[int, NDArray[np.float64]] = {}
-        results: list[PlanResult] = []
-        row = []
-        for i in range(n_uavs):
-            members = [i] + [int(m) for m in np.flatnonzero(nbrs[i]) if m != i]
-            win = build_window(scenario, k, i, members, states, tracks[i], shared,
-                               {m: committed[m] for m in members if m in committed}, options)
-            rng = np.random.default_rng(np.random.SeedSequence([seed, STREAM_PLAN, k, i]))
-            if on_window is not None:
-                on_window(k, i, win)
-            res = planner.plan(win, rng)
-            committed[i] = res.controls[0]
-            results.append(res)
-            row.append(str(res.solution))
-            plan_obj[k, i], plan_wall[k, i], plan_size[k, i] = res.objective, res.wall_s, len(members)
-        status.append(tuple(row))
+        committed = loop.plan(k, states, tracks, shared, nbrs, record)  # 3. plan
         shared = {i: committed[i] for i in range(n_uavs)}
-
-        # 4. fly the first step of the own plan; check the flown arc against the buildings
-        new_states = []
-        for i, spec in enumerate(uav_specs):
-            s, (speed, dh) = states[i], committed[i][0]
-            xy1, th1 = dubins_step(np.array(s.xy_m), s.heading_rad, speed, dh, dt)
-            frac = np.linspace(0.0, 1.0, max(options.arc_substeps, 1) + 1)
-            path = np.asarray(s.xy_m) + arc_displacement(s.heading_rad, speed, dh, dt, frac[:, None])[:, 0]
-            path3 = np.column_stack([path, np.full(len(path), spec.altitude_m)])
-            hit = blocked(path3[:-1], path3[1:], faces, "segment").any()
-            hit |= bool(inside_buildings(scenario.buildings, path3).any())
-            entries += int(hit)
-            new_states.append(UavState((float(xy1[0]), float(xy1[1])), float(th1), float(speed)))
-        states = new_states
+        states = loop.fly(states, committed, faces, record)  # 4. fly
         if progress is not None:
             progress(k)
 
-    return RunResult(
-        scenario=scenario.name, seed=seed, dt_s=dt, uav_names=tuple(u.name for u in uav_specs),
-        target_names=tuple(t.name for t in scenario.targets), uav_xy_m=uav_xy, uav_heading_rad=uav_th,
-        target_xy_m=tgt_xy, det_uav=det_uav, measured=measured, track_xy_m=track_xy,
-        track_cov_xy=track_cov, plan_status=tuple(status),
-        plan_objective=plan_obj, plan_wall_s=plan_wall, plan_window_uavs=plan_size,
-        building_entries=entries, min_separation_m=min_sep,
-        settings={"planner": repr(planner), "options": repr(options), "random_starts": random_starts},
-    )
-
+    return record.result(scenario, seed, n_uavs, settings={
+        "planner": repr(planner), "options": repr(options), "random_starts": random_starts})
