@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..window import Window
+from .deadline import call_with_deadline, hard_limit_s
 from .options import read_ipopt_options
 from .results import (
     BONMIN_TERMINATION,
@@ -34,7 +35,8 @@ from .results import (
 )
 
 CASADI_METHODS = ("ipopt", "bonmin")
-
+_LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",
+           "bonmin": "Bonmin B-BB (local on this nonconvex MINLP)"}
 
 @contextlib.contextmanager
 def _quiet_stdout() -> Iterator[None]:
@@ -68,7 +70,14 @@ def _import_nl(model: Any) -> tuple[Any, list[str]]:
     return nl, names
 
 
-def _nlpsol(method: str, nl: Any, time_limit_s: float) -> tuple[Any, str]:
+def _solve_quietly(solver: Any, inputs: dict[str, Any]) -> tuple[float, NDArray[np.float64], str]:
+    """Run a CasADi solver with the process's stdout silenced: ``(f, x, return status)``."""
+    with _quiet_stdout():  # the COIN-OR solvers print from C++ whatever their log levels
+        sol = solver(**inputs)
+    return float(sol["f"]), np.asarray(sol["x"]).ravel(), str(solver.stats().get("return_status", "unknown"))
+
+
+def _nlpsol(method: str, nl: Any, time_limit_s: float) -> Any:
     import casadi as ca
 
     prob = {"x": ca.vertcat(*nl.x), "f": nl.f, "g": ca.vertcat(*nl.g)}
@@ -76,11 +85,11 @@ def _nlpsol(method: str, nl: Any, time_limit_s: float) -> tuple[Any, str]:
         ipopt_opts = {f"ipopt.{k}": v for k, v in read_ipopt_options().items()}
         return ca.nlpsol("relax", "ipopt", prob, {
             **ipopt_opts, "print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
-            "ipopt.max_cpu_time": time_limit_s}), "Ipopt (continuous relaxation, local)"
+            "ipopt.max_cpu_time": time_limit_s, "ipopt.max_wall_time": time_limit_s})
     return ca.nlpsol("minlp", "bonmin", prob, {
         "print_time": 0, "discrete": nl.discrete, "bonmin.time_limit": time_limit_s,
         "bonmin.honor_original_bounds": "yes", "bonmin.bb_log_level": 0,
-        "bonmin.nlp_log_level": 0}), "Bonmin B-BB (local on this nonconvex MINLP)"
+        "bonmin.nlp_log_level": 0})
 
 
 def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30.0,
@@ -91,20 +100,44 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     value is reported as what it is — a local value of a relaxation, *not* a bound — and its
     controls, which are valid controls, are re-evaluated as a plan. ``method="bonmin"`` runs
     Bonmin's B-BB on the MINLP: an incumbent at best, never a bound.
+
+    The whole call (model build included) returns within
+    :func:`~minlp_track.exact.deadline.hard_limit_s` of ``time_limit_s``: the solver gets what is
+    left of the limit after the build, and a call that outlives the hard limit is killed and
+    reported as a time limit without a plan.
     """
+    if method not in CASADI_METHODS:
+        raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
+    if not (math.isfinite(time_limit_s) and time_limit_s > 0):
+        raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
+    t0 = time.perf_counter()
+    kind, payload = call_with_deadline(_solve_casadi_here, hard_limit_s(time_limit_s), window, method,
+                                       time_limit_s, warm_start)
+    if kind == "ok":
+        return payload  # type: ignore[no-any-return]
+    if kind == "raised":
+        raise payload
+    return MethodResult(_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
+                        False, time.perf_counter() - t0, None, "", f"killed after "
+                        f"{hard_limit_s(time_limit_s):.1f} s: it did not stop at its time limit of "
+                        f"{time_limit_s:g} s", None, "")
+
+
+def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
+                       warm_start: NDArray[np.float64] | None) -> MethodResult:
+    """:func:`solve_casadi` in this process (no hard limit)."""
     import casadi as ca
 
     from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
-    if method not in CASADI_METHODS:
-        raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
     t0 = time.perf_counter()
     opt = FormulationOptions(los=window.los_mode, tight=True)
     model = build_model(window, opt)
     if warm_start is not None:
         assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
     nl, names = _import_nl(model)
-    solver, label = _nlpsol(method, nl, time_limit_s)
+    solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
+    label = _LABELS[method]
     version = f"{'Ipopt' if method == 'ipopt' else 'Bonmin'} (bundled with CasADi)"
     iface = f"CasADi {ca.CasadiMeta.version()}, model imported from AMPL .nl"
 
@@ -115,15 +148,14 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
                             time.perf_counter() - t0, None, version, message, controls, iface)
 
     try:
-        with _quiet_stdout():  # the COIN-OR solvers print from C++ whatever their log levels
-            sol = solver(x0=nl.x_init, lbx=nl.x_lb, ubx=nl.x_ub, lbg=nl.g_lb, ubg=nl.g_ub)
+        value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
+                                                  "lbg": nl.g_lb, "ubg": nl.g_ub})
     except RuntimeError as exc:
+        text = str(exc).strip()
         return row(TerminationCondition.ERROR, SolutionStatus.NONE,
-                   f"solver error: {str(exc).strip().splitlines()[-1]}")
-    word = str(solver.stats().get("return_status", "unknown"))
+                   f"solver error: {text.splitlines()[-1] if text else repr(exc)}")
     termination = termination_from(IPOPT_TERMINATION if method == "ipopt" else BONMIN_TERMINATION, word)
-    value = float(sol["f"])
-    by_name = dict(zip(names, np.asarray(sol["x"]).ravel(), strict=False))
+    by_name = dict(zip(names, xs, strict=False))
     try:
         controls = np.array([[[by_name[f"S[{a},{k}]"], by_name[f"delta[{a},{k}]"]] for k in model.K]
                              for a in model.U])

@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..window import Window
+from .deadline import call_with_deadline, hard_limit_s
 from .options import read_scip_settings
 from .results import (
     SCIP_TERMINATION,
@@ -29,6 +30,7 @@ from .results import (
 
 def _scip_solver() -> Any:
     """Pyomo's persistent SCIP interface (it exposes the PySCIPOpt model: status, node count)."""
+    import pyomo.environ  # noqa: F401  (registers the solver plugins with the factory)
     from pyomo.contrib.solver.common.factory import SolverFactory
 
     return SolverFactory("scip_persistent")
@@ -83,21 +85,57 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
 
     SCIP's log is silenced: through Pyomo's output capture a long log can hang the process
     (see ``solvers/README.md``).
+
+    ``time_limit_s`` covers the whole call: building the model and handing it to SCIP (which
+    takes seconds for a few UAVs) count, SCIP gets what is left, and a call that outlives
+    :func:`~minlp_track.exact.deadline.hard_limit_s` is killed (it runs in a child process) and
+    reported as a time limit without a plan or bound.
     """
+    if not (math.isfinite(time_limit_s) and time_limit_s > 0):
+        raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
+    if not _scip_solver().available():
+        raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
+    t0 = time.perf_counter()
+    kind, payload = call_with_deadline(_solve_scip_here, hard_limit_s(time_limit_s), window, time_limit_s,
+                                       settings, warm_start, tight)
+    if kind == "ok":
+        return payload  # type: ignore[no-any-return]
+    if kind == "raised":
+        raise payload
+    return MethodResult(_name(tight), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
+                        False, time.perf_counter() - t0, None, "SCIP",
+                        f"killed after {hard_limit_s(time_limit_s):.1f} s: building the model and "
+                        f"solving it did not stop at the time limit of {time_limit_s:g} s")
+
+
+def _name(tight: bool) -> str:
+    return "SCIP (tightened MINLP)" if tight else "SCIP (literal MINLP)"
+
+
+def _solve_scip_here(window: Window, time_limit_s: float, settings: dict[str, Any] | None,
+                     warm_start: NDArray[np.float64] | None, tight: bool) -> MethodResult:
+    """:func:`solve_scip` in this process (no hard limit)."""
     from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
     solver = _scip_solver()
-    if not solver.available():
-        raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
     t0 = time.perf_counter()
     opt = FormulationOptions(los=window.los_mode, tight=tight)
     model = build_model(window, opt)
-    name = "SCIP (tightened MINLP)" if tight else "SCIP (literal MINLP)"
+    name = _name(tight)
     if warm_start is not None:
         assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
         _add_warm_start(solver, model)
-    build_s = time.perf_counter() - t0
-    res = solver.solve(model, time_limit=max(1.0, time_limit_s - build_s),
+    else:
+        solver.set_instance(model)  # the translation to SCIP counts against the limit too
+    left = time_limit_s - (time.perf_counter() - t0)
+    if left <= 0:
+        version, iface = scip_versions(solver._solver_model)
+        return MethodResult(name, TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None, False,
+                            time.perf_counter() - t0, 0, version,
+                            f"building the model and handing it to SCIP took "
+                            f"{time.perf_counter() - t0:.1f} s of the {time_limit_s:g} s limit: SCIP did "
+                            "not start", None, iface)
+    res = solver.solve(model, time_limit=left,
                        solver_options={**(read_scip_settings() if settings is None else settings),
                                        "display/verblevel": 0},
                        raise_exception_on_nonoptimal_result=False, load_solutions=False)
