@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, settings
 
 from minlp_track import Scenario, default_scenario, load_scenario, scenario_from_dict
 from minlp_track.scenario import default_scenario_text
+from minlp_track.window import Window
 
 settings.register_profile(
     "ci", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow]
@@ -40,20 +41,36 @@ def scenario_dict() -> dict[str, Any]:
     return tomllib.loads(default_scenario_text())
 
 
-def modified(mutate: Callable[[dict[str, Any]], None]) -> dict[str, Any]:
+def _modified(mutate: Callable[[dict[str, Any]], None]) -> dict[str, Any]:
     data = copy.deepcopy(tomllib.loads(default_scenario_text()))
     mutate(data)
     return data
 
 
-def build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
-    return scenario_from_dict(modified(mutate))
+def _build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
+    return scenario_from_dict(_modified(mutate))
 
 
-
-def make_window(scenario: Scenario, n_uavs: int = 1, step: int = 5, horizon: int | None = None,
-                **options: Any):
-    """A window of the first n UAVs (all in it), every target tracked near its true state."""
+def _make_window(scenario: Scenario, n_uavs: int = 1, step: int = 5, horizon: int | None = None,
+                 **options: Any) -> Window:
     from minlp_track.simulation import LoopOptions, synthetic_window
 
     return synthetic_window(scenario, n_uavs, step, LoopOptions(horizon_steps=horizon, **options))
+
+
+# Helpers as fixtures (not ``from conftest import ...``, which breaks under --import-mode=importlib).
+# Session-scoped: they return plain functions, and hypothesis tests may use them.
+
+
+@pytest.fixture(scope="session")
+def build_scenario() -> Callable[[Callable[[dict[str, Any]], None]], Scenario]:
+    """``build_scenario(mutate)``: the default scenario's TOML data, changed in place by
+    ``mutate(data)``, loaded (so validation errors are raised)."""
+    return _build
+
+
+@pytest.fixture(scope="session")
+def make_window() -> Callable[..., Window]:
+    """``make_window(scenario, n_uavs=1, step=5, horizon=None, **loop_options)``: a window of the
+    first n UAVs (all in it), every target tracked near its true state."""
+    return _make_window

@@ -7,7 +7,6 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from conftest import make_window
 
 from minlp_track.dynamics import rollout_arrays
 from minlp_track.objective import evaluate
@@ -16,7 +15,7 @@ from minlp_track.scenario import Building
 from minlp_track.window import Window
 
 
-def _one_target_window(scenario, horizon: int = 1) -> Window:
+def _one_target_window(make_window, scenario, horizon: int = 1) -> Window:
     w = make_window(scenario, 1, horizon=horizon)
     open_sky = replace(w, buildings=(), area_m=None,
                          target_names=w.target_names[:1], track_mean=w.track_mean[:1],
@@ -24,9 +23,9 @@ def _one_target_window(scenario, horizon: int = 1) -> Window:
     return open_sky
 
 
-def test_finds_the_known_optimum_of_a_one_step_window(scenario):
+def test_finds_the_known_optimum_of_a_one_step_window(scenario, make_window):
     """H = 1, one target, open sky: the optimum by exhaustive search over a fine control grid."""
-    w = _one_target_window(scenario)
+    w = _one_target_window(make_window, scenario)
     lo, hi = w.control_bounds()
     s, d = np.meshgrid(np.linspace(lo[0, 0, 0], hi[0, 0, 0], 301), np.linspace(lo[0, 0, 1], hi[0, 0, 1], 301))
     grid = np.stack([s.ravel(), d.ravel()], axis=-1)[:, None, None, :]
@@ -37,7 +36,7 @@ def test_finds_the_known_optimum_of_a_one_step_window(scenario):
     assert res.objective >= best_grid * (1 - 1e-3)  # the grid is fine: nothing much better exists
 
 
-def test_plans_respect_the_kinematics_and_are_re_checked(scenario):
+def test_plans_respect_the_kinematics_and_are_re_checked(scenario, make_window):
     w = make_window(scenario, 2)
     res = NelderMeadPlanner(starts=3, max_evaluations=300).plan(w, np.random.default_rng(1))
     lo, hi = w.control_bounds()
@@ -53,7 +52,7 @@ def test_plans_respect_the_kinematics_and_are_re_checked(scenario):
 
 
 @pytest.mark.parametrize("budget", [1, 40, 600])
-def test_warm_start_is_never_beaten_by_the_result(scenario, budget):
+def test_warm_start_is_never_beaten_by_the_result(scenario, budget, make_window):
     w = make_window(scenario, 1, step=10)
     lo, hi = w.control_bounds()
     rng = np.random.default_rng(3)
@@ -67,7 +66,7 @@ def test_warm_start_is_never_beaten_by_the_result(scenario, budget):
     assert res.objective <= evaluate(warm, prior).objective[0] + 1e-15
 
 
-def test_same_seed_same_plan(scenario):
+def test_same_seed_same_plan(scenario, make_window):
     w = make_window(scenario, 2)
     p = NelderMeadPlanner(starts=3, max_evaluations=200)
     a = p.plan(w, np.random.default_rng(5))
@@ -77,7 +76,7 @@ def test_same_seed_same_plan(scenario):
     assert not np.array_equal(a.controls, c.controls)
 
 
-def test_an_unavoidable_wall_is_reported_infeasible(scenario):
+def test_an_unavoidable_wall_is_reported_infeasible(scenario, make_window):
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     w = make_window(scenario, 1)
     uav = replace(w.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
@@ -88,7 +87,7 @@ def test_an_unavoidable_wall_is_reported_infeasible(scenario):
     assert "no feasible plan" in res.message
 
 
-def test_matches_the_best_of_as_many_random_plans(scenario):
+def test_matches_the_best_of_as_many_random_plans(scenario, make_window):
     """On a one-UAV window pure random search at the same budget is a strong competitor (it came
     within 0.01 % of the planner here, once slightly ahead); the planner must be within 0.1 %."""
     w = make_window(scenario, 1, step=12)
@@ -99,7 +98,7 @@ def test_matches_the_best_of_as_many_random_plans(scenario):
     assert large.objective <= best_random * (1 + 1e-3)
 
 
-def test_a_window_without_targets_is_planned_feasibly(scenario):
+def test_a_window_without_targets_is_planned_feasibly(scenario, make_window):
     w = make_window(scenario, 1)
     empty = replace(w, target_names=(), track_mean=np.zeros((0, 4)),
                       track_cov=np.zeros((0, 4, 4)))

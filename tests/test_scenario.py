@@ -9,7 +9,6 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import build
 
 from minlp_track import ScenarioError, default_scenario, load_scenario
 from minlp_track.scenario import MPH_TO_MPS, default_scenario_text
@@ -121,9 +120,9 @@ CASES = [
 
 
 @pytest.mark.parametrize(("mutate", "key", "rule"), CASES, ids=[c[1] + ":" + c[2] for c in CASES])
-def test_each_rule_rejects_a_bad_file_with_its_message(mutate, key, rule):
+def test_each_rule_rejects_a_bad_file_with_its_message(mutate, key, rule, build_scenario):
     with pytest.raises(ScenarioError) as info:
-        build(mutate)
+        build_scenario(mutate)
     err = info.value
     assert err.key == key
     assert rule in err.rule
@@ -131,9 +130,9 @@ def test_each_rule_rejects_a_bad_file_with_its_message(mutate, key, rule):
     assert key in text and rule in text
 
 
-def test_error_message_shows_the_value():
+def test_error_message_shows_the_value(build_scenario):
     with pytest.raises(ScenarioError) as info:
-        build(_set("targets[2].speed_mps", -1.0))
+        build_scenario(_set("targets[2].speed_mps", -1.0))
     assert "-1.0" in str(info.value)
 
 
@@ -167,13 +166,13 @@ def test_shipped_model_scenarios_load():
         load_scenario(f)
 
 
-def test_a_loop_route_checks_its_closing_leg():
+def test_a_loop_route_checks_its_closing_leg(build_scenario):
     # T4 ends at (30, 500); closing the loop back to (880, 60) cuts through buildings
     with pytest.raises(ScenarioError, match="passes through building"):
-        build(lambda d: d["targets"][3].update(loop=True, speed_mps=6.0))
+        build_scenario(lambda d: d["targets"][3].update(loop=True, speed_mps=6.0))
 
 
-def test_touching_buildings_are_not_overlapping():
+def test_touching_buildings_are_not_overlapping(build_scenario):
     def mutate(d: dict[str, Any]) -> None:
         d["buildings"] = [
             {"name": "A", "footprint_m": BOX, "height_m": 10.0},
@@ -183,5 +182,5 @@ def test_touching_buildings_are_not_overlapping():
         for u in d["uavs"]:
             u.pop("start_xy_m")
 
-    sc = build(mutate)
+    sc = build_scenario(mutate)
     assert len(sc.buildings) == 2

@@ -21,6 +21,7 @@ def test_same_seed_reproduces_a_run_exactly(scenario):
     assert not np.array_equal(a.uav_xy_m, c.uav_xy_m)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", range(5))
 def test_no_uav_enters_a_building_over_seeded_runs(scenario, seed):
     run = simulate(scenario, 3, 10, seed=seed, planner=CHEAP, random_starts=True)
@@ -80,10 +81,8 @@ def test_window_pins_higher_priority_neighbours_and_warm_starts_from_shared_plan
     assert lo[1, 0, 0] == hi[1, 0, 0] == 30.0
 
 
-def test_a_feasible_plan_shifted_with_its_loiter_step_is_feasible_again(scenario):
+def test_a_feasible_plan_shifted_with_its_loiter_step_is_feasible_again(scenario, make_window):
     """Recursive feasibility: fly the first step of a feasible plan; the shifted plan is feasible."""
-    from conftest import make_window
-
     from minlp_track.dynamics import UavState, dubins_step
     from minlp_track.objective import evaluate
     from minlp_track.simulation import LoopOptions
@@ -112,6 +111,7 @@ def test_bad_run_arguments(scenario):
         simulate(scenario, 9, 1, seed=0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [3685993410, 1284190969])
 def test_runs_that_once_flew_into_buildings_now_stay_clear(scenario, seed):
     """Regressions from the first full experiment: a loiter test with round margins beside an arc

@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import make_window
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -56,7 +55,7 @@ def reference_objective(window: Window, controls: np.ndarray, scenario) -> float
 
 
 @pytest.mark.parametrize("n_uavs", [1, 3])
-def test_evaluator_matches_an_independent_recomputation(scenario, n_uavs):
+def test_evaluator_matches_an_independent_recomputation(scenario, n_uavs, make_window):
     w = make_window(scenario, n_uavs, step=8)
     plans = random_plans(w, 12, seed=n_uavs)
     ev = evaluate(w, plans)
@@ -65,7 +64,7 @@ def test_evaluator_matches_an_independent_recomputation(scenario, n_uavs):
     assert ev.psi.any() and not ev.psi.all()  # line of sight matters in these windows
 
 
-def test_batch_equals_one_at_a_time(scenario):
+def test_batch_equals_one_at_a_time(scenario, make_window):
     w = make_window(scenario, 2)
     plans = random_plans(w, 5)
     ev = evaluate(w, plans)
@@ -78,7 +77,7 @@ def test_batch_equals_one_at_a_time(scenario):
 
 @settings(max_examples=40)
 @given(st.integers(0, 10_000))
-def test_covariances_stay_symmetric_positive_definite_and_below_the_no_information_bound(seed):
+def test_covariances_stay_symmetric_positive_definite_and_below_the_no_information_bound(make_window, seed):
     from minlp_track import default_scenario
 
     sc = default_scenario()
@@ -89,7 +88,7 @@ def test_covariances_stay_symmetric_positive_definite_and_below_the_no_informati
     assert np.all(ev.objective <= no_information_objective(w) * (1 + 1e-12))
 
 
-def test_violations_name_the_broken_constraint(scenario):
+def test_violations_name_the_broken_constraint(scenario, make_window):
     w = make_window(scenario, 2)
     lo, hi = w.control_bounds()
     ok = np.clip(random_plans(w, 1)[0], lo, hi)
@@ -103,7 +102,7 @@ def test_violations_name_the_broken_constraint(scenario):
     assert not ev.feasible.any()
 
 
-def test_building_separation_and_arc_violations():
+def test_building_separation_and_arc_violations(make_window):
     from minlp_track import default_scenario
 
     sc = default_scenario()
@@ -125,7 +124,7 @@ def test_building_separation_and_arc_violations():
     assert ev2.violations["(7) separation"][0] == pytest.approx(w2.separation_min_m - math.sqrt(2))
 
 
-def test_arc_cutting_a_corner_between_samples_is_caught(scenario):
+def test_arc_cutting_a_corner_between_samples_is_caught(scenario, make_window):
     # a square building; a UAV whose samples stay outside but whose arc clips the corner
     box = (Building("B", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     w = make_window(scenario, 1)
@@ -142,7 +141,7 @@ def test_arc_cutting_a_corner_between_samples_is_caught(scenario):
     assert ev.violations["arcs between samples"][0] >= 1
 
 
-def test_window_round_trips_through_json(tmp_path: Path, scenario):
+def test_window_round_trips_through_json(tmp_path: Path, scenario, make_window):
     w = make_window(scenario, 3, step=7)
     path = w.save(tmp_path / "w.json")
     back = load_window(path)
@@ -151,7 +150,7 @@ def test_window_round_trips_through_json(tmp_path: Path, scenario):
     np.testing.assert_array_equal(evaluate(back, plans).objective, evaluate(w, plans).objective)
 
 
-def test_bad_window_files_name_the_problem(tmp_path: Path, scenario):
+def test_bad_window_files_name_the_problem(tmp_path: Path, scenario, make_window):
     with pytest.raises(WindowFileError, match="cannot be read"):
         load_window(tmp_path / "none.json")
     bad = tmp_path / "bad.json"
@@ -170,7 +169,7 @@ def test_bad_window_files_name_the_problem(tmp_path: Path, scenario):
         load_window(bad)
 
 
-def test_controls_of_the_wrong_shape_are_refused(scenario):
+def test_controls_of_the_wrong_shape_are_refused(scenario, make_window):
     w = make_window(scenario, 2)
     with pytest.raises(ValueError, match=r"expected \(2, 5, 2\)"):
         evaluate(w, np.zeros((1, 5, 2)))
