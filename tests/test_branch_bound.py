@@ -5,12 +5,14 @@ from __future__ import annotations
 import itertools
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from minlp_track.dynamics import rollout_arrays
 from minlp_track.exact.branch_bound import (
     BoxContext,
     _variance_lower_bounds,
@@ -19,7 +21,6 @@ from minlp_track.exact.branch_bound import (
     dominating_information,
     position_discs,
 )
-from minlp_track.dynamics import rollout_arrays
 from minlp_track.objective import evaluate
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.scenario import Building, Radar
@@ -27,6 +28,9 @@ from minlp_track.sensing import expected_ground_covariance
 from minlp_track.simulation import LoopOptions, synthetic_window
 
 ROOT = Path(__file__).resolve().parents[1]
+# Node limits decide these tests' outcomes (the search is deterministic); the time limit is only a
+# safety cap that a working machine never reaches (the runs take well under a second).
+SAFETY_CAP_S = 600.0
 radars = st.builds(Radar, st.floats(0.5, 30), st.floats(0.1, 5), st.floats(0.0, 5))
 
 
@@ -75,6 +79,7 @@ def windows(scenario):
     return [synthetic_window(scenario, n, step, LoopOptions(horizon_steps=h)) for n, step, h in WINDOWS]
 
 
+@pytest.mark.slow
 @settings(max_examples=60)
 @given(st.integers(0, len(WINDOWS) - 1), st.floats(1e-4, 1.0), st.integers(0, 2**31))
 def test_box_bound_is_below_every_plan_in_the_box_and_discs_hold_the_positions(windows, which, frac, seed):
@@ -125,8 +130,9 @@ def test_known_optimum_by_enumeration_is_certified(tiny):
     bracketed by the certificate — bound <= grid optimum, incumbent <= grid optimum, gap <= 1e-4."""
     grid = _grid_minimum(tiny)
     heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(tiny, np.random.default_rng(0))
-    res, trace = branch_and_bound(tiny, 20.0, 1e-4, warm_start=heur.controls)
-    assert res.termination in ("gap limit", "optimal") and res.bound_certified
+    res, trace = branch_and_bound(tiny, SAFETY_CAP_S, 1e-4, warm_start=heur.controls, max_nodes=5000)
+    assert res.termination in ("gap limit", "optimal") and res.bound_certified  # ~500 boxes suffice
+    assert res.nodes < 5000
     assert res.bound <= grid + 1e-12
     assert res.objective <= grid * (1 + 1e-9) and res.objective <= heur.objective
     assert (res.objective - res.bound) / res.objective <= 1e-4
@@ -138,28 +144,41 @@ def test_default_window_h3_is_certified_within_one_percent(scenario):
     """The issue's aim on the default scenario's kind of window (here a synthetic one, H = 3)."""
     w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
     heur = NelderMeadPlanner().plan(w, np.random.default_rng(0))
-    res, _ = branch_and_bound(w, 30.0, 1e-2, warm_start=heur.controls)
-    assert res.termination == "gap limit"
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, 1e-2, warm_start=heur.controls, max_nodes=2000)
+    assert res.termination == "gap limit"  # within 2,000 boxes (it needs none beyond the root today)
     assert res.bound <= res.objective <= heur.objective
     assert (heur.objective - res.bound) / heur.objective <= 0.02  # heuristic within 2 %, certified
 
 
-def test_time_limit_returns_what_it_had(scenario):
+def test_time_limit_returns_what_it_had(scenario, monkeypatch):
+    """A clock that advances 0.1 s per reading (not the machine's): the search stops at the first
+    check past the limit, after a few batches, with the bound and incumbent it had then — the
+    same as a node-limited run over the same boxes."""
+    import minlp_track.exact.branch_bound as bb
+
     w = synthetic_window(scenario, 2, 8, LoopOptions(horizon_steps=3))
     heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
-    res, _ = branch_and_bound(w, 0.5, 0.0, warm_start=heur.controls if heur.feasible else None)
+    assert heur.feasible
+    ticks = itertools.count()
+    monkeypatch.setattr(bb, "time", SimpleNamespace(perf_counter=lambda: 0.1 * next(ticks)))
+    res, trace = bb.branch_and_bound(w, 0.45, 0.0, warm_start=heur.controls)
     assert res.termination == "time limit" and res.bound_certified
-    assert res.bound <= heur.objective + 1e-12
-    assert res.wall_s < 5
+    assert res.wall_s >= 0.45 and 0 < res.nodes <= 1 + 2 + 4 + 8  # four batches of <= 1, 2, 4, 8 boxes
+    assert res.bound <= res.objective <= heur.objective * (1 + 1e-12)
+    assert trace.rows[-1][2] == pytest.approx(res.bound)
+    monkeypatch.undo()
+    again, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, warm_start=heur.controls, max_nodes=res.nodes)
+    assert again.termination == "node limit" and again.nodes == res.nodes
+    assert (again.bound, again.objective) == (res.bound, res.objective)
 
 
 def test_node_and_memory_limits_say_so(scenario):
     w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
-    res, _ = branch_and_bound(w, 30.0, 0.0, max_nodes=100)
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
     assert res.termination == "node limit" and 100 <= res.nodes < 100 + 64  # whole batches
-    again, _ = branch_and_bound(w, 30.0, 0.0, max_nodes=100)
+    again, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
     assert (again.bound, again.objective, again.nodes) == (res.bound, res.objective, res.nodes)
-    res, _ = branch_and_bound(w, 30.0, 0.0, max_open=500)
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_open=500)
     assert res.termination == "memory limit" and res.bound <= res.objective
 
 
@@ -167,7 +186,7 @@ def test_an_unavoidable_wall_is_proved_infeasible(tiny):
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
     w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
-    res, _ = branch_and_bound(w, 20.0)
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, max_nodes=2000)
     assert res.termination == "infeasible" and res.solution == "none" and res.objective is None
 
 
@@ -185,7 +204,7 @@ def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):
         return real(ctx, lo, hi)
 
     monkeypatch.setattr(bb, "box_lower_bounds", flaky)
-    res, _ = bb.branch_and_bound(tiny, 20.0, 0.0, batch=1)
+    res, _ = bb.branch_and_bound(tiny, SAFETY_CAP_S, 0.0, batch=1, max_nodes=10_000)  # stops at call 4
     assert res.termination == "interrupted"
     assert res.bound <= _grid_minimum(tiny) + 1e-12
 

@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from minlp_track.cli import main
 from minlp_track.scenario import default_scenario_text
 
@@ -70,6 +72,7 @@ def test_output_piped_into_a_closed_reader_ends_quietly(tmp_path: Path):
     assert "Traceback" not in proc.stderr
 
 
+@pytest.mark.slow
 def test_simulate_writes_json_plot_and_animation(tmp_path: Path, capsys):
     import json
 
@@ -91,11 +94,7 @@ def test_simulate_writes_json_plot_and_animation(tmp_path: Path, capsys):
 def test_simulate_refuses_bad_arguments(capsys):
     assert main(["simulate", "--uavs", "9", "--steps", "1"]) == 2
     assert "--uavs 9: the scenario defines only 5 UAVs" in capsys.readouterr().err
-    import pytest
-
-    with pytest.raises(SystemExit) as info:
-        main(["simulate", "--uavs", "0"])
-    assert info.value.code == 2
+    assert main(["simulate", "--uavs", "0"]) == 2  # argparse's error: its exit code, returned
     assert "--uavs '0': must be >= 1" in capsys.readouterr().err
 
 

@@ -118,6 +118,7 @@ def test_fixed_starts_come_from_the_file(scenario):
         random_uav_starts(scenario, 6, np.random.default_rng(0))
 
 
+@pytest.mark.slow
 def test_loiter_circle_test_agrees_with_flying_the_loiter(scenario):
     """The closed-form circle test against densely sampled loiter flights (hard turn, min speed)."""
     from minlp_track.dynamics import arc_displacement, loiter_violation

@@ -11,13 +11,21 @@ import pytest
 
 from minlp_track import load_scenario
 from minlp_track.cli import main
-from minlp_track.exact import SolverMissingError, relative_gap, solve_scip
+from minlp_track.exact import SolverMissingError, read_scip_settings, relative_gap, solve_scip
 from minlp_track.gap import run_gap
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.scenario import Building
 from minlp_track.simulation import LoopOptions
 
 ROOT = Path(__file__).resolve().parents[1]
+# Node and iteration limits decide these tests' outcomes, never the machine's speed: the time limits
+# below are safety caps that a working machine does not reach.
+SAFETY_CAP_S = 600.0
+
+
+def scip_nodes(n: int) -> dict[str, object]:
+    """The packaged SCIP settings with a node limit of ``n``."""
+    return {**read_scip_settings(), "limits/nodes": n}
 
 
 def test_one_gap_formula():
@@ -26,22 +34,24 @@ def test_one_gap_formula():
     assert relative_gap(0.0, 0.0) == 0.0
 
 
-def test_scip_under_a_time_limit_says_so_and_its_bound_is_below_the_heuristic(tiny):
-    res = solve_scip(tiny, time_limit_s=4.0)
-    assert res.termination in ("time limit", "optimal", "gap limit")
+@pytest.mark.solver
+@pytest.mark.slow
+def test_scip_under_a_node_limit_says_so_and_its_bound_is_below_the_heuristic(tiny):
+    res = solve_scip(tiny, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(10))
+    assert res.termination == "node limit" and res.nodes == 10  # SCIP needs hundreds of nodes here
     assert res.bound_certified and res.bound is not None
     heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(tiny, np.random.default_rng(0))
     assert res.bound <= heur.objective + 1e-9
     if res.objective is not None:  # a re-evaluated incumbent sits between the two
         assert res.bound <= res.objective + 1e-6 * abs(res.objective)
-    assert res.wall_s < 30
 
 
+@pytest.mark.solver
 def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
     w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
-    res = solve_scip(w, time_limit_s=20.0)
+    res = solve_scip(w, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(1000))
     assert res.termination == "infeasible" and res.solution == "none"
     heur = NelderMeadPlanner(starts=4, max_evaluations=200).plan(w, np.random.default_rng(0))
     assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0
@@ -65,8 +75,11 @@ def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path
     assert "pip install pyscipopt" in capsys.readouterr().err
 
 
+@pytest.mark.solver
+@pytest.mark.slow
 def test_gap_report_orders_bound_incumbent_heuristic(tiny):
-    rep = run_gap(tiny, time_limit_s=3.0, gap_tol=1e-3)
+    rep = run_gap(tiny, time_limit_s=SAFETY_CAP_S, gap_tol=1e-3, node_limit=5000,
+                  scip_settings=scip_nodes(20))
     bb = next(m for m in rep.methods if m.name.startswith("branch and bound"))
     assert bb.bound_certified and bb.termination in ("gap limit", "optimal")
     assert rep.best_bound == pytest.approx(max(m.bound for m in rep.methods if m.bound_certified))
@@ -81,13 +94,15 @@ def test_gap_report_orders_bound_incumbent_heuristic(tiny):
     assert "heuristic gap" in rep.table()
 
 
+@pytest.mark.slow
 def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
     out = tmp_path / "gap.json"
-    assert main(["gap", "--horizon", "2", "--no-scip", "--json", str(out)]) == 0
+    assert main(["gap", "--horizon", "2", "--no-scip", "--node-limit", "500", "--json", str(out)]) == 0
     data = json.loads(out.read_text())
     assert {"methods", "best_bound", "gap"} <= set(data)
     for m in data["methods"]:
-        assert {"name", "termination", "solution", "objective", "bound", "bound_certified", "wall_s"} <= set(m)
+        assert {"name", "termination", "solution", "objective", "bound", "bound_certified",
+                "wall_s"} <= set(m)
     assert data["best_bound"] is not None and 0 <= data["gap"] <= 1
     assert "information bound" in capsys.readouterr().out
 
@@ -120,6 +135,8 @@ def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_p
     assert not list(tmp_path.glob(".*"))  # nothing half-written left behind
 
 
+@pytest.mark.solver
+@pytest.mark.slow
 def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
     from minlp_track.simulation import window_at
 
@@ -127,10 +144,11 @@ def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
                   options=LoopOptions(horizon_steps=1))
     heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
     for tight in (False, True):
-        res = solve_scip(w, 3.0, warm_start=heur.controls, tight=tight)
+        res = solve_scip(w, SAFETY_CAP_S, scip_nodes(20), warm_start=heur.controls, tight=tight)
+        assert res.termination == "node limit"
         assert res.objective is not None and res.objective <= heur.objective * (1 + 1e-9)
         assert res.bound <= res.objective + 1e-9
-    tight_bound = solve_scip(w, 3.0, tight=True).bound
+    tight_bound = solve_scip(w, SAFETY_CAP_S, scip_nodes(20), tight=True).bound
     from minlp_track.exact.information_bound import information_bound
 
     assert tight_bound >= information_bound(w).bound * (1 - 1e-9)  # starts at the cheap bound
@@ -148,16 +166,18 @@ def test_scip_settings_files(tmp_path):
         read_scip_settings(f)
 
 
+@pytest.mark.solver
+@pytest.mark.slow
 def test_casadi_local_solves_are_never_called_bounds(tiny):
     from minlp_track.exact import solve_casadi
 
     for method in ("ipopt", "bonmin"):
-        res = solve_casadi(tiny, method, time_limit_s=3.0)
+        res = solve_casadi(tiny, method, time_limit_s=SAFETY_CAP_S)  # converges in ~1 s
         assert not res.bound_certified
-        if res.objective is not None:  # a plan came back: the evaluator's number
-            from minlp_track.objective import evaluate
+        assert res.termination == "converged" and res.objective is not None  # the evaluator's number
+        from minlp_track.objective import evaluate
 
-            assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
+        assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
     with pytest.raises(ValueError, match="method = 'knitro'"):
         solve_casadi(tiny, "knitro")
 
@@ -169,14 +189,21 @@ def test_ipopt_options_file():
     assert opts["max_iter"] == 3000 and opts["mu_strategy"] == "adaptive"
 
 
-@pytest.mark.parametrize("method", ["scip", "bnb"])
-def test_exact_methods_can_plan_in_the_closed_loop(tiny, method):
+@pytest.mark.parametrize("method", [pytest.param("scip", marks=pytest.mark.solver), "bnb"])
+def test_exact_methods_can_plan_in_the_closed_loop(tiny, method, monkeypatch):
+    import minlp_track.exact.planner as exact_planner
     from minlp_track.exact import ExactPlanner
     from minlp_track.simulation import simulate
 
+    # node limits (the planner takes only a time limit): the flown plans do not depend on the speed
+    real_bb = exact_planner.branch_and_bound
+    monkeypatch.setattr(exact_planner, "branch_and_bound",
+                        lambda *args, **kwargs: real_bb(*args, **kwargs, max_nodes=2000))
+    monkeypatch.setattr(exact_planner, "solve_scip",
+                        lambda *args, **kwargs: solve_scip(*args, **kwargs, settings=scip_nodes(20)))
     sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
     cheap = NelderMeadPlanner(starts=3, max_evaluations=150)
-    planner = ExactPlanner(method, time_limit_s=2.0, heuristic=cheap)
+    planner = ExactPlanner(method, time_limit_s=SAFETY_CAP_S, heuristic=cheap)
     run = simulate(sc, 1, 2, seed=0, planner=planner, options=LoopOptions(horizon_steps=1))
     assert run.building_entries == 0
     assert all(s == "feasible" for row in run.plan_status for s in row)
@@ -187,13 +214,14 @@ def test_exact_methods_can_plan_in_the_closed_loop(tiny, method):
         ExactPlanner("cplex")
 
 
+@pytest.mark.solver
 def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     """A UAV behind the building from the target's view at every point it can reach: nothing can
     be measured, so the optimum is the no-information objective, for every plan. SCIP must find
     it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
     bound <= optimum <= heuristic for every method."""
-    from minlp_track.exact.shadows import sight_possible
     from minlp_track.branch_bound import branch_and_bound
+    from minlp_track.exact.shadows import sight_possible
     from minlp_track.objective import no_information_objective
 
     fp = np.array(tiny.buildings[0].footprint_m)
@@ -204,12 +232,12 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     w = replace(tiny, uavs=(uav,))
     assert not sight_possible(w).any()
     known = no_information_objective(w)
-    res = solve_scip(w, time_limit_s=20.0)
+    res = solve_scip(w, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(1000))
     assert res.termination == "optimal" and res.solution == "optimal"
     assert res.objective == pytest.approx(known, rel=1e-9) and res.bound == pytest.approx(known, rel=1e-6)
     heur = NelderMeadPlanner(starts=3, max_evaluations=150).plan(w, np.random.default_rng(0))
     assert heur.objective == pytest.approx(known, rel=1e-12)
-    bb, _ = branch_and_bound(w, 5.0, 1e-9, heur.controls)
+    bb, _ = branch_and_bound(w, SAFETY_CAP_S, 1e-9, heur.controls, max_nodes=5000)
     assert bb.bound <= known * (1 + 1e-12) and bb.bound >= known * (1 - 1e-9)
 
 
@@ -225,7 +253,7 @@ def test_ctrl_c_in_the_gap_job_keeps_what_it_has_and_runs_nothing_more(tiny, mon
         return real(*args, **kwargs)
 
     monkeypatch.setattr(bb, "box_lower_bounds", interrupted)
-    rep = run_gap(tiny, time_limit_s=30.0)
+    rep = run_gap(tiny, time_limit_s=SAFETY_CAP_S, node_limit=10_000)  # stops at the second call
     names = [m.name for m in rep.methods]
     assert names[-1].startswith("branch and bound") and rep.methods[-1].termination == "interrupted"
     assert not any("SCIP" in n for n in names)

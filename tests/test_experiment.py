@@ -25,6 +25,7 @@ def test_paper_metric_counts_only_informed_uavs_and_large_after_a_drop():
     np.testing.assert_array_equal(out[0], [nan, 10.0, 8.0, 30.0, 1e9])
 
 
+@pytest.mark.slow
 def test_tiny_experiment_end_to_end(scenario, tmp_path):
     out = tmp_path / "r.nc"
     ds = run_experiment(scenario, default_scenario_text(), SPEC, out)
@@ -43,6 +44,7 @@ def test_tiny_experiment_end_to_end(scenario, tmp_path):
     assert (tmp_path / "figs" / "run_animation.gif").read_bytes()[:4] == b"GIF8"
 
 
+@pytest.mark.slow
 def test_resuming_skips_finished_runs_and_same_seed_same_contents(scenario, tmp_path, monkeypatch):
     out = tmp_path / "r.nc"
     run_experiment(scenario, default_scenario_text(), SPEC, out)
@@ -77,6 +79,7 @@ def test_a_failing_run_is_recorded_and_the_sweep_goes_on(scenario, tmp_path, mon
     assert int(ds["done"].sum()) == 4
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_on_loopback_gives_the_same_numbers(scenario, tmp_path):
     pytest.importorskip("dask.distributed")
     spec = ExperimentSpec(uav_counts=(1,), runs=2, steps=2, seed=9, starts=2, evaluations=60)

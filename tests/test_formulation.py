@@ -75,6 +75,7 @@ def test_building_violation_shows_in_the_model(small):
     assert viol > 0 and ("c08" in where or "c09" in where)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("los", ["segment", "line"])
 def test_line_of_sight_encoding_matches_where_buildings_block(scenario, los):
     """Default scenario, 8 buildings: the binaries (15)–(25) reproduce blocked and clear sight lines."""
@@ -98,6 +99,7 @@ def test_line_of_sight_encoding_matches_where_buildings_block(scenario, los):
     assert any(seen) and not all(seen)  # both blocked and clear sight lines were checked
 
 
+@pytest.mark.solver
 def test_scip_at_fixed_positions_finds_exactly_the_evaluators_objective(scenario):
     """Anti-cheating check of (15)–(25) and (10)–(14): with the trajectory fixed, SCIP's global
     minimum over every binary and covariance variable is the evaluator's objective — the encoding
@@ -115,7 +117,7 @@ def test_scip_at_fixed_positions_finds_exactly_the_evaluators_objective(scenario
         for v in comp.values():
             v.fix()
     res = SolverFactory("scip_direct").solve(
-        m, time_limit=30, solver_options={"display/verblevel": 0},
+        m, time_limit=600, solver_options={"display/verblevel": 0, "limits/nodes": 1000},  # nodes decide
         raise_exception_on_nonoptimal_result=False, load_solutions=False)
     assert res.incumbent_objective == pytest.approx(ev.objective[0], rel=1e-6)
     assert res.objective_bound == pytest.approx(ev.objective[0], rel=1e-4)

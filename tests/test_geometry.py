@@ -89,6 +89,7 @@ def box_and_segment(draw):
     return np.array([x0, y0, 0.0]), np.array([x1, y1, h]), a, b
 
 
+@pytest.mark.slow
 @settings(max_examples=1500)
 @given(box_and_segment())
 def test_segment_mode_agrees_with_slab_test(case):
@@ -119,6 +120,7 @@ def prism_and_segment(draw):
     return fp, h, a, b
 
 
+@pytest.mark.slow
 @settings(max_examples=1000)
 @given(prism_and_segment())
 def test_segment_mode_agrees_with_halfspace_clipping_on_convex_prisms(case):

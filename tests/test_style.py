@@ -20,6 +20,7 @@ def test_ruff_check_passes():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(importlib.util.find_spec("mypy") is None,
                     reason="mypy not installed (pip install '.[test]')")
 def test_mypy_passes_on_the_library():
