@@ -194,9 +194,15 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             return GapReport(window, refute_contradicted(tuple(rows)))
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
-        rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start))
+        rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start,
+                               heartbeat=lambda t: say(f"  SCIP: {t:.0f} s of {time_limit_s:g} s")))
     if casadi:
         for method in CASADI_METHODS:
             say(f"{method} through CasADi (local)")
-            rows.append(solve_casadi(window, method, min(30.0, time_limit_s)))
+            limit = min(30.0, time_limit_s)
+
+            def beat(t: float, m: str = method, lim: float = limit) -> None:
+                say(f"  {m}: {t:.0f} s of {lim:g} s")
+
+            rows.append(solve_casadi(window, method, limit, heartbeat=beat))
     return GapReport(window, refute_contradicted(tuple(rows)))

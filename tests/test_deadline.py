@@ -48,3 +48,10 @@ def test_a_local_solver_that_ignores_its_limit_is_reported_as_a_time_limit(tiny,
     res = cl.solve_casadi(tiny, "bonmin", time_limit_s=0.5)
     assert res.termination is TerminationCondition.TIME_LIMIT and res.solution is SolutionStatus.NONE
     assert "killed" in res.message and res.bound is None and not res.bound_certified
+
+
+def test_a_long_call_beats_while_it_works(monkeypatch):
+    monkeypatch.setattr(deadline, "HEARTBEAT_S", 0.05)
+    beats: list[float] = []
+    assert call_with_deadline(time.sleep, 30.0, 0.5, heartbeat=beats.append) == ("ok", None)
+    assert beats and all(b > 0 for b in beats) and beats == sorted(beats)

@@ -14,7 +14,7 @@ import os
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -93,7 +93,8 @@ def _nlpsol(method: str, nl: Any, time_limit_s: float) -> Any:
 
 
 def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30.0,
-                 warm_start: NDArray[np.float64] | None = None) -> MethodResult:
+                 warm_start: NDArray[np.float64] | None = None,
+                 heartbeat: Callable[[float], None] | None = None) -> MethodResult:
     """A local solve of the window's tightened MINLP through CasADi (module docstring).
 
     ``method="ipopt"`` solves the continuous relaxation (binaries relaxed to [0, 1]) locally: its
@@ -104,7 +105,8 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     The whole call (model build included) returns within
     :func:`~minlp_track.exact.deadline.hard_limit_s` of ``time_limit_s``: the solver gets what is
     left of the limit after the build, and a call that outlives the hard limit is killed and
-    reported as a time limit without a plan.
+    reported as a time limit without a plan. ``heartbeat(elapsed_s)`` is called every few
+    seconds while it runs (progress).
     """
     if method not in CASADI_METHODS:
         raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
@@ -112,7 +114,7 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
         raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
     t0 = time.perf_counter()
     kind, payload = call_with_deadline(_solve_casadi_here, hard_limit_s(time_limit_s), window, method,
-                                       time_limit_s, warm_start)
+                                       time_limit_s, warm_start, heartbeat=heartbeat)
     if kind == "ok":
         return payload  # type: ignore[no-any-return]
     if kind == "raised":

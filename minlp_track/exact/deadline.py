@@ -13,6 +13,7 @@ own interrupted answer (SCIP reports what it has), and otherwise ends it and re-
 from __future__ import annotations
 
 import multiprocessing
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -35,11 +36,17 @@ def can_fork() -> bool:
             and not multiprocessing.current_process().daemon)
 
 
+#: Seconds between two calls of a heartbeat while the child works.
+HEARTBEAT_S = 10.0
+
+
 def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
+                       heartbeat: Callable[[float], None] | None = None,
                        **kwargs: Any) -> tuple[str, Any]:
     """``fn(*args, **kwargs)`` in a forked child: ``("ok", value)``, ``("raised", exception)``,
     or ``("killed", None)`` when it outlived ``wall_limit_s``. In-process where
-    :func:`can_fork` is false (then never ``"killed"``)."""
+    :func:`can_fork` is false (then never ``"killed"``). ``heartbeat(elapsed_s)`` is called every
+    :data:`HEARTBEAT_S` while the child works (progress for long solves)."""
     if not can_fork():
         try:
             return "ok", fn(*args, **kwargs)
@@ -62,7 +69,7 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
     proc.start()
     send.close()
     try:
-        return _wait(receive, proc, wall_limit_s)
+        return _wait(receive, proc, wall_limit_s, heartbeat)
     except KeyboardInterrupt:
         if receive.poll(INTERRUPT_GRACE_S):  # the child was interrupted too and answers
             return _recv(receive, proc)
@@ -74,10 +81,17 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
         receive.close()
 
 
-def _wait(receive: Any, proc: Any, wall_limit_s: float) -> tuple[str, Any]:
-    if receive.poll(wall_limit_s):
-        return _recv(receive, proc)
-    return "killed", None
+def _wait(receive: Any, proc: Any, wall_limit_s: float,
+          heartbeat: Callable[[float], None] | None) -> tuple[str, Any]:
+    t0 = time.perf_counter()
+    while True:
+        left = wall_limit_s - (time.perf_counter() - t0)
+        if left <= 0:
+            return "killed", None
+        if receive.poll(min(left, HEARTBEAT_S)):
+            return _recv(receive, proc)
+        if heartbeat is not None and time.perf_counter() - t0 < wall_limit_s:
+            heartbeat(time.perf_counter() - t0)
 
 
 def _recv(receive: Any, proc: Any) -> tuple[str, Any]:

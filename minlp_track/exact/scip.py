@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -74,7 +75,8 @@ def _add_warm_start(solver: Any, model: Any) -> None:
 
 
 def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
-               warm_start: NDArray[np.float64] | None = None, tight: bool = True) -> MethodResult:
+               warm_start: NDArray[np.float64] | None = None, tight: bool = True,
+               heartbeat: Callable[[float], None] | None = None) -> MethodResult:
     """Solve the window's MINLP (1)–(30) globally with SCIP (through Pyomo).
 
     ``tight`` uses the tightened formulation (same optimum, see
@@ -89,7 +91,8 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
     ``time_limit_s`` covers the whole call: building the model and handing it to SCIP (which
     takes seconds for a few UAVs) count, SCIP gets what is left, and a call that outlives
     :func:`~minlp_track.exact.deadline.hard_limit_s` is killed (it runs in a child process) and
-    reported as a time limit without a plan or bound.
+    reported as a time limit without a plan or bound. ``heartbeat(elapsed_s)`` is called every
+    few seconds while it runs (progress).
     """
     if not (math.isfinite(time_limit_s) and time_limit_s > 0):
         raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
@@ -97,7 +100,7 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
     t0 = time.perf_counter()
     kind, payload = call_with_deadline(_solve_scip_here, hard_limit_s(time_limit_s), window, time_limit_s,
-                                       settings, warm_start, tight)
+                                       settings, warm_start, tight, heartbeat=heartbeat)
     if kind == "ok":
         return payload  # type: ignore[no-any-return]
     if kind == "raised":
