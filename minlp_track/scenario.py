@@ -371,41 +371,80 @@ def _read_target(t: _Table, limits: TargetLimits) -> Target:
 
 
 def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scenario:
-    """Build and validate a :class:`Scenario` from the parsed contents of a TOML file."""
+    """Build and validate a :class:`Scenario` from the parsed contents of a TOML file.
+
+    The tables are read (and checked) in a fixed order — world, time, team, buildings,
+    target_limits, targets, uavs, importance, tracking, then the top-level keys — so a file that
+    breaks several rules always reports the same first one.
+    """
     top = _Table(data, "", source)
+    world = _read_world(top.table("world"))
+    time = _read_time(top.table("time"))
+    team = _read_team(top.table("team"))
+    buildings = _read_buildings(top, world)
+    limits = _read_target_limits(top.table("target_limits"))
+    targets = _read_targets(top, limits, world, buildings)
+    uavs = _read_uavs(top, world, time, team, buildings)
+    importance = _read_importance(top.table("importance"))
+    tracking = _read_tracking(top.table("tracking"))
+    scenario = Scenario(
+        name=top.string("name"),
+        description=top.string("description", default=""),
+        world=world, time=time, team=team, buildings=tuple(buildings), target_limits=limits,
+        targets=tuple(targets), uavs=tuple(uavs), importance=importance, tracking=tracking,
+    )
+    top.done()
+    return scenario
 
-    world_t = top.table("world")
-    extent_raw = world_t.raw("extent_m")
+
+def _read_world(t: _Table) -> World:
+    """``[world]``: ``extent_m`` = [[x_min, y_min], [x_max, y_max]] (m), a non-empty rectangle."""
+    extent_raw = t.raw("extent_m")
     if not isinstance(extent_raw, list) or len(extent_raw) != 2:
-        raise world_t.fail("extent_m", extent_raw, "must be [[x_min, y_min], [x_max, y_max]]")
-    lo = _as_point(extent_raw[0], lambda r: world_t.fail("extent_m", extent_raw, r))
-    hi = _as_point(extent_raw[1], lambda r: world_t.fail("extent_m", extent_raw, r))
+        raise t.fail("extent_m", extent_raw, "must be [[x_min, y_min], [x_max, y_max]]")
+    lo = _as_point(extent_raw[0], lambda r: t.fail("extent_m", extent_raw, r))
+    hi = _as_point(extent_raw[1], lambda r: t.fail("extent_m", extent_raw, r))
     if not (lo[0] < hi[0] and lo[1] < hi[1]):
-        raise world_t.fail("extent_m", extent_raw, "x_min < x_max and y_min < y_max are required")
+        raise t.fail("extent_m", extent_raw, "x_min < x_max and y_min < y_max are required")
     world = World((lo, hi))
-    world_t.done()
+    t.done()
+    return world
 
-    time_t = top.table("time")
-    time = Time(time_t.number("dt_s", *_POSITIVE), time_t.integer("horizon_steps", 1),
-                time_t.integer("run_steps", 1))
-    time_t.done()
 
-    team_t = top.table("team")
-    team = Team(team_t.number("separation_min_m", *_NONNEGATIVE))
-    team_t.done()
+def _read_time(t: _Table) -> Time:
+    """``[time]``: step ``dt_s`` (s) > 0, ``horizon_steps`` and ``run_steps`` >= 1."""
+    time = Time(t.number("dt_s", *_POSITIVE), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
+    t.done()
+    return time
 
-    buildings = []
-    for bt in top.tables("buildings", 0):
-        fp = bt.points("footprint_m", 3)
-        turns = geometry.polygon_turns(fp)
-        if np.all(turns < 0):
-            raise bt.fail("footprint_m", [list(p) for p in fp],
-                          "vertices must be counter-clockwise (they are clockwise)")
-        if not np.all(turns > 0):
-            raise bt.fail("footprint_m", [list(p) for p in fp],
-                          "footprint must be strictly convex (no reflex or collinear vertices)")
-        buildings.append(Building(bt.string("name"), fp, bt.number("height_m", *_POSITIVE)))
-        bt.done()
+
+def _read_team(t: _Table) -> Team:
+    """``[team]``: ``separation_min_m`` (m) >= 0, the ε₁ of (7)."""
+    team = Team(t.number("separation_min_m", *_NONNEGATIVE))
+    t.done()
+    return team
+
+
+def _read_building(t: _Table) -> Building:
+    """One ``[[buildings]]`` table: a strictly convex counter-clockwise ``footprint_m`` (m), its
+    ``name`` and ``height_m`` (m) > 0."""
+    fp = t.points("footprint_m", 3)
+    turns = geometry.polygon_turns(fp)
+    if np.all(turns < 0):
+        raise t.fail("footprint_m", [list(p) for p in fp],
+                     "vertices must be counter-clockwise (they are clockwise)")
+    if not np.all(turns > 0):
+        raise t.fail("footprint_m", [list(p) for p in fp],
+                     "footprint must be strictly convex (no reflex or collinear vertices)")
+    building = Building(t.string("name"), fp, t.number("height_m", *_POSITIVE))
+    t.done()
+    return building
+
+
+def _read_buildings(top: _Table, world: World) -> list[Building]:
+    """``[[buildings]]`` (possibly none): unique names, footprints inside the world and not
+    overlapping one another."""
+    buildings = [_read_building(bt) for bt in top.tables("buildings", 0)]
     _check_unique(top, "buildings", [b.name for b in buildings])
     for i, a in enumerate(buildings):
         _check_inside_extent(top, f"buildings[{i}].footprint_m", a.footprint_m, world)
@@ -413,15 +452,24 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
             if geometry.polygons_overlap(a.footprint_m, buildings[j].footprint_m):
                 raise ScenarioError(f"buildings[{i}].footprint_m", [list(p) for p in a.footprint_m],
                                     f"overlaps building {buildings[j].name!r} (buildings[{j}])",
-                                    source)
+                                    top.source)
+    return buildings
 
-    lim_t = top.table("target_limits")
-    limits = TargetLimits(lim_t.number("speed_min_mps", *_NONNEGATIVE),
-                          lim_t.number("speed_max_mps", *_POSITIVE))
+
+def _read_target_limits(t: _Table) -> TargetLimits:
+    """``[target_limits]``: the targets' speed range ``speed_min_mps`` <= ``speed_max_mps`` (m/s)."""
+    limits = TargetLimits(t.number("speed_min_mps", *_NONNEGATIVE),
+                          t.number("speed_max_mps", *_POSITIVE))
     if limits.speed_min_mps > limits.speed_max_mps:
-        raise lim_t.fail("speed_min_mps", limits.speed_min_mps, "must be <= speed_max_mps")
-    lim_t.done()
+        raise t.fail("speed_min_mps", limits.speed_min_mps, "must be <= speed_max_mps")
+    t.done()
+    return limits
 
+
+def _read_targets(top: _Table, limits: TargetLimits, world: World,
+                  buildings: list[Building]) -> list[Target]:
+    """``[[targets]]`` (at least one): unique names, waypoints inside the world, and no leg of a
+    route through a building."""
     targets = [_read_target(tt, limits) for tt in top.tables("targets", 1)]
     _check_unique(top, "targets", [t.name for t in targets])
     for i, tgt in enumerate(targets):
@@ -434,67 +482,82 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
                 leg = int(np.argmax(hits))
                 raise ScenarioError(key, [list(p) for p in tgt.waypoints_m],
                                     f"leg {leg} (waypoint {leg} to {leg + 1}) passes through "
-                                    f"building {b.name!r}", source)
+                                    f"building {b.name!r}", top.source)
+    return targets
 
+
+def _read_uavs(top: _Table, world: World, time: Time, team: Team,
+               buildings: list[Building]) -> list[Uav]:
+    """``[[uavs]]`` (at least one): unique names, comm radii beyond ``team.separation_min_m``
+    and valid fixed starts (see :func:`_check_uav_start`)."""
     uavs = [_read_uav(ut) for ut in top.tables("uavs", 1)]
     _check_unique(top, "uavs", [u.name for u in uavs])
     for i, u in enumerate(uavs):
         if u.comm_radius_m <= team.separation_min_m:
             raise ScenarioError(f"uavs[{i}].comm_radius_m", u.comm_radius_m,
                                 f"must exceed team.separation_min_m = {team.separation_min_m} "
-                                "(UAVs out of contact must not be able to collide)", source)
-        if u.start_xy_m is None:
-            continue
-        key = f"uavs[{i}].start_xy_m"
-        _check_inside_extent(top, key, (u.start_xy_m,), world)
-        start = np.array([*u.start_xy_m, u.altitude_m])
-        for b in buildings:
-            if geometry.inside_buildings((b,), start, team.separation_min_m / 2):
-                raise ScenarioError(key, list(u.start_xy_m),
-                                    f"starts inside building {b.name!r} (or within "
-                                    f"separation_min_m/2 of it) at altitude {u.altitude_m} m",
-                                    source)
-        for j in range(i):
-            other = uavs[j].start_xy_m
-            if other is not None and math.dist(other, u.start_xy_m) < team.separation_min_m:
-                raise ScenarioError(key, list(u.start_xy_m),
-                                    f"closer than team.separation_min_m to uavs[{j}]", source)
-        if u.has_fixed_start:
-            from .dynamics import loiter_violation  # dynamics imports this module
+                                "(UAVs out of contact must not be able to collide)", top.source)
+        _check_uav_start(top, i, uavs, world, time, team, buildings)
+    return uavs
 
-            v = loiter_violation(buildings, world.extent_m, u.start_xy_m,
-                                 math.radians(u.start_heading_deg),  # type: ignore[arg-type]
-                                 u.altitude_m, u.speed_min_mps, u.heading_change_max_rad, time.dt_s)
-            if v > 0:
-                raise ScenarioError(
-                    f"uavs[{i}].start_heading_deg", u.start_heading_deg,
-                    f"from start {list(u.start_xy_m)} neither loiter circle (hard turn at "
-                    f"speed_min_mps) is clear of the buildings and inside the world: no plan can "
-                    f"be guaranteed to avoid them (short by {float(v):.1f} m)", source)
 
-    imp_t = top.table("importance")
-    importance = Importance(imp_t.points("means_m", 1), imp_t.number("sigma_m", *_POSITIVE),
-                            imp_t.string("form", IMPORTANCE_FORMS, default="pdf"))
-    imp_t.done()
+def _check_uav_start(top: _Table, i: int, uavs: list[Uav], world: World, time: Time, team: Team,
+                     buildings: list[Building]) -> None:
+    """The start of ``uavs[i]``, if it has one, lies inside the world, outside every building (by
+    ``separation_min_m``/2 at its altitude), ``separation_min_m`` (m) from earlier UAVs' starts,
+    and — with a start heading too — has a loiter circle clear of the buildings."""
+    u = uavs[i]
+    if u.start_xy_m is None:
+        return
+    source = top.source
+    key = f"uavs[{i}].start_xy_m"
+    _check_inside_extent(top, key, (u.start_xy_m,), world)
+    start = np.array([*u.start_xy_m, u.altitude_m])
+    for b in buildings:
+        if geometry.inside_buildings((b,), start, team.separation_min_m / 2):
+            raise ScenarioError(key, list(u.start_xy_m),
+                                f"starts inside building {b.name!r} (or within "
+                                f"separation_min_m/2 of it) at altitude {u.altitude_m} m",
+                                source)
+    for j in range(i):
+        other = uavs[j].start_xy_m
+        if other is not None and math.dist(other, u.start_xy_m) < team.separation_min_m:
+            raise ScenarioError(key, list(u.start_xy_m),
+                                f"closer than team.separation_min_m to uavs[{j}]", source)
+    if u.has_fixed_start:
+        from .dynamics import loiter_violation  # dynamics imports this module
 
-    trk_t = top.table("tracking")
+        v = loiter_violation(buildings, world.extent_m, u.start_xy_m,
+                             math.radians(u.start_heading_deg),  # type: ignore[arg-type]
+                             u.altitude_m, u.speed_min_mps, u.heading_change_max_rad, time.dt_s)
+        if v > 0:
+            raise ScenarioError(
+                f"uavs[{i}].start_heading_deg", u.start_heading_deg,
+                f"from start {list(u.start_xy_m)} neither loiter circle (hard turn at "
+                f"speed_min_mps) is clear of the buildings and inside the world: no plan can "
+                f"be guaranteed to avoid them (short by {float(v):.1f} m)", source)
+
+
+def _read_importance(t: _Table) -> Importance:
+    """``[importance]``: the γ of (1) — ``means_m`` (m), ``sigma_m`` (m) > 0 and its ``form``."""
+    importance = Importance(t.points("means_m", 1), t.number("sigma_m", *_POSITIVE),
+                            t.string("form", IMPORTANCE_FORMS, default="pdf"))
+    t.done()
+    return importance
+
+
+def _read_tracking(t: _Table) -> Tracking:
+    """``[tracking]``: the target model's noise, the new tracks' velocity spread, when stale
+    tracks are dropped, which determinant is minimised and the fusion rule."""
     tracking = Tracking(
-        process_noise_psd=trk_t.number("process_noise_psd", *_POSITIVE),
-        initial_velocity_std_mps=trk_t.number("initial_velocity_std_mps", *_POSITIVE),
-        drop_after_steps=trk_t.integer("drop_after_steps", 0),
-        determinant=trk_t.string("determinant", DETERMINANT_OF, default="position"),
-        fusion=trk_t.string("fusion", FUSION_RULES, default="information"),
+        process_noise_psd=t.number("process_noise_psd", *_POSITIVE),
+        initial_velocity_std_mps=t.number("initial_velocity_std_mps", *_POSITIVE),
+        drop_after_steps=t.integer("drop_after_steps", 0),
+        determinant=t.string("determinant", DETERMINANT_OF, default="position"),
+        fusion=t.string("fusion", FUSION_RULES, default="information"),
     )
-    trk_t.done()
-
-    scenario = Scenario(
-        name=top.string("name"),
-        description=top.string("description", default=""),
-        world=world, time=time, team=team, buildings=tuple(buildings), target_limits=limits,
-        targets=tuple(targets), uavs=tuple(uavs), importance=importance, tracking=tracking,
-    )
-    top.done()
-    return scenario
+    t.done()
+    return tracking
 
 
 def _check_unique(top: _Table, name: str, names: list[str]) -> None:
