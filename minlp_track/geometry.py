@@ -83,6 +83,54 @@ def polygon_area(footprint: ArrayLike) -> float:
     return 0.5 * float(np.sum(v[:, 0] * w[:, 1] - w[:, 0] * v[:, 1]))
 
 
+#: A footprint's edges and its vertices' distances to the chord through their neighbours must
+#: be at least this long, and its interior angles at least :data:`FOOTPRINT_MIN_ANGLE_DEG`: a
+#: sliver's mitred growth (:func:`inflate_footprint`) and its face normals lose their digits.
+FOOTPRINT_MIN_FEATURE_M = 1e-3
+FOOTPRINT_MIN_ANGLE_DEG = 1.0
+
+
+def footprint_problem(footprint: ArrayLike) -> str | None:
+    """What makes ``footprint`` unusable as a building's base, in words, or None if nothing.
+
+    It must be a *simple* strictly convex polygon with counter-clockwise vertices: every turn
+    positive **and** the turns adding up to one full turn (a pentagram's turns all have one
+    sign too, but add up to two turns, and the half-plane tests of this module would answer for
+    a different set); and not degenerate (edges, vertex heights over the chord of their
+    neighbours, interior angles as in :data:`FOOTPRINT_MIN_FEATURE_M`).
+    """
+    v = np.asarray(footprint, dtype=float)
+    if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3:
+        return "must be a list of at least 3 [x, y] points"
+    if not np.all(np.isfinite(v)):
+        return "must be finite"
+    turns = polygon_turns(v)
+    if np.all(turns < 0):
+        return "vertices must be counter-clockwise (they are clockwise)"
+    if not np.all(turns > 0):
+        return "footprint must be strictly convex (no reflex or collinear vertices)"
+    e_in = v - np.roll(v, 1, axis=0)
+    e_out = np.roll(v, -1, axis=0) - v
+    turning = np.arctan2(turns, np.einsum("ij,ij->i", e_in, e_out)).sum()
+    if abs(turning - 2 * np.pi) > 1e-6:
+        return (f"footprint must be a simple polygon: its edges turn {turning / (2 * np.pi):.3g} "
+                "times around (a star, not a convex polygon)")
+    edge = np.linalg.norm(e_out, axis=1)
+    if edge.min() < FOOTPRINT_MIN_FEATURE_M:
+        return f"footprint is degenerate: an edge is shorter than {FOOTPRINT_MIN_FEATURE_M:g} m"
+    chord = v - np.roll(v, 1, axis=0)
+    across = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
+    height = np.abs(chord[:, 0] * across[:, 1] - chord[:, 1] * across[:, 0]) / np.linalg.norm(across, axis=1)
+    if height.min() < FOOTPRINT_MIN_FEATURE_M:
+        return (f"footprint is degenerate: a vertex lies within {FOOTPRINT_MIN_FEATURE_M:g} m of the line "
+                "through its neighbours (a sliver)")
+    interior = np.pi - np.arctan2(turns, np.einsum("ij,ij->i", e_in, e_out))
+    if np.degrees(interior.min()) < FOOTPRINT_MIN_ANGLE_DEG:
+        return (f"footprint is degenerate: an interior angle is below {FOOTPRINT_MIN_ANGLE_DEG:g} degree "
+                "(a sliver)")
+    return None
+
+
 def edge_halfplanes(footprint: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Outward unit normals ``(n, 2)`` and offsets ``(n,)`` of a CCW convex footprint.
 
