@@ -224,11 +224,23 @@ def _with_altitude(window: Window, xy: NDArray[np.float64]) -> NDArray[np.float6
     return np.concatenate([xy, np.broadcast_to(alt[..., None], (*xy.shape[:-1], 1))], axis=-1)
 
 
-def measurement_information(
+def sight_and_fused_information(
     window: Window, xy: NDArray[np.float64]
 ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
-    """ψ ``(B, U, H, J)`` and fused information :math:`S` ``(B, H, J, 2, 2)`` for trajectories
-    ``xy (B, U, H+1, 2)``."""
+    r"""Which measurements count (ψ) and the fused information they give, for trajectories
+    ``xy (B, U, H+1, 2)``.
+
+    Returns
+    -------
+    psi:
+        ``(B, U, H, J)`` :math:`\psi_{ujk}`: UAV u's measurement of target j at step k counts
+        (line of sight, in contact with the planning UAV, within radar range if set).
+    info:
+        ``(B, H, J, 2, 2)`` the fused measurement information (10)
+        :math:`S_{jk} = \sum_u \psi_{ujk} R_{ujk}^{-1}` (1/m²). (Not
+        :func:`minlp_track.tracking.measurement_information`, the :math:`H^\top\bar R^{-1}H` of one
+        covariance.)
+    """
     n_b, n_u = xy.shape[:2]
     n_h, n_j = window.horizon_steps, window.n_targets
     uav_xyz = _with_altitude(window, xy[:, :, 1:])  # (B, U, H, 3)
@@ -326,7 +338,7 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     """
     c, _ = _as_batch(window, controls)
     xy, heading = _rollout(window, c)
-    psi, info = measurement_information(window, xy)
+    psi, info = sight_and_fused_information(window, xy)
     cov = propagate(window, info)
     obj, det = objective_from_cov(window, cov)
     return Evaluation(obj, _violations(window, c, xy, heading), xy, heading, psi, det, cov)
@@ -337,4 +349,4 @@ def objective_values(window: Window, controls: ArrayLike) -> NDArray[np.float64]
     that screen many plans and check only the promising ones."""
     c, _ = _as_batch(window, controls)
     xy, _ = _rollout(window, c)
-    return objective_from_cov(window, propagate(window, measurement_information(window, xy)[1]))[0]
+    return objective_from_cov(window, propagate(window, sight_and_fused_information(window, xy)[1]))[0]
