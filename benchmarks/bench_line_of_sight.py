@@ -1,9 +1,13 @@
 """Line-of-sight throughput on the default scenario: vectorised vs one pair at a time.
 
-Run: ``python -m benchmarks.bench_line_of_sight``
+Run: ``python -m benchmarks.bench_line_of_sight [--pairs 100,10000] [--repeats 5] [--min-time 0.05]``
+(the one-pair-at-a-time loop is timed for sizes up to 100 pairs only, as the baseline of its group).
 """
 
 from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -20,10 +24,10 @@ def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
     return uav, tgt
 
 
-def specs() -> list[Spec]:
+def specs(sizes: Sequence[int] = (100, 10_000)) -> list[Spec]:
     sc = default_scenario()
     out = []
-    for n in (100, 10_000):
+    for n in sizes:
         uav, tgt = _pairs(n)
         faces = building_faces(sc.buildings)
         if n <= 100:
@@ -36,5 +40,15 @@ def specs() -> list[Spec]:
     return out
 
 
+def main(argv: Sequence[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_line_of_sight")
+    ap.add_argument("--pairs", default="100,10000", help="problem sizes (UAV-target pairs per call)")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--min-time", type=float, default=0.05, help="s per repeat (calls are looped)")
+    args = ap.parse_args(argv)
+    rows = run(specs([int(v) for v in args.pairs.split(",")]), args.repeats, args.min_time)
+    print_table(rows, "Line of sight, default scenario (8 buildings, 40 faces)")
+
+
 if __name__ == "__main__":
-    print_table(run(specs()), "Line of sight, default scenario (8 buildings, 40 faces)")
+    main()

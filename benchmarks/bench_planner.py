@@ -1,13 +1,19 @@
 """Evaluator throughput, planner latency, and planner quality against SciPy's Nelder–Mead.
 
-Run: ``python -m benchmarks.bench_planner [--repeats N]``
+Run: ``python -m benchmarks.bench_planner [--repeats N] [--plans 256] [--max-uavs 5]
+[--quality 1:10,1:20,2:10,3:15] [--starts 8 --evaluations 1200] [--min-time 0.05]``
 
 1. Evaluator: plans per second, one batched call vs a loop of one-plan calls, same plans.
 2. Planner latency, H = 5, default scenario, windows of 1–5 UAVs (6 targets, 8 buildings):
    median and spread over seeds, with the default settings (8 starts, 1,200 evaluations).
 3. Quality: the batched multi-start planner against ``scipy.optimize.minimize(method=
-   "Nelder-Mead")`` run from the same start points on the same penalised objective, with the
-   same total evaluation budget split over the starts; objective and time ratios.
+   "Nelder-Mead")`` on the planner's penalised objective in the planner's variables (both as
+   documented in :mod:`minlp_track.planning` and rebuilt here from the public API: the sine map of
+   the free controls, the no-information objective as the feasibility-first cap,
+   :data:`~minlp_track.planning.SAFETY_WEIGHT`), with the same total evaluation budget split over
+   as many starts. SciPy starts from straight flight at the current speeds (the planner's start 0
+   for UAVs without a shared plan) and uniform random plans from the same seed (the planner's
+   other starts are internal to it). Objective and time ratios.
 """
 
 from __future__ import annotations
@@ -15,36 +21,89 @@ from __future__ import annotations
 import argparse
 import statistics
 import time
+from collections.abc import Sequence
 
 import numpy as np
 import scipy.optimize
+from numpy.typing import NDArray
 
 from minlp_track import default_scenario
 from minlp_track.objective import evaluate, no_information_objective
-from minlp_track.planning import NelderMeadPlanner, _Counter, _Encoding
+from minlp_track.planning import SAFETY_WEIGHT, NelderMeadPlanner
 from minlp_track.simulation import synthetic_window
+from minlp_track.window import Window
 
 from .harness import Spec, machine, print_table, run
 
 
-def evaluator_specs() -> list[Spec]:
+class PenalisedObjective:
+    """The planner's search objective over its free variables ``z`` (see
+    :mod:`minlp_track.planning`): controls ``lo + (hi - lo) (1 + sin z) / 2`` of the controls that
+    are not pinned; a feasible plan scores its objective, an infeasible one ``cap (1 + v)`` with
+    ``v`` the violations weighted by ``SAFETY_WEIGHT``. Counts evaluations, keeps the best ``z``."""
+
+    def __init__(self, window: Window) -> None:
+        self.window = window
+        self.lo, self.hi = window.control_bounds()
+        self.free = (self.hi - self.lo) > 0
+        self.n = int(self.free.sum())
+        self.cap = no_information_objective(window) * (1 + 1e-9) + 1e-300
+        self.evaluations = 0
+        self.best_f, self.best_z = np.inf, np.zeros(self.n)
+
+    def decode(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
+        out = np.broadcast_to(self.lo, (*z.shape[:-1], *self.lo.shape)).copy()
+        span = (self.hi - self.lo)[self.free]
+        out[..., self.free] = self.lo[self.free] + span * (1.0 + np.sin(z)) / 2.0
+        return out
+
+    def encode(self, controls: NDArray[np.float64]) -> NDArray[np.float64]:
+        span = (self.hi - self.lo)[self.free]
+        c = np.asarray(controls, dtype=float)[..., self.free]
+        return np.arcsin(np.clip(2.0 * (c - self.lo[self.free]) / span - 1.0, -1.0, 1.0))
+
+    def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
+        ev = evaluate(self.window, self.decode(z))
+        self.evaluations += len(z)
+        weighted = sum(v * SAFETY_WEIGHT.get(name, 1.0) for name, v in ev.violations.items())
+        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + weighted))
+        k = int(np.argmin(f))
+        if f[k] < self.best_f:
+            self.best_f, self.best_z = float(f[k]), z[k].copy()
+        return f
+
+
+def start_plans(window: Window, starts: int, rng: np.random.Generator) -> NDArray[np.float64]:
+    """Straight ahead at each UAV's current speed, then uniform random plans: ``(starts, U, H, 2)``."""
+    lo, hi = window.control_bounds()
+    straight = np.zeros_like(lo)
+    straight[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
+    return np.concatenate([np.clip(straight, lo, hi)[None], rng.uniform(lo, hi, (starts - 1, *lo.shape))])
+
+
+def evaluator_specs(n_plans: int = 256) -> list[Spec]:
     sc = default_scenario()
     w = synthetic_window(sc, 1, step=10)
     lo, hi = w.control_bounds()
-    plans = np.random.default_rng(0).uniform(lo, hi, (256, *lo.shape))
+    plans = np.random.default_rng(0).uniform(lo, hi, (n_plans, *lo.shape))
+    group = f"evaluator, {n_plans} plans"
+    chunk = max(1, n_plans // 16)
     return [
-        Spec("evaluator, 256 plans", "loop of one-plan calls", lambda: [evaluate(w, p) for p in plans], 256,
+        Spec(group, "loop of one-plan calls", lambda: [evaluate(w, p) for p in plans], n_plans,
              baseline=True),
-        Spec("evaluator, 256 plans", "16 calls of 16", lambda: [evaluate(w, plans[i:i + 16])
-                                                               for i in range(0, 256, 16)], 256),
-        Spec("evaluator, 256 plans", "one batched call", lambda: evaluate(w, plans), 256),
+        Spec(group, f"{-(-n_plans // chunk)} calls of {chunk}",
+             lambda: [evaluate(w, plans[i:i + chunk]) for i in range(0, n_plans, chunk)], n_plans),
+        Spec(group, "one batched call", lambda: evaluate(w, plans), n_plans),
     ]
 
 
-def latency(repeats: int) -> None:
+def latency(repeats: int, max_uavs: int = 5, default: NelderMeadPlanner | None = None) -> None:
     sc = default_scenario()
-    settings = {"default (8 starts, 1200 evaluations)": NelderMeadPlanner(),
-                "fast (4 starts, 500 evaluations)": NelderMeadPlanner(starts=4, max_evaluations=500)}
+    default = default or NelderMeadPlanner()
+    fast = NelderMeadPlanner(starts=min(4, default.starts), max_evaluations=min(500, default.max_evaluations))
+    name = "default" if default == NelderMeadPlanner() else "chosen"
+    settings = {f"{name} ({default.starts} starts, {default.max_evaluations} evaluations)": default,
+                f"fast ({fast.starts} starts, {fast.max_evaluations} evaluations)": fast}
     print("\n## Planner latency, H = 5, default scenario (6 targets, 8 buildings)\n")
     print(f"machine: {machine()}; {repeats} seeds per row; objective relative to the default setting's "
           "median on the same window\n")
@@ -53,7 +112,7 @@ def latency(repeats: int) -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     reference: dict[int, float] = {}
     for label, planner in settings.items():
-        for n in range(1, 6):
+        for n in range(1, max_uavs + 1):
             w = synthetic_window(sc, n, step=10)
             times, evals, objs, feas = [], [], [], 0
             for seed in range(repeats):
@@ -70,41 +129,46 @@ def latency(repeats: int) -> None:
                   f"| {int(statistics.median(evals))} | {feas}/{repeats} | {med / reference[n]:.4f} |")
 
 
-def scipy_multistart(w, starts_z: np.ndarray, budget: int) -> tuple[float, float, int]:
-    enc = _Encoding(w)
-    cap = no_information_objective(w) * (1 + 1e-9) + 1e-300
-    fun = _Counter(w, enc, cap)
-    per = budget // len(starts_z)
+def scipy_multistart(w: Window, starts: NDArray[np.float64], budget: int,
+                     initial_step: float = 0.6) -> tuple[float, float, int]:
+    """SciPy's Nelder–Mead from each start plan ``(S, U, H, 2)`` with ``budget // S`` evaluations:
+    (best objective by the evaluator, wall time, evaluations)."""
+    fun = PenalisedObjective(w)
+    per = budget // len(starts)
     t0 = time.perf_counter()
-    for z0 in starts_z:
-        init = z0 + 0.6 * np.vstack([np.zeros(enc.n), np.eye(enc.n)])
+    for z0 in fun.encode(starts):
+        init = z0 + initial_step * np.vstack([np.zeros(fun.n), np.eye(fun.n)])
         scipy.optimize.minimize(lambda z: float(fun(z[None])[0]), z0, method="Nelder-Mead",
                                 options={"maxfev": per, "initial_simplex": init, "adaptive": True,
                                          "xatol": 1e-3, "fatol": 1e-6})
     wall = time.perf_counter() - t0
-    best = evaluate(w, enc.decode(fun.best_z))
+    best = evaluate(w, fun.decode(fun.best_z))
     return float(best.objective[0]), wall, fun.evaluations
 
 
-def quality(repeats: int) -> None:
+QUALITY_WINDOWS = ((1, 10), (1, 20), (2, 10), (3, 15))  # (UAVs, window step)
+
+
+def quality(repeats: int, windows: Sequence[tuple[int, int]] = QUALITY_WINDOWS,
+            planner: NelderMeadPlanner | None = None) -> None:
     sc = default_scenario()
+    planner = planner or NelderMeadPlanner()
     print("\n## Planner quality against scipy.optimize.minimize(Nelder-Mead), same budget\n")
-    print(f"machine: {machine()}; {repeats} seeds per row; 8 starts, 1,200 evaluations in all\n")
+    print(f"machine: {machine()}; {repeats} seeds per row; {planner.starts} starts, "
+          f"{planner.max_evaluations:,} evaluations in all\n")
     print("| UAVs | window step | ours: median objective | SciPy: median objective | objective ratio "
           "(ours/SciPy) | ours: median time | SciPy: median time | time ratio |")
     print("|---|---|---|---|---|---|---|---|")
-    planner = NelderMeadPlanner()
-    for n, step in ((1, 10), (1, 20), (2, 10), (3, 15)):
+    for n, step in windows:
         w = synthetic_window(sc, n, step=step)
-        enc = _Encoding(w)
         ours_f, ours_t, sp_f, sp_t = [], [], [], []
         for seed in range(repeats):
             t0 = time.perf_counter()
             res = planner.plan(w, np.random.default_rng(seed))
             ours_t.append(time.perf_counter() - t0)
             ours_f.append(res.objective)
-            z = planner._start_points(w, enc, np.random.default_rng(seed))
-            f, t, _ = scipy_multistart(w, z, planner.max_evaluations)
+            starts = start_plans(w, planner.starts, np.random.default_rng(seed))
+            f, t, _ = scipy_multistart(w, starts, planner.max_evaluations, planner.initial_step)
             sp_f.append(f)
             sp_t.append(t)
         mo, ms = statistics.median(ours_f), statistics.median(sp_f)
@@ -113,10 +177,24 @@ def quality(repeats: int) -> None:
               f"| {ts * 1e3:.0f} ms | {to / ts:.2f} |")
 
 
+def main(argv: Sequence[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_planner")
+    ap.add_argument("--repeats", type=int, default=7, help="seeds per latency and quality row")
+    ap.add_argument("--plans", type=int, default=256, help="plans per evaluator call")
+    ap.add_argument("--min-time", type=float, default=0.05, help="s per evaluator repeat")
+    ap.add_argument("--max-uavs", type=int, default=5, help="latency rows for windows of 1..N UAVs")
+    ap.add_argument("--quality", default=",".join(f"{n}:{k}" for n, k in QUALITY_WINDOWS),
+                    metavar="UAVS:STEP,...", help="quality rows")
+    ap.add_argument("--starts", type=int, default=8)
+    ap.add_argument("--evaluations", type=int, default=1200, help="the planner's budget over all starts")
+    args = ap.parse_args(argv)
+    planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    print_table(run(evaluator_specs(args.plans), min_time_s=args.min_time),
+                "Evaluator throughput, 1-UAV window, H = 5, 6 targets, 8 buildings")
+    latency(args.repeats, args.max_uavs, planner)
+    windows = [(int(a), int(b)) for a, b in (item.split(":") for item in args.quality.split(","))]
+    quality(args.repeats, windows, planner)
+
+
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=7)
-    args = ap.parse_args()
-    print_table(run(evaluator_specs()), "Evaluator throughput, 1-UAV window, H = 5, 6 targets, 8 buildings")
-    latency(args.repeats)
-    quality(args.repeats)
+    main()
