@@ -302,11 +302,29 @@ _POSITIVE = (lambda x: x > 0, "must be > 0")
 _NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
 
 
+#: Radar noise below these floors is refused: the converted covariance's tangential variance
+#: is a difference, :math:`1 - \lambda^4 \approx 2\sigma^2`, that loses its digits below them (a
+#: range noise of 1e-6 m and angle noise of 1e-6° gave a singular information matrix, 1e-300 a
+#: negative determinant).
+RANGE_STD_MIN_M = 1e-3
+ANGLE_STD_MIN_DEG = 1e-2
+#: Windows longer than this are refused: the evaluator's arrays grow with the horizon (a batch of
+#: plans holds every step's covariances), and 100,000 steps asked for 2.3 TiB. It is 40 times the
+#: paper's horizon.
+HORIZON_STEPS_MAX = 200
+
+
 def _read_radar(t: _Table) -> Radar:
     radar = Radar(
-        range_std_m=t.number("range_std_m", *_POSITIVE),
-        azimuth_std_deg=t.number("azimuth_std_deg", *_POSITIVE),
-        elevation_std_deg=t.number("elevation_std_deg", *_NONNEGATIVE),
+        range_std_m=t.number("range_std_m", lambda x: x >= RANGE_STD_MIN_M,
+                             f"must be >= {RANGE_STD_MIN_M:g} m (the floor below which the converted "
+                             "covariance loses its digits)"),
+        azimuth_std_deg=t.number("azimuth_std_deg", lambda x: x >= ANGLE_STD_MIN_DEG,
+                                 f"must be >= {ANGLE_STD_MIN_DEG:g} degrees (the floor below which the "
+                                 "converted covariance loses its digits)"),
+        elevation_std_deg=t.number("elevation_std_deg", lambda x: x >= ANGLE_STD_MIN_DEG,
+                                   f"must be >= {ANGLE_STD_MIN_DEG:g} degrees (the floor below which the "
+                                   "converted covariance loses its digits)"),
         range_max_m=t.number("range_max_m", *_POSITIVE, default=None),
     )
     t.done()
@@ -331,6 +349,13 @@ def _read_uav(t: _Table) -> Uav:
     if uav.speed_min_mps > uav.speed_max_mps:
         raise t.fail("speed_min_mps", uav.speed_min_mps,
                      f"must be <= speed_max_mps = {uav.speed_max_mps}")
+    start = {"start_xy_m": uav.start_xy_m, "start_heading_deg": uav.start_heading_deg,
+             "start_speed_mps": uav.start_speed_mps}
+    given = [k for k, v in start.items() if v is not None]
+    if given and len(given) < len(start):
+        missing = [k for k in start if k not in given]
+        raise t.fail(missing[0], None, f"is required with {', '.join(given)}: a start fixes position, "
+                     "heading and speed together (leave all three out for a random start)")
     if uav.start_speed_mps is not None and not (
         uav.speed_min_mps <= uav.start_speed_mps <= uav.speed_max_mps
     ):
@@ -414,6 +439,9 @@ def _read_world(t: _Table) -> World:
 def _read_time(t: _Table) -> Time:
     """``[time]``: step ``dt_s`` (s) > 0, ``horizon_steps`` and ``run_steps`` >= 1."""
     time = Time(t.number("dt_s", *_POSITIVE), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
+    if time.horizon_steps > HORIZON_STEPS_MAX:
+        raise t.fail("horizon_steps", time.horizon_steps,
+                     f"must be <= {HORIZON_STEPS_MAX} (the evaluator's memory grows with the horizon)")
     t.done()
     return time
 
@@ -429,13 +457,9 @@ def _read_building(t: _Table) -> Building:
     """One ``[[buildings]]`` table: a strictly convex counter-clockwise ``footprint_m`` (m), its
     ``name`` and ``height_m`` (m) > 0."""
     fp = t.points("footprint_m", 3)
-    turns = geometry.polygon_turns(fp)
-    if np.all(turns < 0):
-        raise t.fail("footprint_m", [list(p) for p in fp],
-                     "vertices must be counter-clockwise (they are clockwise)")
-    if not np.all(turns > 0):
-        raise t.fail("footprint_m", [list(p) for p in fp],
-                     "footprint must be strictly convex (no reflex or collinear vertices)")
+    problem = geometry.footprint_problem(fp)
+    if problem is not None:
+        raise t.fail("footprint_m", [list(p) for p in fp], problem)
     building = Building(t.string("name"), fp, t.number("height_m", *_POSITIVE))
     t.done()
     return building
@@ -525,7 +549,7 @@ def _check_uav_start(top: _Table, i: int, uavs: list[Uav], world: World, time: T
             raise ScenarioError(key, list(u.start_xy_m),
                                 f"closer than team.separation_min_m to uavs[{j}]", source)
     if u.has_fixed_start:
-        from .dynamics import loiter_violation  # dynamics imports this module
+        from .dynamics import loiter_violation  # dynamics needs this module's types only for annotations
 
         v = loiter_violation(buildings, world.extent_m, u.start_xy_m,
                              math.radians(u.start_heading_deg),  # type: ignore[arg-type]

@@ -107,7 +107,7 @@ CASES = [
     (_set("targets[0].waypoints_m", [[20, 370]]), "targets[0].waypoints_m", "at least 2"),
     (_set("importance.form", "gauss"), "importance.form", "one of pdf, literal"),
     (_set("tracking.fusion", "naive"), "tracking.fusion", "one of"),
-    (_set("uavs[0].radar.range_std_m", 0.0), "uavs[0].radar.range_std_m", "must be > 0"),
+    (_set("uavs[0].radar.range_std_m", 0.0), "uavs[0].radar.range_std_m", "must be >= 0.001 m"),
     (_set("uavs[0].radar", {"range_std_m": 1.0, "azimuth_std_deg": 1.0}),
      "uavs[0].radar.elevation_std_deg", "required"),
     (_set("world.extent_m", [[0, 0], [0, 850]]), "world.extent_m", "x_min < x_max"),
@@ -180,7 +180,8 @@ def test_touching_buildings_are_not_overlapping(build_scenario):
         ]
         d["targets"] = [{"name": "T", "waypoints_m": [[0, 20], [20, 20]], "speed_mps": 1.0}]
         for u in d["uavs"]:
-            u.pop("start_xy_m")
+            for key in ("start_xy_m", "start_heading_deg", "start_speed_mps"):
+                u.pop(key)
 
     sc = build_scenario(mutate)
     assert len(sc.buildings) == 2
