@@ -1,4 +1,4 @@
-"""The code base passes its linter (ruff, configured in pyproject.toml)."""
+"""The code base passes its linter and type checker (ruff and mypy, configured in pyproject.toml)."""
 
 from __future__ import annotations
 
@@ -24,6 +24,21 @@ def test_ruff_check_passes():
 @pytest.mark.skipif(importlib.util.find_spec("mypy") is None,
                     reason="mypy not installed (pip install '.[test]')")
 def test_mypy_passes_on_the_library():
-    cmd = [sys.executable, "-m", "mypy", "minlp_track", "--ignore-missing-imports", "--no-incremental"]
+    # exactly `mypy minlp_track` with pyproject's [tool.mypy] (untyped defs refused in the library)
+    cmd = [sys.executable, "-m", "mypy", "minlp_track", "--no-incremental"]
     result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ruff") is None,
+                    reason="ruff not installed (pip install '.[test]')")
+def test_complexity_ceiling_is_enforced():
+    """pyproject's C901 ceiling (the library's most complex function when it was set) is in force:
+    a function one branch beyond it is refused."""
+    ceiling = 12
+    probe = "def f(x: int) -> int:\n" + "".join(
+        f"    if x == {i}:\n        return {i}\n" for i in range(ceiling)) + "    return -1\n"
+    cmd = [sys.executable, "-m", "ruff", "check", "--select", "C901", "--stdin-filename",
+           "minlp_track/_probe.py", "-"]
+    result = subprocess.run(cmd, cwd=ROOT, input=probe, capture_output=True, text=True)
+    assert result.returncode == 1 and f"({ceiling + 1} > {ceiling})" in result.stdout, result.stdout
