@@ -28,6 +28,24 @@ class ScenarioError(ValueError):
         super().__init__(f"{source}: {key} = {_short(value)}: {rule}")
 
 
+class WindowFileError(ValueError):
+    """A window file is missing, unreadable or malformed (names the file and the field)."""
+
+
+class WindowFieldError(WindowFileError):
+    """A field of a window file broke a validation rule (the same rules as a scenario's).
+
+    Attributes are those of :class:`ScenarioError`.
+    """
+
+    def __init__(self, key: str, value: Any, rule: str, source: str = "<dict>") -> None:
+        self.key = key
+        self.value = value
+        self.rule = rule
+        self.source = source
+        super().__init__(f"{source}: {key} = {_short(value)}: {rule}")
+
+
 def _short(value: Any, limit: int = 120) -> str:
     text = repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."

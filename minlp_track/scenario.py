@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -20,6 +20,7 @@ import numpy as np
 
 from . import geometry
 from .errors import ScenarioError
+from .validation import NONNEGATIVE, POSITIVE, Table, as_point
 
 MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
 
@@ -193,115 +194,6 @@ class Scenario:
 # ----------------------------------------------------------------------------------------------
 
 
-class _Table:
-    """Typed access to one TOML table; remembers which keys were read to reject unknown ones."""
-
-    def __init__(self, data: Any, path: str, source: str) -> None:
-        if not isinstance(data, Mapping):
-            raise ScenarioError(path or "<top>", data, "must be a table", source)
-        self.data = data
-        self.path = path
-        self.source = source
-        self.used: set[str] = set()
-
-    def key(self, name: str) -> str:
-        return f"{self.path}.{name}" if self.path else name
-
-    def fail(self, name: str, value: Any, rule: str) -> ScenarioError:
-        return ScenarioError(self.key(name), value, rule, self.source)
-
-    def raw(self, name: str, default: Any = ..., required: bool = True) -> Any:
-        self.used.add(name)
-        if name not in self.data:
-            if default is not ...:
-                return default
-            if required:
-                raise self.fail(name, None, "is required but missing")
-            return None
-        return self.data[name]
-
-    def number(self, name: str, check: Callable[[float], bool] | None = None, rule: str = "",
-               default: Any = ...) -> float:
-        value = self.raw(name, default)
-        if value is None and default is None:
-            return None  # type: ignore[return-value]
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.fail(name, value, "must be a number")
-        if not math.isfinite(value):
-            raise self.fail(name, value, "must be finite")
-        if check is not None and not check(float(value)):
-            raise self.fail(name, value, rule)
-        return float(value)
-
-    def integer(self, name: str, minimum: int, default: Any = ...) -> int:
-        value = self.raw(name, default)
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(name, value, "must be an integer")
-        if value < minimum:
-            raise self.fail(name, value, f"must be >= {minimum}")
-        return int(value)
-
-    def string(self, name: str, choices: tuple[str, ...] | None = None, default: Any = ...) -> str:
-        value = self.raw(name, default)
-        if not isinstance(value, str):
-            raise self.fail(name, value, "must be a string")
-        if choices is not None and value not in choices:
-            raise self.fail(name, value, f"must be one of {', '.join(choices)}")
-        return value
-
-    def boolean(self, name: str, default: Any = ...) -> bool:
-        value = self.raw(name, default)
-        if not isinstance(value, bool):
-            raise self.fail(name, value, "must be true or false")
-        return value
-
-    def point(self, name: str, default: Any = ...) -> Point:
-        value = self.raw(name, default)
-        if value is None and default is None:
-            return None  # type: ignore[return-value]
-        return _as_point(value, lambda rule: self.fail(name, value, rule))
-
-    def points(self, name: str, minimum: int) -> tuple[Point, ...]:
-        value = self.raw(name)
-        if not isinstance(value, list) or len(value) < minimum:
-            raise self.fail(name, value, f"must be a list of at least {minimum} [x, y] points")
-        out = []
-        for i, p in enumerate(value):
-            def fail(rule: str, i: int = i, p: Any = p) -> ScenarioError:
-                return self.fail(f"{name}[{i}]", p, rule)
-
-            out.append(_as_point(p, fail))
-        return tuple(out)
-
-    def table(self, name: str) -> _Table:
-        return _Table(self.raw(name), self.key(name), self.source)
-
-    def tables(self, name: str, minimum: int) -> list[_Table]:
-        value = self.raw(name)
-        if not isinstance(value, list) or len(value) < minimum:
-            raise self.fail(name, value, f"must be an array of at least {minimum} tables")
-        return [_Table(v, f"{self.key(name)}[{i}]", self.source) for i, v in enumerate(value)]
-
-    def done(self) -> None:
-        unknown = sorted(set(self.data) - self.used)
-        if unknown:
-            raise self.fail(unknown[0], self.data[unknown[0]],
-                            "unknown key (check spelling and units suffix)")
-
-
-def _as_point(value: Any, fail: Callable[[str], ScenarioError]) -> Point:
-    if (not isinstance(value, list) or len(value) != 2
-            or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value)):
-        raise fail("must be a point [x, y] of two numbers in metres")
-    if not all(math.isfinite(c) for c in value):
-        raise fail("must be finite")
-    return (float(value[0]), float(value[1]))
-
-
-_POSITIVE = (lambda x: x > 0, "must be > 0")
-_NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
-
-
 #: Radar noise below these floors is refused: the converted covariance's tangential variance
 #: is a difference, :math:`1 - \lambda^4 \approx 2\sigma^2`, that loses its digits below them (a
 #: range noise of 1e-6 m and angle noise of 1e-6° gave a singular information matrix, 1e-300 a
@@ -314,7 +206,7 @@ ANGLE_STD_MIN_DEG = 1e-2
 HORIZON_STEPS_MAX = 200
 
 
-def _read_radar(t: _Table) -> Radar:
+def read_radar(t: Table) -> Radar:
     radar = Radar(
         range_std_m=t.number("range_std_m", lambda x: x >= RANGE_STD_MIN_M,
                              f"must be >= {RANGE_STD_MIN_M:g} m (the floor below which the converted "
@@ -325,26 +217,26 @@ def _read_radar(t: _Table) -> Radar:
         elevation_std_deg=t.number("elevation_std_deg", lambda x: x >= ANGLE_STD_MIN_DEG,
                                    f"must be >= {ANGLE_STD_MIN_DEG:g} degrees (the floor below which the "
                                    "converted covariance loses its digits)"),
-        range_max_m=t.number("range_max_m", *_POSITIVE, default=None),
+        range_max_m=t.number("range_max_m", *POSITIVE, default=None),
     )
     t.done()
     return radar
 
 
-def _read_uav(t: _Table) -> Uav:
+def _read_uav(t: Table) -> Uav:
     uav = Uav(
         name=t.string("name"),
-        speed_min_mps=t.number("speed_min_mps", *_NONNEGATIVE),
-        speed_max_mps=t.number("speed_max_mps", *_POSITIVE),
+        speed_min_mps=t.number("speed_min_mps", *NONNEGATIVE),
+        speed_max_mps=t.number("speed_max_mps", *POSITIVE),
         heading_change_max_deg=t.number(
             "heading_change_max_deg", lambda x: 0 < x <= 180, "must be in (0, 180] degrees per step"
         ),
-        altitude_m=t.number("altitude_m", *_POSITIVE),
-        comm_radius_m=t.number("comm_radius_m", *_POSITIVE),
-        radar=_read_radar(t.table("radar")),
+        altitude_m=t.number("altitude_m", *POSITIVE),
+        comm_radius_m=t.number("comm_radius_m", *POSITIVE),
+        radar=read_radar(t.table("radar")),
         start_xy_m=t.point("start_xy_m", default=None),
         start_heading_deg=t.number("start_heading_deg", default=None),
-        start_speed_mps=t.number("start_speed_mps", *_NONNEGATIVE, default=None),
+        start_speed_mps=t.number("start_speed_mps", *NONNEGATIVE, default=None),
     )
     if uav.speed_min_mps > uav.speed_max_mps:
         raise t.fail("speed_min_mps", uav.speed_min_mps,
@@ -366,7 +258,7 @@ def _read_uav(t: _Table) -> Uav:
     return uav
 
 
-def _read_target(t: _Table, limits: TargetLimits) -> Target:
+def _read_target(t: Table, limits: TargetLimits) -> Target:
     name = t.string("name")
     waypoints = t.points("waypoints_m", 2)
     loop = t.boolean("loop", default=False)
@@ -402,7 +294,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     target_limits, targets, uavs, importance, tracking, then the top-level keys — so a file that
     breaks several rules always reports the same first one.
     """
-    top = _Table(data, "", source)
+    top = Table(data, "", source)
     world = _read_world(top.table("world"))
     time = _read_time(top.table("time"))
     team = _read_team(top.table("team"))
@@ -410,7 +302,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     limits = _read_target_limits(top.table("target_limits"))
     targets = _read_targets(top, limits, world, buildings)
     uavs = _read_uavs(top, world, time, team, buildings)
-    importance = _read_importance(top.table("importance"))
+    importance = read_importance(top.table("importance"))
     tracking = _read_tracking(top.table("tracking"))
     scenario = Scenario(
         name=top.string("name"),
@@ -422,13 +314,13 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     return scenario
 
 
-def _read_world(t: _Table) -> World:
+def _read_world(t: Table) -> World:
     """``[world]``: ``extent_m`` = [[x_min, y_min], [x_max, y_max]] (m), a non-empty rectangle."""
     extent_raw = t.raw("extent_m")
     if not isinstance(extent_raw, list) or len(extent_raw) != 2:
         raise t.fail("extent_m", extent_raw, "must be [[x_min, y_min], [x_max, y_max]]")
-    lo = _as_point(extent_raw[0], lambda r: t.fail("extent_m", extent_raw, r))
-    hi = _as_point(extent_raw[1], lambda r: t.fail("extent_m", extent_raw, r))
+    lo = as_point(extent_raw[0], lambda r: t.fail("extent_m", extent_raw, r))
+    hi = as_point(extent_raw[1], lambda r: t.fail("extent_m", extent_raw, r))
     if not (lo[0] < hi[0] and lo[1] < hi[1]):
         raise t.fail("extent_m", extent_raw, "x_min < x_max and y_min < y_max are required")
     world = World((lo, hi))
@@ -436,9 +328,9 @@ def _read_world(t: _Table) -> World:
     return world
 
 
-def _read_time(t: _Table) -> Time:
+def _read_time(t: Table) -> Time:
     """``[time]``: step ``dt_s`` (s) > 0, ``horizon_steps`` and ``run_steps`` >= 1."""
-    time = Time(t.number("dt_s", *_POSITIVE), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
+    time = Time(t.number("dt_s", *POSITIVE), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
     if time.horizon_steps > HORIZON_STEPS_MAX:
         raise t.fail("horizon_steps", time.horizon_steps,
                      f"must be <= {HORIZON_STEPS_MAX} (the evaluator's memory grows with the horizon)")
@@ -446,29 +338,29 @@ def _read_time(t: _Table) -> Time:
     return time
 
 
-def _read_team(t: _Table) -> Team:
+def _read_team(t: Table) -> Team:
     """``[team]``: ``separation_min_m`` (m) >= 0, the ε₁ of (7)."""
-    team = Team(t.number("separation_min_m", *_NONNEGATIVE))
+    team = Team(t.number("separation_min_m", *NONNEGATIVE))
     t.done()
     return team
 
 
-def _read_building(t: _Table) -> Building:
+def read_building(t: Table) -> Building:
     """One ``[[buildings]]`` table: a strictly convex counter-clockwise ``footprint_m`` (m), its
     ``name`` and ``height_m`` (m) > 0."""
     fp = t.points("footprint_m", 3)
     problem = geometry.footprint_problem(fp)
     if problem is not None:
         raise t.fail("footprint_m", [list(p) for p in fp], problem)
-    building = Building(t.string("name"), fp, t.number("height_m", *_POSITIVE))
+    building = Building(t.string("name"), fp, t.number("height_m", *POSITIVE))
     t.done()
     return building
 
 
-def _read_buildings(top: _Table, world: World) -> list[Building]:
+def _read_buildings(top: Table, world: World) -> list[Building]:
     """``[[buildings]]`` (possibly none): unique names, footprints inside the world and not
     overlapping one another."""
-    buildings = [_read_building(bt) for bt in top.tables("buildings", 0)]
+    buildings = [read_building(bt) for bt in top.tables("buildings", 0)]
     _check_unique(top, "buildings", [b.name for b in buildings])
     for i, a in enumerate(buildings):
         _check_inside_extent(top, f"buildings[{i}].footprint_m", a.footprint_m, world)
@@ -480,17 +372,17 @@ def _read_buildings(top: _Table, world: World) -> list[Building]:
     return buildings
 
 
-def _read_target_limits(t: _Table) -> TargetLimits:
+def _read_target_limits(t: Table) -> TargetLimits:
     """``[target_limits]``: the targets' speed range ``speed_min_mps`` <= ``speed_max_mps`` (m/s)."""
-    limits = TargetLimits(t.number("speed_min_mps", *_NONNEGATIVE),
-                          t.number("speed_max_mps", *_POSITIVE))
+    limits = TargetLimits(t.number("speed_min_mps", *NONNEGATIVE),
+                          t.number("speed_max_mps", *POSITIVE))
     if limits.speed_min_mps > limits.speed_max_mps:
         raise t.fail("speed_min_mps", limits.speed_min_mps, "must be <= speed_max_mps")
     t.done()
     return limits
 
 
-def _read_targets(top: _Table, limits: TargetLimits, world: World,
+def _read_targets(top: Table, limits: TargetLimits, world: World,
                   buildings: list[Building]) -> list[Target]:
     """``[[targets]]`` (at least one): unique names, waypoints inside the world, and no leg of a
     route through a building."""
@@ -510,7 +402,7 @@ def _read_targets(top: _Table, limits: TargetLimits, world: World,
     return targets
 
 
-def _read_uavs(top: _Table, world: World, time: Time, team: Team,
+def _read_uavs(top: Table, world: World, time: Time, team: Team,
                buildings: list[Building]) -> list[Uav]:
     """``[[uavs]]`` (at least one): unique names, comm radii beyond ``team.separation_min_m``
     and valid fixed starts (see :func:`_check_uav_start`)."""
@@ -525,7 +417,7 @@ def _read_uavs(top: _Table, world: World, time: Time, team: Team,
     return uavs
 
 
-def _check_uav_start(top: _Table, i: int, uavs: list[Uav], world: World, time: Time, team: Team,
+def _check_uav_start(top: Table, i: int, uavs: list[Uav], world: World, time: Time, team: Team,
                      buildings: list[Building]) -> None:
     """The start of ``uavs[i]``, if it has one, lies inside the world, outside every building (by
     ``separation_min_m``/2 at its altitude), ``separation_min_m`` (m) from earlier UAVs' starts,
@@ -562,20 +454,20 @@ def _check_uav_start(top: _Table, i: int, uavs: list[Uav], world: World, time: T
                 f"be guaranteed to avoid them (short by {float(v):.1f} m)", source)
 
 
-def _read_importance(t: _Table) -> Importance:
+def read_importance(t: Table) -> Importance:
     """``[importance]``: the γ of (1) — ``means_m`` (m), ``sigma_m`` (m) > 0 and its ``form``."""
-    importance = Importance(t.points("means_m", 1), t.number("sigma_m", *_POSITIVE),
+    importance = Importance(t.points("means_m", 1), t.number("sigma_m", *POSITIVE),
                             t.string("form", IMPORTANCE_FORMS, default="pdf"))
     t.done()
     return importance
 
 
-def _read_tracking(t: _Table) -> Tracking:
+def _read_tracking(t: Table) -> Tracking:
     """``[tracking]``: the target model's noise, the new tracks' velocity spread, when stale
     tracks are dropped, which determinant is minimised and the fusion rule."""
     tracking = Tracking(
-        process_noise_psd=t.number("process_noise_psd", *_POSITIVE),
-        initial_velocity_std_mps=t.number("initial_velocity_std_mps", *_POSITIVE),
+        process_noise_psd=t.number("process_noise_psd", *POSITIVE),
+        initial_velocity_std_mps=t.number("initial_velocity_std_mps", *POSITIVE),
         drop_after_steps=t.integer("drop_after_steps", 0),
         determinant=t.string("determinant", DETERMINANT_OF, default="position"),
         fusion=t.string("fusion", FUSION_RULES, default="information"),
@@ -584,7 +476,7 @@ def _read_tracking(t: _Table) -> Tracking:
     return tracking
 
 
-def _check_unique(top: _Table, name: str, names: list[str]) -> None:
+def _check_unique(top: Table, name: str, names: list[str]) -> None:
     seen: set[str] = set()
     for i, n in enumerate(names):
         if n in seen:
@@ -592,7 +484,7 @@ def _check_unique(top: _Table, name: str, names: list[str]) -> None:
         seen.add(n)
 
 
-def _check_inside_extent(top: _Table, key: str, pts: tuple[Point, ...], world: World) -> None:
+def _check_inside_extent(top: Table, key: str, pts: tuple[Point, ...], world: World) -> None:
     (x0, y0), (x1, y1) = world.extent_m
     for p in pts:
         if not (x0 <= p[0] <= x1 and y0 <= p[1] <= y1):

@@ -46,11 +46,25 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .errors import WindowFieldError, WindowFileError
 from .fileio import atomic_path
 from .geometry import LosMode
 from .importance import gamma
-from .scenario import Building, Importance, Radar
+from .scenario import (
+    DETERMINANT_OF,
+    HORIZON_STEPS_MAX,
+    Building,
+    Importance,
+    Radar,
+    read_building,
+    read_importance,
+    read_radar,
+)
 from .tracking import cv_discrete
+from .validation import NONNEGATIVE, POSITIVE, Table, as_point
+
+__all__ = ["WINDOW_FORMAT", "Window", "WindowFieldError", "WindowFileError", "WindowUav", "load_window",
+           "window_from_dict"]
 
 WINDOW_FORMAT = "minlp-track-window/1"
 
@@ -240,53 +254,160 @@ def _uav_to_dict(u: WindowUav) -> dict[str, Any]:
     }
 
 
-class WindowFileError(ValueError):
-    """A window file is missing, unreadable or malformed (names the file and the field)."""
+def window_from_dict(d: Any, source: str = "<dict>") -> Window:
+    """Rebuild a :class:`Window` from :meth:`Window.to_dict` output, validated with the
+    scenario's rules and messages: a bad field raises :class:`~minlp_track.errors.WindowFieldError`
+    naming its key, the value and the rule; unknown keys are errors."""
+    top = Table(d, "", source, WindowFieldError)
+    fmt = top.raw("format")
+    if fmt != WINDOW_FORMAT:
+        raise top.fail("format", fmt, f"expected {WINDOW_FORMAT!r}")
+    step = top.integer("step", 0)
+    dt_s = top.number("dt_s", *POSITIVE)
+    horizon = top.integer("horizon_steps", 1)
+    if horizon > HORIZON_STEPS_MAX:
+        raise top.fail("horizon_steps", horizon, f"must be <= {HORIZON_STEPS_MAX} (the evaluator's "
+                       "memory grows with the horizon)")
+    uavs = tuple(_read_uav(t, horizon) for t in top.tables("uavs", 1))
+    names = _read_names(top)
+    mean = _read_array(top, "track_mean", (len(names), 4))
+    cov = _read_covariances(top, len(names))
+    buildings = tuple(read_building(t) for t in top.tables("buildings", 0))
+    area = _read_area(top)
+    w = Window(
+        step=step, dt_s=dt_s, horizon_steps=horizon, uavs=uavs, target_names=names,
+        track_mean=mean, track_cov=cov,
+        process_noise_psd=top.number("process_noise_psd", *POSITIVE), buildings=buildings,
+        importance=read_importance(top.table("importance")),
+        separation_min_m=top.number("separation_min_m", *NONNEGATIVE),
+        determinant=top.string("determinant", DETERMINANT_OF),
+        los_mode=top.string("los_mode", ("segment", "line")),  # type: ignore[arg-type]
+        los_margin_m=top.number("los_margin_m", *NONNEGATIVE),
+        comm_limited=top.boolean("comm_limited"), arc_substeps=top.integer("arc_substeps", 0),
+        arc_margin_m=top.number("arc_margin_m", *NONNEGATIVE), area_m=area,
+        terminal_loiter=top.boolean("terminal_loiter", default=True),
+        meta=_read_meta(top),
+    )
+    top.done()
+    _check_uav_positions(top, w)
+    return w
 
 
-def window_from_dict(d: dict[str, Any], source: str = "<dict>") -> Window:
-    """Rebuild a :class:`Window` from :meth:`Window.to_dict` output."""
-    if d.get("format") != WINDOW_FORMAT:
-        raise WindowFileError(f"{source}: format = {d.get('format')!r}: expected {WINDOW_FORMAT!r}")
+def _read_uav(t: Table, horizon: int) -> WindowUav:
+    speed_min = t.number("speed_min_mps", *NONNEGATIVE)
+    speed_max = t.number("speed_max_mps", *POSITIVE)
+    if speed_min > speed_max:
+        raise t.fail("speed_min_mps", speed_min, f"must be <= speed_max_mps = {speed_max}")
+    turn = t.number("heading_change_max_rad", lambda x: 0 < x <= np.pi, "must be in (0, pi] rad per step")
+    fixed = _read_controls(t, "fixed_controls", (speed_min, speed_max, turn))
+    if len(fixed) > horizon:
+        raise t.fail("fixed_controls", [list(c) for c in fixed], f"more than horizon_steps = {horizon} steps")
+    prior = None if t.raw("prior_controls") is None else _read_controls(t, "prior_controls", None)
+    u = WindowUav(
+        name=t.string("name"), xy_m=t.point("xy_m"), heading_rad=t.number("heading_rad"),
+        speed_mps=t.number("speed_mps", *NONNEGATIVE), speed_min_mps=speed_min, speed_max_mps=speed_max,
+        heading_change_max_rad=turn, altitude_m=t.number("altitude_m", *POSITIVE),
+        comm_radius_m=t.number("comm_radius_m", *POSITIVE), radar=read_radar(t.table("radar")),
+        fixed_controls=fixed, prior_controls=prior,
+    )
+    t.done()
+    return u
+
+
+def _read_controls(t: Table, name: str, limits: tuple[float, float, float] | None
+                   ) -> tuple[tuple[float, float], ...]:
+    """A list of ``[S, delta]`` pairs, each within ``limits`` = (S_min, S_max, |delta|_max) if given."""
+    value = t.raw(name)
+    if not isinstance(value, list):
+        raise t.fail(name, value, "must be a list of [speed_mps, heading_change_rad] pairs")
+    out = []
+    for i, c in enumerate(value):
+        pair = as_point(c, lambda rule, i=i, c=c: t.fail(f"{name}[{i}]", c, rule.replace(
+            "a point [x, y] of two numbers in metres", "a pair [speed_mps, heading_change_rad]")))
+        if limits is not None:
+            lo, hi, turn = limits
+            tol = 1e-9 * max(1.0, hi)
+            if not (lo - tol <= pair[0] <= hi + tol and abs(pair[1]) <= turn * (1 + 1e-9)):
+                raise t.fail(f"{name}[{i}]", c, f"outside the UAV's limits: speed in [{lo}, {hi}] m/s, "
+                             f"|heading change| <= {turn} rad")
+        out.append(pair)
+    return tuple(out)
+
+
+def _read_names(top: Table) -> tuple[str, ...]:
+    names = top.raw("target_names")
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise top.fail("target_names", names, "must be a list of strings")
+    if len(set(names)) != len(names):
+        raise top.fail("target_names", names, "names must be unique")
+    return tuple(names)
+
+
+def _read_array(top: Table, name: str, shape: tuple[int, ...]) -> NDArray[np.float64]:
+    value = top.raw(name)
     try:
-        uavs = tuple(
-            WindowUav(
-                name=u["name"], xy_m=(float(u["xy_m"][0]), float(u["xy_m"][1])),
-                heading_rad=float(u["heading_rad"]), speed_mps=float(u["speed_mps"]),
-                speed_min_mps=float(u["speed_min_mps"]), speed_max_mps=float(u["speed_max_mps"]),
-                heading_change_max_rad=float(u["heading_change_max_rad"]),
-                altitude_m=float(u["altitude_m"]), comm_radius_m=float(u["comm_radius_m"]),
-                radar=Radar(**u["radar"]),
-                fixed_controls=tuple((float(a), float(b)) for a, b in u["fixed_controls"]),
-                prior_controls=None if u["prior_controls"] is None
-                else tuple((float(a), float(b)) for a, b in u["prior_controls"]),
-            )
-            for u in d["uavs"]
-        )
-        return Window(
-            step=int(d["step"]), dt_s=float(d["dt_s"]), horizon_steps=int(d["horizon_steps"]),
-            uavs=uavs, target_names=tuple(d["target_names"]),
-            track_mean=np.asarray(d["track_mean"], dtype=float).reshape(-1, 4),
-            track_cov=np.asarray(d["track_cov"], dtype=float).reshape(-1, 4, 4),
-            process_noise_psd=float(d["process_noise_psd"]),
-            buildings=tuple(Building(b["name"], tuple((float(x), float(y)) for x, y in b["footprint_m"]),
-                                     float(b["height_m"])) for b in d["buildings"]),
-            importance=Importance(tuple((float(x), float(y)) for x, y in d["importance"]["means_m"]),
-                                  float(d["importance"]["sigma_m"]), d["importance"]["form"]),
-            separation_min_m=float(d["separation_min_m"]), determinant=d["determinant"],
-            los_mode=d["los_mode"], los_margin_m=float(d["los_margin_m"]),
-            comm_limited=bool(d["comm_limited"]), arc_substeps=int(d["arc_substeps"]),
-            arc_margin_m=float(d["arc_margin_m"]),
-            area_m=None if d.get("area_m") is None else (
-                (float(d["area_m"][0][0]), float(d["area_m"][0][1])),
-                (float(d["area_m"][1][0]), float(d["area_m"][1][1]))),
-            terminal_loiter=bool(d.get("terminal_loiter", True)),
-            meta=dict(d.get("meta", {})),
-        )
-    except KeyError as exc:
-        raise WindowFileError(f"{source}: missing field {exc.args[0]!r}") from None
-    except (TypeError, ValueError) as exc:
-        raise WindowFileError(f"{source}: malformed window: {exc}") from None
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise top.fail(name, value, f"must be a numeric array of shape {shape}") from None
+    if arr.size == 0 and np.prod(shape) == 0:
+        return arr.reshape(shape)
+    if arr.shape != shape:
+        raise top.fail(name, value, f"must have shape {shape} (one row per target name), not {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise top.fail(name, value, "must be finite (no NaN or infinity)")
+    return arr
+
+
+def _read_covariances(top: Table, n: int) -> NDArray[np.float64]:
+    cov = _read_array(top, "track_cov", (n, 4, 4))
+    for j in range(n):
+        c = cov[j]
+        scale = max(1.0, float(np.abs(c).max()))
+        if not np.allclose(c, c.T, rtol=1e-9, atol=1e-12 * scale):
+            raise WindowFieldError(f"track_cov[{j}]", c.tolist(), "must be symmetric", top.source)
+        try:
+            np.linalg.cholesky(c)
+        except np.linalg.LinAlgError:
+            raise WindowFieldError(f"track_cov[{j}]", c.tolist(), "must be positive definite (a "
+                                   "covariance: every variance > 0)", top.source) from None
+    return cov
+
+
+def _read_area(top: Table) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    raw = top.raw("area_m", default=None)
+    if raw is None:
+        return None
+    if not isinstance(raw, list) or len(raw) != 2:
+        raise top.fail("area_m", raw, "must be [[x_min, y_min], [x_max, y_max]] or null")
+    lo = as_point(raw[0], lambda r: top.fail("area_m", raw, r))
+    hi = as_point(raw[1], lambda r: top.fail("area_m", raw, r))
+    if not (lo[0] < hi[0] and lo[1] < hi[1]):
+        raise top.fail("area_m", raw, "x_min < x_max and y_min < y_max are required")
+    return (lo, hi)
+
+
+def _read_meta(top: Table) -> dict[str, Any]:
+    meta = top.raw("meta", default={})
+    if not isinstance(meta, dict):
+        raise top.fail("meta", meta, "must be an object (free-form notes)")
+    return dict(meta)
+
+
+def _check_uav_positions(top: Table, w: Window) -> None:
+    """Every UAV starts outside the buildings it cannot fly over and inside the area."""
+    from .geometry import inside_buildings
+
+    for i, u in enumerate(w.uavs):
+        p = np.array([*u.xy_m, u.altitude_m])
+        for b in w.buildings:
+            if inside_buildings((b,), p, 0.0):
+                raise WindowFieldError(f"uavs[{i}].xy_m", list(u.xy_m),
+                                       f"inside building {b.name!r} at altitude {u.altitude_m} m", top.source)
+        if w.area_m is not None:
+            (x0, y0), (x1, y1) = w.area_m
+            if not (x0 <= u.xy_m[0] <= x1 and y0 <= u.xy_m[1] <= y1):
+                raise WindowFieldError(f"uavs[{i}].xy_m", list(u.xy_m),
+                                       f"outside area_m {[list(q) for q in w.area_m]}", top.source)
 
 
 def load_window(path: str | Path) -> Window:

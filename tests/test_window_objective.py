@@ -165,7 +165,7 @@ def test_bad_window_files_name_the_problem(tmp_path: Path, scenario, make_window
     import json
 
     bad.write_text(json.dumps(d))
-    with pytest.raises(WindowFileError, match="missing field 'dt_s'"):
+    with pytest.raises(WindowFileError, match="dt_s = None: is required but missing"):
         load_window(bad)
 
 

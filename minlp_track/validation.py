@@ -1,0 +1,129 @@
+"""Typed, key-naming reading of nested input (scenario TOML, window JSON).
+
+Each reader raises the error class it is given (:class:`~minlp_track.errors.ScenarioError` by
+default) with the dotted key of the offending field, the value found and the rule it broke, and
+rejects unknown keys, so a misspelt key or a wrong unit suffix is never silently ignored.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from .errors import ScenarioError
+
+Point = tuple[float, float]
+ErrorFactory = Callable[[str, Any, str, str], Exception]
+
+
+class Table:
+    """Typed access to one table (a TOML table, a JSON object); remembers which keys were read
+    to reject unknown ones; every failure is ``error(key, value, rule, source)``."""
+
+    def __init__(self, data: Any, path: str, source: str, error: ErrorFactory = ScenarioError) -> None:
+        if not isinstance(data, Mapping):
+            raise error(path or "<top>", data, "must be a table (an object of named fields)", source)
+        self.data = data
+        self.path = path
+        self.source = source
+        self.error = error
+        self.used: set[str] = set()
+
+    def key(self, name: str) -> str:
+        return f"{self.path}.{name}" if self.path else name
+
+    def fail(self, name: str, value: Any, rule: str) -> Exception:
+        return self.error(self.key(name), value, rule, self.source)
+
+    def raw(self, name: str, default: Any = ..., required: bool = True) -> Any:
+        self.used.add(name)
+        if name not in self.data:
+            if default is not ...:
+                return default
+            if required:
+                raise self.fail(name, None, "is required but missing")
+            return None
+        return self.data[name]
+
+    def number(self, name: str, check: Callable[[float], bool] | None = None, rule: str = "",
+               default: Any = ...) -> float:
+        value = self.raw(name, default)
+        if value is None and default is None:
+            return None  # type: ignore[return-value]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(name, value, "must be a number")
+        if not math.isfinite(value):
+            raise self.fail(name, value, "must be finite")
+        if check is not None and not check(float(value)):
+            raise self.fail(name, value, rule)
+        return float(value)
+
+    def integer(self, name: str, minimum: int, default: Any = ...) -> int:
+        value = self.raw(name, default)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(name, value, "must be an integer")
+        if value < minimum:
+            raise self.fail(name, value, f"must be >= {minimum}")
+        return int(value)
+
+    def string(self, name: str, choices: tuple[str, ...] | None = None, default: Any = ...) -> str:
+        value = self.raw(name, default)
+        if not isinstance(value, str):
+            raise self.fail(name, value, "must be a string")
+        if choices is not None and value not in choices:
+            raise self.fail(name, value, f"must be one of {', '.join(choices)}")
+        return value
+
+    def boolean(self, name: str, default: Any = ...) -> bool:
+        value = self.raw(name, default)
+        if not isinstance(value, bool):
+            raise self.fail(name, value, "must be true or false")
+        return value
+
+    def point(self, name: str, default: Any = ...) -> Point:
+        value = self.raw(name, default)
+        if value is None and default is None:
+            return None  # type: ignore[return-value]
+        return as_point(value, lambda rule: self.fail(name, value, rule))
+
+    def points(self, name: str, minimum: int) -> tuple[Point, ...]:
+        value = self.raw(name)
+        if not isinstance(value, list) or len(value) < minimum:
+            raise self.fail(name, value, f"must be a list of at least {minimum} [x, y] points")
+        out = []
+        for i, p in enumerate(value):
+            def fail(rule: str, i: int = i, p: Any = p) -> Exception:
+                return self.fail(f"{name}[{i}]", p, rule)
+
+            out.append(as_point(p, fail))
+        return tuple(out)
+
+    def table(self, name: str) -> Table:
+        return Table(self.raw(name), self.key(name), self.source, self.error)
+
+    def tables(self, name: str, minimum: int) -> list[Table]:
+        value = self.raw(name)
+        if not isinstance(value, list) or len(value) < minimum:
+            raise self.fail(name, value, f"must be an array of at least {minimum} tables")
+        return [Table(v, f"{self.key(name)}[{i}]", self.source, self.error) for i, v in enumerate(value)]
+
+    def done(self) -> None:
+        unknown = sorted(set(self.data) - self.used)
+        if unknown:
+            raise self.fail(unknown[0], self.data[unknown[0]],
+                            "unknown key (check spelling and units suffix)")
+
+
+def as_point(value: Any, fail: Callable[[str], Exception]) -> Point:
+    if (not isinstance(value, list) or len(value) != 2
+            or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value)):
+        raise fail("must be a point [x, y] of two numbers in metres")
+    if not all(math.isfinite(c) for c in value):
+        raise fail("must be finite")
+    return (float(value[0]), float(value[1]))
+
+
+POSITIVE = (lambda x: x > 0, "must be > 0")
+NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
+
