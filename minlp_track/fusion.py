@@ -37,9 +37,12 @@ from numpy.typing import ArrayLike, NDArray
 from .tracking import Track, covariance_determinant, is_alive, symmetrize
 
 
-def neighbours(xy: ArrayLike, comm_radius_m: ArrayLike) -> NDArray[np.bool_]:
-    """``N[i, k]``: UAV ``k`` is within UAV ``i``'s communication radius (``N[i, i]`` is true)."""
-    p = np.asarray(xy, dtype=float)
+def neighbours(xyz: ArrayLike, comm_radius_m: ArrayLike) -> NDArray[np.bool_]:
+    r"""``N[i, k]``: UAV ``k`` is within UAV ``i``'s communication radius (``N[i, i]`` is true).
+
+    Distances are the paper's :math:`\|P_k - P_i\|` between the positions ``xyz (N, 3)`` with
+    their altitudes (UAVs at different altitudes are farther apart than their ground tracks)."""
+    p = np.asarray(xyz, dtype=float)
     radius = np.broadcast_to(np.asarray(comm_radius_m, dtype=float), p.shape[:1])
     dist = np.linalg.norm(p[:, None, :] - p[None, :, :], axis=-1)
     out = dist <= radius[:, None]

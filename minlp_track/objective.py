@@ -248,9 +248,10 @@ def sight_and_fused_information(
     a = uav_xyz[:, :, :, None, :]
     faces = building_faces(window.buildings, window.los_margin_m)
     psi = ~blocked(a, tgt[None, None], faces, window.los_mode)  # (B, U, H, J)
-    if window.comm_limited and n_u > 1:
-        gap = np.linalg.norm(xy[:, :, 1:] - xy[:, :1, 1:], axis=-1)  # (B, U, H)
-        psi &= (gap <= window.uavs[0].comm_radius_m)[..., None]
+    if window.comm_limited and n_u > 1:  # the paper's ||P_a - P_i||, P = (x, y, Z)
+        dz = np.array([u.altitude_m - window.uavs[0].altitude_m for u in window.uavs])[None, :, None]
+        gap2 = np.sum((xy[:, :, 1:] - xy[:, :1, 1:]) ** 2, axis=-1) + dz**2  # (B, U, H)
+        psi &= (gap2 <= window.uavs[0].comm_radius_m ** 2)[..., None]
     info = np.zeros((n_b, n_h, n_j, 2, 2))
     for u, uav in enumerate(window.uavs):
         if uav.radar.range_max_m is not None:

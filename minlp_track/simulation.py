@@ -463,6 +463,7 @@ def simulate(
     phi, qd = cv_discrete(dt, scenario.tracking.process_noise_psd)
     loop = _Loop(scenario, n_uavs, seed, planner, options, on_window, phi, qd)
     radii = np.array([u.comm_radius_m for u in loop.uav_specs])
+    altitudes = np.array([u.altitude_m for u in loop.uav_specs])
     faces = building_faces(scenario.buildings)
     record = _Record.empty(n_uavs, len(scenario.targets), steps)
     tracks: list[dict[int, Track]] = [{} for _ in range(n_uavs)]
@@ -472,7 +473,7 @@ def simulate(
         truth_xy, _ = targets_at(scenario, k * dt)
         xy_now = record.positions(k, states, truth_xy)
         msgs = loop.sense(k, states, tracks, shared, truth_xy, noise_rng, record)  # 1. sense
-        nbrs = neighbours(xy_now, radii)
+        nbrs = neighbours(np.column_stack([xy_now, altitudes]), radii)
         tracks = loop.exchange_and_fuse(k, msgs, nbrs)  # 2. exchange and fuse
         record.tracks(k, tracks, scenario.tracking.determinant)
         if k == steps:

@@ -168,8 +168,9 @@ def sight_possible(window: Window) -> NDArray[np.bool_]:
         steps = np.broadcast_to(centres[a], (1, window.horizon_steps, 2))
         out[a] = ~ShadowSet.of(per_step).hidden(steps, radii[a][None], window.n_targets)[0]
         if a > 0 and window.comm_limited:  # a neighbour's information needs it within C_i
-            apart = np.linalg.norm(centres[a] - centres[0]) - radii[a] - radii[0]
-            out[a, apart > window.uavs[0].comm_radius_m] = False
+            apart = np.maximum(0.0, np.linalg.norm(centres[a] - centres[0]) - radii[a] - radii[0])
+            dz = window.uavs[a].altitude_m - window.uavs[0].altitude_m
+            out[a, apart**2 + dz * dz > window.uavs[0].comm_radius_m ** 2] = False
     return out
 
 

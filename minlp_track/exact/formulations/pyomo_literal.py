@@ -306,8 +306,9 @@ def _comms(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
                 continue
             span = (boxes[a, k, :, 1] - boxes[0, k, :, 0], boxes[0, k, :, 1] - boxes[a, k, :, 0])
             big = float(np.sum(np.maximum(np.abs(span[0]), np.abs(span[1])) ** 2))
-            m.comms.add((m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2
-                        <= c0 ** 2 + (1 - m.link[a, k]) * big)
+            dz2 = (window.uavs[a].altitude_m - window.uavs[0].altitude_m) ** 2  # ||P_a - P_i||, P = (x, y, Z)
+            m.comms.add((m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2 + dz2
+                        <= c0 ** 2 + (1 - m.link[a, k]) * (big + dz2))
 
 
 def _selection_10(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
@@ -608,8 +609,9 @@ def _assign_buildings_and_sight(m: pyo.ConcreteModel, window: Window, ev: Evalua
                 outside = int(fs[np.argmax(s_face[fs])])
                 for face in fs.tolist():
                     _set(m.mu[a, k, face], 0.0 if face == outside else 1.0)
+            dz = window.uavs[a].altitude_m - window.uavs[0].altitude_m
             linked = a == 0 or not window.comm_limited or (
-                np.linalg.norm(ev.xy[0, a, k] - ev.xy[0, 0, k]) <= window.uavs[0].comm_radius_m)
+                np.sum((ev.xy[0, a, k] - ev.xy[0, 0, k]) ** 2) + dz * dz <= window.uavs[0].comm_radius_m ** 2)
             _set(m.link[a, k], float(linked))
             for j in m.J:
                 _assign_sight(m, window, opt, (los_faces, de, me), (a, k, j), p)
