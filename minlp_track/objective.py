@@ -336,6 +336,24 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     """Evaluate plans ``(U, H, 2)`` or a batch ``(B, U, H, 2)`` (the result always has a batch axis).
 
     See the module docstring for the equations and the integration rule.
+
+    Examples
+    --------
+    Fly straight at the current speed, and the same with a hard left turn, in one batch:
+
+    >>> import numpy as np
+    >>> from minlp_track import default_scenario
+    >>> from minlp_track.simulation import LoopOptions, synthetic_window
+    >>> from minlp_track.objective import evaluate, no_information_objective
+    >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=3))
+    >>> u = w.uavs[0]
+    >>> straight = np.array([[[u.speed_mps, 0.0]] * 3])
+    >>> left = np.array([[[u.speed_mps, u.heading_change_max_rad]] * 3])
+    >>> ev = evaluate(w, np.stack([straight, left]))
+    >>> ev.objective.shape, ev.xy.shape, ev.feasible.shape
+    ((2,), (2, 1, 4, 2), (2,))
+    >>> bool(np.all(ev.objective <= no_information_objective(w)))
+    True
     """
     c, _ = _as_batch(window, controls)
     xy, heading = _rollout(window, c)
