@@ -241,8 +241,12 @@ def cmd_window(args: argparse.Namespace) -> int:
         raise CliError(f"--uav {args.uav}: must be <= --uavs {args.uavs}")
     out = _output_path(args.out, "--out")
     planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
+    say = _Progress()
+    say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
+        f"(seed {args.seed}) ...")
     win = window_at(sc, args.uavs, args.step, args.seed, args.uav - 1, planner,
-                    LoopOptions(horizon_steps=args.horizon), args.random_starts)
+                    LoopOptions(horizon_steps=args.horizon), args.random_starts,
+                    progress=_step_progress(say, args.step))
     win.save(out)
     print(f"window of {win.uavs[0].name} at step {args.step}: {win.n_uavs} UAV(s), "
           f"{win.n_targets} target(s) in its picture, H = {win.horizon_steps}; wrote {out}")
@@ -307,7 +311,23 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
     say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
         f"(seed {args.seed}) ...")
-    return window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon))
+    return window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon),
+                     progress=_step_progress(say, args.step))
+
+
+def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0) -> Callable[[int], None]:
+    """A ``progress(k)`` for the closed loop that says how far it is every ``every_s`` seconds."""
+    import time
+
+    t0 = [time.perf_counter(), time.perf_counter()]
+
+    def progress(k: int) -> None:
+        now = time.perf_counter()
+        if now - t0[1] >= every_s:
+            t0[1] = now
+            say(f"  step {k} of {last} ({now - t0[0]:.0f} s)")
+
+    return progress
 
 
 def cmd_export(args: argparse.Namespace) -> int:

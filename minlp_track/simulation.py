@@ -187,11 +187,13 @@ class _Captured(Exception):
 def window_at(
     scenario: Scenario, n_uavs: int, step: int, seed: int, uav: int = 0,
     planner: Planner | None = None, options: LoopOptions | None = None, random_starts: bool = False,
+    progress: Callable[[int], None] | None = None,
 ) -> Window:
     """UAV ``uav``'s planning window at ``step`` of a closed-loop run (the run stops there).
 
     This is the window a solver should be measured on: built from a real fused picture, with the
-    neighbours and shared plans the loop had at that moment.
+    neighbours and shared plans the loop had at that moment. ``progress(k)`` is called after each
+    step of the run (building a window at a late step takes a while).
     """
     if not 0 <= uav < n_uavs:
         raise ValueError(f"uav = {uav!r}: must be in 0..{n_uavs - 1}")
@@ -201,7 +203,8 @@ def window_at(
             raise _Captured(window)
 
     try:
-        simulate(scenario, n_uavs, step + 1, seed, planner, options, random_starts, on_window=grab)
+        simulate(scenario, n_uavs, step + 1, seed, planner, options, random_starts, progress=progress,
+                 on_window=grab)
     except _Captured as got:
         return got.window
     raise AssertionError("unreachable: the run passes every (step, uav)")
