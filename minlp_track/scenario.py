@@ -154,7 +154,7 @@ class Tracking:
     """Target model, filters and fusion.
 
     ``process_noise_psd`` is the continuous white-noise acceleration spectral density q in
-    m²/s³ of the constant-velocity model. ``determinant`` chooses what |Σ| in (1) measures:
+    m²/s³ of the constant-velocity model. ``determinant`` chooses what ``|Σ|`` in (1) measures:
     the 2×2 position block (default; the paper speaks of positional accuracy) or the full 4×4
     state covariance.
     """

@@ -12,7 +12,7 @@ One step at time :math:`t_k = k\,\Delta t` reads like the algorithm:
 4. **fly** — every UAV flies the first step of its own plan; the targets move on their routes.
 
 Separation between UAVs in contact (a stated rule; the paper leaves it open)
----------------------------------------------------------------------------
+----------------------------------------------------------------------------
 Every UAV plans for its neighbours too, but each flies only its own plan, so two plans made from
 two pictures need not agree. The UAVs therefore decide in a fixed priority order (their index):
 UAV i plans after its lower-indexed neighbours have broadcast this step's choice, and its window
