@@ -322,8 +322,11 @@ def _read_controls(t: Table, name: str, limits: tuple[float, float, float] | Non
         raise t.fail(name, value, "must be a list of [speed_mps, heading_change_rad] pairs")
     out = []
     for i, c in enumerate(value):
-        pair = as_point(c, lambda rule, i=i, c=c: t.fail(f"{name}[{i}]", c, rule.replace(
-            "a point [x, y] of two numbers in metres", "a pair [speed_mps, heading_change_rad]")))
+        def fail(rule: str, i: int = i, c: Any = c) -> Exception:
+            return t.fail(f"{name}[{i}]", c, rule.replace("a point [x, y] of two numbers in metres",
+                                                          "a pair [speed_mps, heading_change_rad]"))
+
+        pair = as_point(c, fail)
         if limits is not None:
             lo, hi, turn = limits
             tol = 1e-9 * max(1.0, hi)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from minlp_track.export import export_window, merge_rows
 
 
@@ -23,6 +25,7 @@ def _rows(path):
         return {r["instance"]: r for r in csv.DictReader(fh)}
 
 
+@pytest.mark.slow
 def test_re_exporting_the_same_window_keeps_a_better_recorded_dual(tiny, tmp_path):
     first = export_window(tiny, "t", tmp_path, time_limit_s=2.0)
     table = tmp_path / "bounds.csv"

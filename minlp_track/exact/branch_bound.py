@@ -304,8 +304,8 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
             possible &= near <= u.radar.range_max_m
         if a > 0 and w.comm_limited:  # the least 3-D distance the two discs allow
             apart = np.maximum(0.0, np.linalg.norm(c - centres[:, 0], axis=-1) - r - radii[:, 0])
-            dz = u.altitude_m - w.uavs[0].altitude_m
-            possible &= (apart**2 + dz * dz <= w.uavs[0].comm_radius_m ** 2)[..., None]
+            dz_uav = u.altitude_m - w.uavs[0].altitude_m
+            possible &= (apart**2 + dz_uav**2 <= w.uavs[0].comm_radius_m ** 2)[..., None]
         info += possible[..., None, None] * m
     lb = objective_from_cov(w, propagate(w, info))[0]
     return np.maximum(lb, 0.0), infeasible
