@@ -237,6 +237,7 @@ def test_inside_buildings_negates_the_big_m_constraint(scenario):
     assert 0 < inside.sum() < 2000
 
 
+@pytest.mark.slow
 def test_many_buildings_agree_with_slab_test(scenario):
     rng = np.random.default_rng(7)
     n = 20_000
@@ -263,6 +264,7 @@ def test_a_sight_line_exactly_through_two_corner_edges_is_blocked():
     assert blocked(np.array([1.0, 1.0, 0.0]), np.array([5.0, 5.0, 1.0]), faces, "line")
 
 
+@pytest.mark.slow
 def test_footprint_distances_against_dense_boundary_sampling(scenario):
     from minlp_track.geometry import footprint_distances
 

@@ -13,6 +13,7 @@ from minlp_track.simulation import build_window, check_contact_margin, shift_pla
 CHEAP = NelderMeadPlanner(starts=3, max_evaluations=150)
 
 
+@pytest.mark.slow
 def test_same_seed_reproduces_a_run_exactly(scenario):
     a = simulate(scenario, 2, 4, seed=11, planner=CHEAP, random_starts=True)
     b = simulate(scenario, 2, 4, seed=11, planner=CHEAP, random_starts=True)
