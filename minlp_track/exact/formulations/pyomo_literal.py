@@ -307,8 +307,10 @@ def _comms(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
             span = (boxes[a, k, :, 1] - boxes[0, k, :, 0], boxes[0, k, :, 1] - boxes[a, k, :, 0])
             big = float(np.sum(np.maximum(np.abs(span[0]), np.abs(span[1])) ** 2))
             dz2 = (window.uavs[a].altitude_m - window.uavs[0].altitude_m) ** 2  # ||P_a - P_i||, P = (x, y, Z)
-            m.comms.add((m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2 + dz2
-                        <= c0 ** 2 + (1 - m.link[a, k]) * (big + dz2))
+            lhs = (m.x[a, k] - m.x[0, k]) ** 2 + (m.y[a, k] - m.y[0, k]) ** 2
+            if dz2 > 0:  # (only then: same-altitude models stay as they were written before)
+                lhs = lhs + dz2
+            m.comms.add(lhs <= c0 ** 2 + (1 - m.link[a, k]) * (big + dz2))
 
 
 def _selection_10(m: pyo.ConcreteModel, window: Window, boxes: np.ndarray) -> None:
