@@ -53,34 +53,31 @@ def _input_file(value: str, option: str) -> Path:
     return p
 
 
-def _positive_seconds(name: str) -> Callable[[str], float]:
-    """An argparse type: a finite number of seconds > 0 (nan and inf would never stop)."""
+def _checked_number(name: str, check: Callable[[float], bool], rule: str,
+                    kind: str = "a number") -> Callable[[str], float]:
+    """An argparse type: a finite number passing ``check``; the error names the option and value."""
 
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a number of seconds") from None
-        if not (math.isfinite(value) and value > 0):
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a finite number of seconds > 0")
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be {kind}") from None
+        if not (math.isfinite(value) and check(value)):
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: {rule}")
         return value
 
     return parse
+
+
+def _positive_seconds(name: str) -> Callable[[str], float]:
+    """A finite number of seconds > 0 (nan and inf would never stop)."""
+    return _checked_number(name, lambda v: v > 0, "must be a finite number of seconds > 0",
+                           "a number of seconds")
 
 
 def _fraction(name: str) -> Callable[[str], float]:
-    """An argparse type: a finite number in [0, 1)."""
-
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be a number") from None
-        if not (math.isfinite(value) and 0.0 <= value < 1.0):
-            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be in [0, 1)")
-        return value
-
-    return parse
+    """A finite number in [0, 1)."""
+    return _checked_number(name, lambda v: 0.0 <= v < 1.0, "must be in [0, 1)")
 
 
 class _Progress:

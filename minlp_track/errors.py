@@ -5,8 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 
-class ScenarioError(ValueError):
-    """A scenario file (or dictionary) broke a validation rule.
+class FieldError(ValueError):
+    """A field of some input broke a validation rule.
 
     Attributes
     ----------
@@ -17,7 +17,7 @@ class ScenarioError(ValueError):
     rule:
         The rule it broke, in words.
     source:
-        Where the scenario came from (a path, or ``"<dict>"``).
+        Where the input came from (a path, or ``"<dict>"``).
     """
 
     def __init__(self, key: str, value: Any, rule: str, source: str = "<dict>") -> None:
@@ -26,24 +26,19 @@ class ScenarioError(ValueError):
         self.rule = rule
         self.source = source
         super().__init__(f"{source}: {key} = {_short(value)}: {rule}")
+
+
+class ScenarioError(FieldError):
+    """A scenario file (or dictionary) broke a validation rule (attributes: :class:`FieldError`)."""
 
 
 class WindowFileError(ValueError):
     """A window file is missing, unreadable or malformed (names the file and the field)."""
 
 
-class WindowFieldError(WindowFileError):
-    """A field of a window file broke a validation rule (the same rules as a scenario's).
-
-    Attributes are those of :class:`ScenarioError`.
-    """
-
-    def __init__(self, key: str, value: Any, rule: str, source: str = "<dict>") -> None:
-        self.key = key
-        self.value = value
-        self.rule = rule
-        self.source = source
-        super().__init__(f"{source}: {key} = {_short(value)}: {rule}")
+class WindowFieldError(FieldError, WindowFileError):
+    """A field of a window file broke a validation rule, the same rules as a scenario's
+    (attributes: :class:`FieldError`)."""
 
 
 def _short(value: Any, limit: int = 120) -> str:

@@ -20,7 +20,7 @@ import numpy as np
 
 from . import geometry
 from .errors import ScenarioError
-from .validation import NONNEGATIVE, POSITIVE, Table, as_point
+from .validation import NONNEGATIVE, POSITIVE, Table
 
 MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
 
@@ -316,14 +316,9 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
 
 def _read_world(t: Table) -> World:
     """``[world]``: ``extent_m`` = [[x_min, y_min], [x_max, y_max]] (m), a non-empty rectangle."""
-    extent_raw = t.raw("extent_m")
-    if not isinstance(extent_raw, list) or len(extent_raw) != 2:
-        raise t.fail("extent_m", extent_raw, "must be [[x_min, y_min], [x_max, y_max]]")
-    lo = as_point(extent_raw[0], lambda r: t.fail("extent_m", extent_raw, r))
-    hi = as_point(extent_raw[1], lambda r: t.fail("extent_m", extent_raw, r))
-    if not (lo[0] < hi[0] and lo[1] < hi[1]):
-        raise t.fail("extent_m", extent_raw, "x_min < x_max and y_min < y_max are required")
-    world = World((lo, hi))
+    extent = t.rectangle("extent_m")
+    assert extent is not None  # required: rectangle() raised otherwise
+    world = World(extent)
     t.done()
     return world
 

@@ -99,6 +99,20 @@ class Table:
             out.append(as_point(p, fail))
         return tuple(out)
 
+    def rectangle(self, name: str, default: Any = ...) -> tuple[Point, Point] | None:
+        """``[[x_min, y_min], [x_max, y_max]]`` (m), a non-empty rectangle (None where the field is
+        absent or null and ``default`` is None)."""
+        raw = self.raw(name, default)
+        if raw is None and default is None:
+            return None
+        if not isinstance(raw, list) or len(raw) != 2:
+            raise self.fail(name, raw, "must be [[x_min, y_min], [x_max, y_max]]")
+        lo = as_point(raw[0], lambda r: self.fail(name, raw, r))
+        hi = as_point(raw[1], lambda r: self.fail(name, raw, r))
+        if not (lo[0] < hi[0] and lo[1] < hi[1]):
+            raise self.fail(name, raw, "x_min < x_max and y_min < y_max are required")
+        return (lo, hi)
+
     def table(self, name: str) -> Table:
         return Table(self.raw(name), self.key(name), self.source, self.error)
 

@@ -273,7 +273,7 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
     mean = _read_array(top, "track_mean", (len(names), 4))
     cov = _read_covariances(top, len(names))
     buildings = tuple(read_building(t) for t in top.tables("buildings", 0))
-    area = _read_area(top)
+    area = top.rectangle("area_m", default=None)
     w = Window(
         step=step, dt_s=dt_s, horizon_steps=horizon, uavs=uavs, target_names=names,
         track_mean=mean, track_cov=cov,
@@ -374,19 +374,6 @@ def _read_covariances(top: Table, n: int) -> NDArray[np.float64]:
             raise WindowFieldError(f"track_cov[{j}]", c.tolist(), "must be positive definite (a "
                                    "covariance: every variance > 0)", top.source) from None
     return cov
-
-
-def _read_area(top: Table) -> tuple[tuple[float, float], tuple[float, float]] | None:
-    raw = top.raw("area_m", default=None)
-    if raw is None:
-        return None
-    if not isinstance(raw, list) or len(raw) != 2:
-        raise top.fail("area_m", raw, "must be [[x_min, y_min], [x_max, y_max]] or null")
-    lo = as_point(raw[0], lambda r: top.fail("area_m", raw, r))
-    hi = as_point(raw[1], lambda r: top.fail("area_m", raw, r))
-    if not (lo[0] < hi[0] and lo[1] < hi[1]):
-        raise top.fail("area_m", raw, "x_min < x_max and y_min < y_max are required")
-    return (lo, hi)
 
 
 def _read_meta(top: Table) -> dict[str, Any]:
