@@ -7,13 +7,12 @@ Run: ``python -m benchmarks.bench_planner [--repeats N] [--plans 256] [--max-uav
 2. Planner latency, H = 5, default scenario, windows of 1–5 UAVs (6 targets, 8 buildings):
    median and spread over seeds, with the default settings (8 starts, 1,200 evaluations).
 3. Quality: the batched multi-start planner against ``scipy.optimize.minimize(method=
-   "Nelder-Mead")`` on the planner's penalised objective in the planner's variables (both as
-   documented in :mod:`minlp_track.planning` and rebuilt here from the public API: the sine map of
-   the free controls, the no-information objective as the feasibility-first cap,
-   :data:`~minlp_track.planning.SAFETY_WEIGHT`), with the same total evaluation budget split over
-   as many starts. SciPy starts from straight flight at the current speeds (the planner's start 0
-   for UAVs without a shared plan) and uniform random plans from the same seed (the planner's
-   other starts are internal to it). Objective and time ratios.
+   "Nelder-Mead")`` on the planner's own penalised objective in the planner's variables
+   (:class:`~minlp_track.planning.SearchObjective` over
+   :class:`~minlp_track.planning.ControlEncoding`, see :mod:`minlp_track.planning`),
+   with the same total evaluation budget split over as many starts, from the planner's own start
+   points (:meth:`~minlp_track.planning.NelderMeadPlanner.start_points`, same seed). Objective and
+   time ratios.
 """
 
 from __future__ import annotations
@@ -28,57 +27,12 @@ import scipy.optimize
 from numpy.typing import NDArray
 
 from minlp_track import default_scenario
-from minlp_track.objective import evaluate, no_information_objective
-from minlp_track.planning import SAFETY_WEIGHT, NelderMeadPlanner
+from minlp_track.objective import evaluate
+from minlp_track.planning import ControlEncoding, NelderMeadPlanner, SearchObjective
 from minlp_track.simulation import synthetic_window
 from minlp_track.window import Window
 
 from .harness import Spec, machine, print_table, run
-
-
-class PenalisedObjective:
-    """The planner's search objective over its free variables ``z`` (see
-    :mod:`minlp_track.planning`): controls ``lo + (hi - lo) (1 + sin z) / 2`` of the controls that
-    are not pinned; a feasible plan scores its objective, an infeasible one ``cap (1 + v)`` with
-    ``v`` the violations weighted by ``SAFETY_WEIGHT``. Counts evaluations, keeps the best ``z``."""
-
-    def __init__(self, window: Window) -> None:
-        self.window = window
-        self.lo, self.hi = window.control_bounds()
-        self.free = (self.hi - self.lo) > 0
-        self.n = int(self.free.sum())
-        self.cap = no_information_objective(window) * (1 + 1e-9) + 1e-300
-        self.evaluations = 0
-        self.best_f, self.best_z = np.inf, np.zeros(self.n)
-
-    def decode(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
-        out = np.broadcast_to(self.lo, (*z.shape[:-1], *self.lo.shape)).copy()
-        span = (self.hi - self.lo)[self.free]
-        out[..., self.free] = self.lo[self.free] + span * (1.0 + np.sin(z)) / 2.0
-        return out
-
-    def encode(self, controls: NDArray[np.float64]) -> NDArray[np.float64]:
-        span = (self.hi - self.lo)[self.free]
-        c = np.asarray(controls, dtype=float)[..., self.free]
-        return np.arcsin(np.clip(2.0 * (c - self.lo[self.free]) / span - 1.0, -1.0, 1.0))
-
-    def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
-        ev = evaluate(self.window, self.decode(z))
-        self.evaluations += len(z)
-        weighted = sum(v * SAFETY_WEIGHT.get(name, 1.0) for name, v in ev.violations.items())
-        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + weighted))
-        k = int(np.argmin(f))
-        if f[k] < self.best_f:
-            self.best_f, self.best_z = float(f[k]), z[k].copy()
-        return f
-
-
-def start_plans(window: Window, starts: int, rng: np.random.Generator) -> NDArray[np.float64]:
-    """Straight ahead at each UAV's current speed, then uniform random plans: ``(starts, U, H, 2)``."""
-    lo, hi = window.control_bounds()
-    straight = np.zeros_like(lo)
-    straight[..., 0] = np.array([u.speed_mps for u in window.uavs])[:, None]
-    return np.concatenate([np.clip(straight, lo, hi)[None], rng.uniform(lo, hi, (starts - 1, *lo.shape))])
 
 
 def evaluator_specs(n_plans: int = 256) -> list[Spec]:
@@ -131,18 +85,21 @@ def latency(repeats: int, max_uavs: int = 5, default: NelderMeadPlanner | None =
 
 def scipy_multistart(w: Window, starts: NDArray[np.float64], budget: int,
                      initial_step: float = 0.6) -> tuple[float, float, int]:
-    """SciPy's Nelder–Mead from each start plan ``(S, U, H, 2)`` with ``budget // S`` evaluations:
-    (best objective by the evaluator, wall time, evaluations)."""
-    fun = PenalisedObjective(w)
+    """SciPy's Nelder–Mead on the planner's own search objective
+    (:class:`~minlp_track.planning.SearchObjective`) from each start ``(S, n)`` in the planner's
+    variables, with ``budget // S`` evaluations: (best objective by the evaluator, wall time,
+    evaluations)."""
+    enc = ControlEncoding(w)
+    fun = SearchObjective(w, enc)
     per = budget // len(starts)
     t0 = time.perf_counter()
-    for z0 in fun.encode(starts):
-        init = z0 + initial_step * np.vstack([np.zeros(fun.n), np.eye(fun.n)])
+    for z0 in starts:
+        init = z0 + initial_step * np.vstack([np.zeros(enc.n), np.eye(enc.n)])
         scipy.optimize.minimize(lambda z: float(fun(z[None])[0]), z0, method="Nelder-Mead",
                                 options={"maxfev": per, "initial_simplex": init, "adaptive": True,
                                          "xatol": 1e-3, "fatol": 1e-6})
     wall = time.perf_counter() - t0
-    best = evaluate(w, fun.decode(fun.best_z))
+    best = evaluate(w, enc.decode(fun.best_z))
     return float(best.objective[0]), wall, fun.evaluations
 
 
@@ -167,7 +124,7 @@ def quality(repeats: int, windows: Sequence[tuple[int, int]] = QUALITY_WINDOWS,
             res = planner.plan(w, np.random.default_rng(seed))
             ours_t.append(time.perf_counter() - t0)
             ours_f.append(res.objective)
-            starts = start_plans(w, planner.starts, np.random.default_rng(seed))
+            starts = planner.start_points(w, ControlEncoding(w), np.random.default_rng(seed))
             f, t, _ = scipy_multistart(w, starts, planner.max_evaluations, planner.initial_step)
             sp_f.append(f)
             sp_t.append(t)

@@ -96,8 +96,9 @@ def result_from_evaluation(method: str, window: Window, controls: NDArray[np.flo
                       ev.xy[0], evaluations, wall_s, message)
 
 
-class _Encoding:
-    """Map between free variables z (unconstrained) and full control arrays (U, H, 2)."""
+class ControlEncoding:
+    """Map between the search's free variables z (unconstrained) and full control arrays
+    ``(U, H, 2)``: :math:`c = \\ell + (u-\\ell)(1 + \\sin z)/2` of the controls that are not pinned."""
 
     def __init__(self, window: Window) -> None:
         lo, hi = window.control_bounds()
@@ -171,14 +172,13 @@ class NelderMeadPlanner:
         (True, (1, 3, 2), True)
         """
         t0 = time.perf_counter()
-        enc = _Encoding(window)
-        cap = no_information_objective(window) * (1 + 1e-9) + 1e-300
-        counter = _Counter(window, enc, cap)
+        enc = ControlEncoding(window)
+        counter = SearchObjective(window, enc)
         if enc.n == 0:  # everything pinned: nothing to choose
             best = enc.decode(np.zeros(0))
             return result_from_evaluation(self.name, window, best, 1, time.perf_counter() - t0)
 
-        x0 = self._start_points(window, enc, rng)
+        x0 = self.start_points(window, enc, rng)
         n = enc.n
         # random non-degenerate simplices: start + step * columns of a random orthogonal matrix
         q, _ = np.linalg.qr(rng.normal(size=(len(x0), n, n)))
@@ -192,9 +192,11 @@ class NelderMeadPlanner:
         return PlanResult(res.method, res.solution, res.objective, res.violations, res.controls, res.xy,
                           res.evaluations, res.wall_s,
                           "" if res.feasible else "no feasible plan found: least violation returned",
-                          {"starts": float(len(x0)), "no_information_objective": float(cap)})
+                          {"starts": float(len(x0)), "no_information_objective": float(counter.cap)})
 
-    def _start_points(self, window: Window, enc: _Encoding, rng: np.random.Generator) -> NDArray[np.float64]:
+    def start_points(self, window: Window, enc: ControlEncoding, rng: np.random.Generator
+                     ) -> NDArray[np.float64]:
+        """The starts of the module docstring, in z: ``(starts, n)`` (warm start first)."""
         lo, hi = window.control_bounds()
         # start 0: every UAV's shared plan where it has one (feasible for it by recursion),
         # straight ahead at its current speed where not
@@ -230,10 +232,15 @@ SAFETY_WEIGHT = {"(8)-(9) buildings": 1e3, "arcs between samples": 1e3,
                  "terminal loiter circle": 1e3, "area of operations": 1e2}
 
 
-class _Counter:
-    """The penalised objective over z, batched; counts evaluations and keeps the best point seen."""
+class SearchObjective:
+    """The planner's penalised objective over z, batched (module docstring): a feasible plan
+    scores its objective, an infeasible one ``cap (1 + v)``, ``v`` its violations weighted by
+    :data:`SAFETY_WEIGHT` and ``cap`` just above the no-information objective. Counts evaluations
+    and keeps the best point seen."""
 
-    def __init__(self, window: Window, enc: _Encoding, cap: float) -> None:
+    def __init__(self, window: Window, enc: ControlEncoding | None = None, cap: float | None = None) -> None:
+        enc = enc or ControlEncoding(window)
+        cap = no_information_objective(window) * (1 + 1e-9) + 1e-300 if cap is None else cap
         self.window, self.enc, self.cap = window, enc, cap
         self.evaluations = 0
         self.best_f = np.inf
@@ -253,7 +260,7 @@ class _Counter:
 
 
 def _nelder_mead_lockstep(
-    fun: _Counter, x: NDArray[np.float64], f: NDArray[np.float64], budget: int,
+    fun: SearchObjective, x: NDArray[np.float64], f: NDArray[np.float64], budget: int,
     xatol: float, fatol: float,
 ) -> None:
     """Run Nelder–Mead on every simplex ``x (S, n+1, n)`` at once, in place, within ``budget``."""
