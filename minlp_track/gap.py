@@ -97,7 +97,8 @@ class GapReport:
                          gap_cell, f"{m.wall_s:.2f} s",
                          "-" if m.nodes is None else str(m.nodes)))
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-        lines = [head, ""] + ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+        lines = [head, ""] + ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip()
+                              for r in rows]
         gap = self.gap
         lines.append("")
         if self.heuristic.has_plan:

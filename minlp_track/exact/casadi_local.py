@@ -120,15 +120,24 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     if kind == "raised":
         raise payload
     return MethodResult(_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
-                        False, time.perf_counter() - t0, None, "", f"killed after "
+                        False, time.perf_counter() - t0, None, _solver_name(method), f"killed after "
                         f"{hard_limit_s(time_limit_s):.1f} s: it did not stop at its time limit of "
-                        f"{time_limit_s:g} s", None, "")
+                        f"{time_limit_s:g} s", None, _interface())
+
+
+def _solver_name(method: str) -> str:
+    return f"{'Ipopt' if method == 'ipopt' else 'Bonmin'} (bundled with CasADi)"
+
+
+def _interface() -> str:
+    import casadi as ca
+
+    return f"CasADi {ca.CasadiMeta.version()}, model imported from AMPL .nl"
 
 
 def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
                        warm_start: NDArray[np.float64] | None) -> MethodResult:
     """:func:`solve_casadi` in this process (no hard limit)."""
-    import casadi as ca
 
     from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
@@ -140,8 +149,7 @@ def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
     nl, names = _import_nl(model)
     solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
     label = _LABELS[method]
-    version = f"{'Ipopt' if method == 'ipopt' else 'Bonmin'} (bundled with CasADi)"
-    iface = f"CasADi {ca.CasadiMeta.version()}, model imported from AMPL .nl"
+    version, iface = _solver_name(method), _interface()
 
     def row(termination: TerminationCondition, solution: SolutionStatus, message: str,
             objective: float | None = None, value: float | None = None,
