@@ -20,7 +20,19 @@ import numpy as np
 
 from . import geometry
 from .errors import ScenarioError
-from .validation import NONNEGATIVE, POSITIVE, Table
+from .validation import (
+    DT_S,
+    HEADING_DEG,
+    HEIGHT_M,
+    LENGTH_M,
+    PROCESS_NOISE,
+    SEPARATION_M,
+    SIGMA_M,
+    SPEED_MAX_MPS,
+    SPEED_MPS,
+    VELOCITY_STD_MPS,
+    Table,
+)
 
 MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
 
@@ -200,6 +212,13 @@ class Scenario:
 #: negative determinant).
 RANGE_STD_MIN_M = 1e-3
 ANGLE_STD_MIN_DEG = 1e-2
+#: ... and above these (an azimuth noise of 1e6 degrees divided by zero, 360 degrees of elevation
+#: noise left a singular covariance).
+RANGE_STD_MAX_M = 1e5
+ANGLE_STD_MAX_DEG = 45.0
+#: Runs longer than this are refused: the run's records grow with its steps (1e9 steps asked for
+#: 45 GiB).
+RUN_STEPS_MAX = 100_000
 #: Windows longer than this are refused: the evaluator's arrays grow with the horizon (a batch of
 #: plans holds every step's covariances), and 100,000 steps asked for 2.3 TiB. It is 40 times the
 #: paper's horizon.
@@ -208,16 +227,16 @@ HORIZON_STEPS_MAX = 200
 
 def read_radar(t: Table) -> Radar:
     radar = Radar(
-        range_std_m=t.number("range_std_m", lambda x: x >= RANGE_STD_MIN_M,
+        range_std_m=t.number("range_std_m", lambda x: RANGE_STD_MIN_M <= x <= RANGE_STD_MAX_M,
                              f"must be >= {RANGE_STD_MIN_M:g} m (the floor below which the converted "
-                             "covariance loses its digits)"),
-        azimuth_std_deg=t.number("azimuth_std_deg", lambda x: x >= ANGLE_STD_MIN_DEG,
+                             f"covariance loses its digits) and <= {RANGE_STD_MAX_M:g} m"),
+        azimuth_std_deg=t.number("azimuth_std_deg", lambda x: ANGLE_STD_MIN_DEG <= x <= ANGLE_STD_MAX_DEG,
                                  f"must be >= {ANGLE_STD_MIN_DEG:g} degrees (the floor below which the "
-                                 "converted covariance loses its digits)"),
-        elevation_std_deg=t.number("elevation_std_deg", lambda x: x >= ANGLE_STD_MIN_DEG,
+                                 f"converted covariance loses its digits) and <= {ANGLE_STD_MAX_DEG:g}"),
+        elevation_std_deg=t.number("elevation_std_deg", lambda x: ANGLE_STD_MIN_DEG <= x <= ANGLE_STD_MAX_DEG,
                                    f"must be >= {ANGLE_STD_MIN_DEG:g} degrees (the floor below which the "
-                                   "converted covariance loses its digits)"),
-        range_max_m=t.number("range_max_m", *POSITIVE, default=None),
+                                   f"converted covariance loses its digits) and <= {ANGLE_STD_MAX_DEG:g}"),
+        range_max_m=t.number("range_max_m", *LENGTH_M, default=None),
     )
     t.done()
     return radar
@@ -226,17 +245,17 @@ def read_radar(t: Table) -> Radar:
 def _read_uav(t: Table) -> Uav:
     uav = Uav(
         name=t.string("name"),
-        speed_min_mps=t.number("speed_min_mps", *NONNEGATIVE),
-        speed_max_mps=t.number("speed_max_mps", *POSITIVE),
+        speed_min_mps=t.number("speed_min_mps", *SPEED_MPS),
+        speed_max_mps=t.number("speed_max_mps", *SPEED_MAX_MPS),
         heading_change_max_deg=t.number(
             "heading_change_max_deg", lambda x: 0 < x <= 180, "must be in (0, 180] degrees per step"
         ),
-        altitude_m=t.number("altitude_m", *POSITIVE),
-        comm_radius_m=t.number("comm_radius_m", *POSITIVE),
+        altitude_m=t.number("altitude_m", *HEIGHT_M),
+        comm_radius_m=t.number("comm_radius_m", *LENGTH_M),
         radar=read_radar(t.table("radar")),
         start_xy_m=t.point("start_xy_m", default=None),
-        start_heading_deg=t.number("start_heading_deg", default=None),
-        start_speed_mps=t.number("start_speed_mps", *NONNEGATIVE, default=None),
+        start_heading_deg=t.number("start_heading_deg", *HEADING_DEG, default=None),
+        start_speed_mps=t.number("start_speed_mps", *SPEED_MPS, default=None),
     )
     if uav.speed_min_mps > uav.speed_max_mps:
         raise t.fail("speed_min_mps", uav.speed_min_mps,
@@ -325,7 +344,10 @@ def _read_world(t: Table) -> World:
 
 def _read_time(t: Table) -> Time:
     """``[time]``: step ``dt_s`` (s) > 0, ``horizon_steps`` and ``run_steps`` >= 1."""
-    time = Time(t.number("dt_s", *POSITIVE), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
+    time = Time(t.number("dt_s", *DT_S), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
+    if time.run_steps > RUN_STEPS_MAX:
+        raise t.fail("run_steps", time.run_steps, f"must be <= {RUN_STEPS_MAX} (a run's records grow "
+                     "with its steps)")
     if time.horizon_steps > HORIZON_STEPS_MAX:
         raise t.fail("horizon_steps", time.horizon_steps,
                      f"must be <= {HORIZON_STEPS_MAX} (the evaluator's memory grows with the horizon)")
@@ -335,7 +357,7 @@ def _read_time(t: Table) -> Time:
 
 def _read_team(t: Table) -> Team:
     """``[team]``: ``separation_min_m`` (m) >= 0, the ε₁ of (7)."""
-    team = Team(t.number("separation_min_m", *NONNEGATIVE))
+    team = Team(t.number("separation_min_m", *SEPARATION_M))
     t.done()
     return team
 
@@ -347,7 +369,7 @@ def read_building(t: Table) -> Building:
     problem = geometry.footprint_problem(fp)
     if problem is not None:
         raise t.fail("footprint_m", [list(p) for p in fp], problem)
-    building = Building(t.string("name"), fp, t.number("height_m", *POSITIVE))
+    building = Building(t.string("name"), fp, t.number("height_m", *HEIGHT_M))
     t.done()
     return building
 
@@ -369,8 +391,8 @@ def _read_buildings(top: Table, world: World) -> list[Building]:
 
 def _read_target_limits(t: Table) -> TargetLimits:
     """``[target_limits]``: the targets' speed range ``speed_min_mps`` <= ``speed_max_mps`` (m/s)."""
-    limits = TargetLimits(t.number("speed_min_mps", *NONNEGATIVE),
-                          t.number("speed_max_mps", *POSITIVE))
+    limits = TargetLimits(t.number("speed_min_mps", *SPEED_MPS),
+                          t.number("speed_max_mps", *SPEED_MAX_MPS))
     if limits.speed_min_mps > limits.speed_max_mps:
         raise t.fail("speed_min_mps", limits.speed_min_mps, "must be <= speed_max_mps")
     t.done()
@@ -451,7 +473,7 @@ def _check_uav_start(top: Table, i: int, uavs: list[Uav], world: World, time: Ti
 
 def read_importance(t: Table) -> Importance:
     """``[importance]``: the γ of (1) — ``means_m`` (m), ``sigma_m`` (m) > 0 and its ``form``."""
-    importance = Importance(t.points("means_m", 1), t.number("sigma_m", *POSITIVE),
+    importance = Importance(t.points("means_m", 1), t.number("sigma_m", *SIGMA_M),
                             t.string("form", IMPORTANCE_FORMS, default="pdf"))
     t.done()
     return importance
@@ -461,8 +483,8 @@ def _read_tracking(t: Table) -> Tracking:
     """``[tracking]``: the target model's noise, the new tracks' velocity spread, when stale
     tracks are dropped, which determinant is minimised and the fusion rule."""
     tracking = Tracking(
-        process_noise_psd=t.number("process_noise_psd", *POSITIVE),
-        initial_velocity_std_mps=t.number("initial_velocity_std_mps", *POSITIVE),
+        process_noise_psd=t.number("process_noise_psd", *PROCESS_NOISE),
+        initial_velocity_std_mps=t.number("initial_velocity_std_mps", *VELOCITY_STD_MPS),
         drop_after_steps=t.integer("drop_after_steps", 0),
         determinant=t.string("determinant", DETERMINANT_OF, default="position"),
         fusion=t.string("fusion", FUSION_RULES, default="information"),

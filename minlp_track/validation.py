@@ -53,7 +53,7 @@ class Table:
             return None  # type: ignore[return-value]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(name, value, "must be a number")
-        if not math.isfinite(value):
+        if not _finite(value):
             raise self.fail(name, value, "must be finite")
         if check is not None and not check(float(value)):
             raise self.fail(name, value, rule)
@@ -133,11 +133,52 @@ def as_point(value: Any, fail: Callable[[str], Exception]) -> Point:
     if (not isinstance(value, list) or len(value) != 2
             or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value)):
         raise fail("must be a point [x, y] of two numbers in metres")
-    if not all(math.isfinite(c) for c in value):
+    if not all(_finite(c) for c in value):
         raise fail("must be finite")
+    if any(abs(float(c)) > COORDINATE_MAX_M for c in value):
+        raise fail(f"must lie within +-{COORDINATE_MAX_M:g} m of the origin")
     return (float(value[0]), float(value[1]))
+
+
+def _finite(value: int | float) -> bool:
+    """Finite, and representable as a float (a 400-digit integer is neither)."""
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 POSITIVE = (lambda x: x > 0, "must be > 0")
 NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
+
+#: Every coordinate (m) of a point lies within this distance of the origin: beyond it the
+#: squared distances the models form lose their digits.
+COORDINATE_MAX_M = 1e7
+
+
+def between(lo: float, hi: float, unit: str, lo_open: bool = False) -> tuple[Callable[[float], bool], str]:
+    """A ``(check, rule)`` pair for a physical range: ``lo <= x <= hi`` (``lo < x`` if ``lo_open``).
+
+    Upper ends exist because the arithmetic does not: a 1e300 process noise, a 1e-300 importance
+    σ or a 1e308 s step overflow the Kalman recursion or γ into NaN, which would be reported as
+    numbers. Each range is far beyond any physical use.
+    """
+    low = "(" if lo_open else "["
+    return ((lambda x: lo < x <= hi) if lo_open else (lambda x: lo <= x <= hi),
+            f"must be in {low}{lo:g}, {hi:g}] {unit}")
+
+
+#: The ranges of the physical quantities (the same for scenarios and windows).
+DT_S = between(0.0, 3600.0, "s", lo_open=True)
+SPEED_MPS = between(0.0, 1e3, "m/s")
+SPEED_MAX_MPS = between(0.0, 1e3, "m/s", lo_open=True)
+LENGTH_M = between(0.0, 1e7, "m", lo_open=True)
+HEIGHT_M = between(0.0, 1e4, "m", lo_open=True)
+MARGIN_M = between(0.0, 100.0, "m")
+SEPARATION_M = between(0.0, 1e4, "m")
+SIGMA_M = between(1e-2, 1e7, "m")
+PROCESS_NOISE = between(1e-9, 1e6, "m^2/s^3")
+VELOCITY_STD_MPS = between(1e-3, 1e4, "m/s")
+HEADING_DEG = between(-3600.0, 3600.0, "degrees")
+HEADING_RAD = between(-1e4, 1e4, "rad")
 

@@ -61,7 +61,20 @@ from .scenario import (
     read_radar,
 )
 from .tracking import cv_discrete
-from .validation import NONNEGATIVE, POSITIVE, Table, as_point
+from .validation import (
+    COORDINATE_MAX_M,
+    DT_S,
+    HEADING_RAD,
+    HEIGHT_M,
+    LENGTH_M,
+    MARGIN_M,
+    PROCESS_NOISE,
+    SEPARATION_M,
+    SPEED_MAX_MPS,
+    SPEED_MPS,
+    Table,
+    as_point,
+)
 
 __all__ = ["WINDOW_FORMAT", "Window", "WindowFieldError", "WindowFileError", "WindowUav", "load_window",
            "window_from_dict"]
@@ -263,7 +276,7 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
     if fmt != WINDOW_FORMAT:
         raise top.fail("format", fmt, f"expected {WINDOW_FORMAT!r}")
     step = top.integer("step", 0)
-    dt_s = top.number("dt_s", *POSITIVE)
+    dt_s = top.number("dt_s", *DT_S)
     horizon = top.integer("horizon_steps", 1)
     if horizon > HORIZON_STEPS_MAX:
         raise top.fail("horizon_steps", horizon, f"must be <= {HORIZON_STEPS_MAX} (the evaluator's "
@@ -271,43 +284,85 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
     uavs = tuple(_read_uav(t, horizon) for t in top.tables("uavs", 1))
     names = _read_names(top)
     mean = _read_array(top, "track_mean", (len(names), 4))
+    if len(mean) and (np.abs(mean[:, :2]).max() > COORDINATE_MAX_M
+                      or np.abs(mean[:, 2:]).max() > TRACK_VELOCITY_MAX_MPS):
+        raise top.fail("track_mean", mean.tolist(), f"positions must lie within +-{COORDINATE_MAX_M:g} m, "
+                       f"velocities within +-{TRACK_VELOCITY_MAX_MPS:g} m/s")
     cov = _read_covariances(top, len(names))
-    buildings = tuple(read_building(t) for t in top.tables("buildings", 0))
+    buildings = _read_buildings(top)
     area = top.rectangle("area_m", default=None)
     w = Window(
         step=step, dt_s=dt_s, horizon_steps=horizon, uavs=uavs, target_names=names,
         track_mean=mean, track_cov=cov,
-        process_noise_psd=top.number("process_noise_psd", *POSITIVE), buildings=buildings,
+        process_noise_psd=top.number("process_noise_psd", *PROCESS_NOISE), buildings=buildings,
         importance=read_importance(top.table("importance")),
-        separation_min_m=top.number("separation_min_m", *NONNEGATIVE),
+        separation_min_m=top.number("separation_min_m", *SEPARATION_M),
         determinant=top.string("determinant", DETERMINANT_OF),
         los_mode=top.string("los_mode", ("segment", "line")),  # type: ignore[arg-type]
-        los_margin_m=top.number("los_margin_m", *NONNEGATIVE),
-        comm_limited=top.boolean("comm_limited"), arc_substeps=top.integer("arc_substeps", 0),
-        arc_margin_m=top.number("arc_margin_m", *NONNEGATIVE), area_m=area,
+        los_margin_m=top.number("los_margin_m", *MARGIN_M),
+        comm_limited=top.boolean("comm_limited"), arc_substeps=_arc_substeps(top),
+        arc_margin_m=top.number("arc_margin_m", *MARGIN_M), area_m=area,
         terminal_loiter=top.boolean("terminal_loiter", default=True),
         meta=_read_meta(top),
     )
     top.done()
     _check_uav_positions(top, w)
+    if w.n_uavs > 1 and w.separation_min_m >= w.uavs[0].comm_radius_m:
+        raise top.fail("separation_min_m", w.separation_min_m, f"must be below the planning UAV's comms "
+                       f"radius {w.uavs[0].comm_radius_m} m (UAVs out of contact must not collide)")
     return w
 
 
+#: Chords per step of the arc check, at most (each is tested against every building face).
+ARC_SUBSTEPS_MAX = 64
+
+
+def _arc_substeps(top: Table) -> int:
+    n = top.integer("arc_substeps", 0)
+    if n > ARC_SUBSTEPS_MAX:
+        raise top.fail("arc_substeps", n, f"must be <= {ARC_SUBSTEPS_MAX} (4 chords already check a step's "
+                       "arc to 0.2 m)")
+    return n
+
+
+def _read_buildings(top: Table) -> tuple[Building, ...]:
+    """The window's buildings, read with the scenario's rules: unique names, no overlaps."""
+    from .geometry import polygons_overlap
+
+    buildings = tuple(read_building(t) for t in top.tables("buildings", 0))
+    for i, b in enumerate(buildings):
+        for j in range(i):
+            if b.name == buildings[j].name:
+                raise top.fail(f"buildings[{i}].name", b.name, "names must be unique")
+            if polygons_overlap(b.footprint_m, buildings[j].footprint_m):
+                raise top.fail(f"buildings[{i}].footprint_m", [list(p) for p in b.footprint_m],
+                               f"overlaps building {buildings[j].name!r} (buildings[{j}])")
+    return buildings
+
+
 def _read_uav(t: Table, horizon: int) -> WindowUav:
-    speed_min = t.number("speed_min_mps", *NONNEGATIVE)
-    speed_max = t.number("speed_max_mps", *POSITIVE)
+    speed_min = t.number("speed_min_mps", *SPEED_MPS)
+    speed_max = t.number("speed_max_mps", *SPEED_MAX_MPS)
     if speed_min > speed_max:
         raise t.fail("speed_min_mps", speed_min, f"must be <= speed_max_mps = {speed_max}")
     turn = t.number("heading_change_max_rad", lambda x: 0 < x <= np.pi, "must be in (0, pi] rad per step")
-    fixed = _read_controls(t, "fixed_controls", (speed_min, speed_max, turn))
+    limits = (speed_min, speed_max, turn)
+    fixed = _read_controls(t, "fixed_controls", limits)
     if len(fixed) > horizon:
         raise t.fail("fixed_controls", [list(c) for c in fixed], f"more than horizon_steps = {horizon} steps")
-    prior = None if t.raw("prior_controls") is None else _read_controls(t, "prior_controls", None)
+    prior = None if t.raw("prior_controls") is None else _read_controls(t, "prior_controls", limits)
+    if prior is not None and not 1 <= len(prior) <= horizon:
+        raise t.fail("prior_controls", [list(c) for c in prior],
+                     f"must hold 1 to horizon_steps = {horizon} [speed_mps, heading_change_rad] pairs, "
+                     "or null")
+    speed = t.number("speed_mps", *SPEED_MPS)
+    if speed > speed_max * (1 + 1e-9):
+        raise t.fail("speed_mps", speed, f"must be <= speed_max_mps = {speed_max}")
     u = WindowUav(
-        name=t.string("name"), xy_m=t.point("xy_m"), heading_rad=t.number("heading_rad"),
-        speed_mps=t.number("speed_mps", *NONNEGATIVE), speed_min_mps=speed_min, speed_max_mps=speed_max,
-        heading_change_max_rad=turn, altitude_m=t.number("altitude_m", *POSITIVE),
-        comm_radius_m=t.number("comm_radius_m", *POSITIVE), radar=read_radar(t.table("radar")),
+        name=t.string("name"), xy_m=t.point("xy_m"), heading_rad=t.number("heading_rad", *HEADING_RAD),
+        speed_mps=speed, speed_min_mps=speed_min, speed_max_mps=speed_max,
+        heading_change_max_rad=turn, altitude_m=t.number("altitude_m", *HEIGHT_M),
+        comm_radius_m=t.number("comm_radius_m", *LENGTH_M), radar=read_radar(t.table("radar")),
         fixed_controls=fixed, prior_controls=prior,
     )
     t.done()
@@ -346,6 +401,12 @@ def _read_names(top: Table) -> tuple[str, ...]:
     return tuple(names)
 
 
+#: Track means: positions within the coordinate range, velocities below 1e4 m/s; covariances'
+#: variances below (1e7 m)^2.
+TRACK_VELOCITY_MAX_MPS = 1e4
+TRACK_VARIANCE_MAX = 1e14
+
+
 def _read_array(top: Table, name: str, shape: tuple[int, ...]) -> NDArray[np.float64]:
     value = top.raw(name)
     try:
@@ -365,6 +426,10 @@ def _read_covariances(top: Table, n: int) -> NDArray[np.float64]:
     cov = _read_array(top, "track_cov", (n, 4, 4))
     for j in range(n):
         c = cov[j]
+        if np.abs(c).max() > TRACK_VARIANCE_MAX:
+            raise WindowFieldError(f"track_cov[{j}]", c.tolist(),
+                                   f"entries must be <= {TRACK_VARIANCE_MAX:g} (m^2, m^2/s, m^2/s^2)",
+                                   top.source)
         scale = max(1.0, float(np.abs(c).max()))
         if not np.allclose(c, c.T, rtol=1e-9, atol=1e-12 * scale):
             raise WindowFieldError(f"track_cov[{j}]", c.tolist(), "must be symmetric", top.source)

@@ -37,6 +37,12 @@ def _radar(**changes: float) -> Any:
     return mutate
 
 
+def _table(name: str, **changes: Any) -> Any:
+    def mutate(d: dict[str, Any]) -> None:
+        d[name].update(changes)
+    return mutate
+
+
 def _time(**changes: Any) -> Any:
     def mutate(d: dict[str, Any]) -> None:
         d["time"].update(changes)
@@ -58,6 +64,25 @@ BAD = [
     ("no elevation noise", _radar(elevation_std_deg=0.0), "uavs[0].radar.elevation_std_deg",
      "must be >= 0.01"),
     ("long horizon", _time(horizon_steps=100000), "time.horizon_steps", "must be <= 200"),
+    ("long run", _time(run_steps=9223372036854775807), "time.run_steps", "must be <= 100000"),
+    ("huge step", _time(dt_s=1e308), "time.dt_s", "must be in (0, 3600] s"),
+    ("400-digit step", _time(dt_s=10**400), "time.dt_s", "must be finite"),
+    ("huge range noise", _radar(range_std_m=1e300), "uavs[0].radar.range_std_m", "<= 100000 m"),
+    ("huge azimuth noise", _radar(azimuth_std_deg=1e6), "uavs[0].radar.azimuth_std_deg", "<= 45"),
+    ("full-circle elevation noise", _radar(elevation_std_deg=360.0), "uavs[0].radar.elevation_std_deg",
+     "<= 45"),
+    ("high flight", _uav0(altitude_m=1e300), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("spun start", _uav0(start_heading_deg=1e17), "uavs[0].start_heading_deg", "must be in [-3600"),
+    ("tiny importance", _table("importance", sigma_m=1e-300), "importance.sigma_m", "must be in [0.01"),
+    ("huge importance", _table("importance", sigma_m=1e300), "importance.sigma_m", "must be in [0.01"),
+    ("huge process noise", _table("tracking", process_noise_psd=1e300), "tracking.process_noise_psd",
+     "must be in [1e-09"),
+    ("huge new-track spread", _table("tracking", initial_velocity_std_mps=1e200),
+     "tracking.initial_velocity_std_mps", "must be in [0.001"),
+    ("tiny new-track spread", _table("tracking", initial_velocity_std_mps=1e-200),
+     "tracking.initial_velocity_std_mps", "must be in [0.001"),
+    ("far world", _table("world", extent_m=[[-1e308, -1e308], [1e308, 1e308]]), "world.extent_m",
+     "must lie within"),
 ]
 
 

@@ -36,8 +36,8 @@ def _cov(j: int, i: int, k: int, value: float) -> Any:
 
 BAD = [
     ("nan mean", _set("track_mean", [[math.nan, 0, 0, 0]]), "track_mean", "finite"),
-    ("zero sigma", _set("importance.sigma_m", 0.0), "importance.sigma_m", "must be > 0"),
-    ("negative dt", _set("dt_s", -1.0), "dt_s", "must be > 0"),
+    ("zero sigma", _set("importance.sigma_m", 0.0), "importance.sigma_m", "must be in [0.01, 1e+07] m"),
+    ("negative dt", _set("dt_s", -1.0), "dt_s", "must be in (0, 3600] s"),
     ("negative variance", _cov(0, 0, 0, -5.0), "track_cov[0]", "positive definite"),
     ("asymmetric covariance", _cov(0, 0, 1, 3.0), "track_cov[0]", "symmetric"),
     ("clockwise footprint", _set("buildings.0.footprint_m", [[0, 0], [0, 10], [10, 10], [10, 0]]),
@@ -52,6 +52,19 @@ BAD = [
     ("fixed control too fast", _set("uavs.0.fixed_controls", [[1000.0, 0.0]]), "uavs[0].fixed_controls[0]",
      "outside the UAV's limits"),
     ("string step", _set("step", "five"), "step", "must be an integer"),
+    # values whose arithmetic overflowed into NaN, once printed as a feasible plan and a
+    # certified infeasibility
+    ("tiny sigma", _set("importance.sigma_m", 1e-300), "importance.sigma_m", "must be in [0.01"),
+    ("huge mean", _set("track_mean", [[1e300, 0, 0, 0]]), "track_mean", "positions must lie within"),
+    ("huge variance", _cov(0, 0, 0, 1e300), "track_cov[0]", "entries must be <="),
+    ("huge process noise", _set("process_noise_psd", 1e300), "process_noise_psd", "must be in [1e-09"),
+    ("huge heading", _set("uavs.0.heading_rad", 1e308), "uavs[0].heading_rad", "must be in [-10000"),
+    ("400-digit step length", _set("dt_s", 10**400), "dt_s", "must be finite"),
+    ("huge arc check", _set("arc_substeps", 1000000), "arc_substeps", "must be <= 64"),
+    ("long prior plan", _set("uavs.0.prior_controls", [[30.0, 0.0]] * 50), "uavs[0].prior_controls",
+     "must hold 1 to horizon_steps"),
+    ("empty prior plan", _set("uavs.0.prior_controls", []), "uavs[0].prior_controls", "must hold 1"),
+    ("too fast now", _set("uavs.0.speed_mps", 500.0), "uavs[0].speed_mps", "must be <= speed_max_mps"),
 ]
 
 
@@ -71,6 +84,16 @@ def test_a_bad_window_field_is_refused_naming_its_key(window_dict, mutate, key, 
         window_from_dict(d, "w.json")
     assert exc_info.value.key == key and rule in exc_info.value.rule
     assert str(exc_info.value).startswith(f"w.json: {key} = ")
+
+
+def test_duplicate_or_overlapping_buildings_are_refused(window_dict):
+    same_name = {"name": "B", "footprint_m": [[20, 0], [30, 0], [30, 10], [20, 10]], "height_m": 9.0}
+    overlapping = {"name": "C", "footprint_m": [[5, 5], [15, 5], [15, 15], [5, 15]], "height_m": 9.0}
+    for second, rule in ((same_name, "names must be unique"), (overlapping, "overlaps building 'B'")):
+        d = json.loads(json.dumps(window_dict))
+        d["buildings"].append(second)
+        with pytest.raises(WindowFieldError, match=rule):
+            window_from_dict(d)
 
 
 def test_a_top_level_list_is_not_a_window(tmp_path):

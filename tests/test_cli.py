@@ -31,7 +31,7 @@ def test_bad_scenario_file_gives_one_clear_line(tmp_path: Path, capsys):
     bad.write_text(default_scenario_text().replace("height_m = 150.0", "height_m = -150.0", 1))
     assert main(["scenario", "--scenario", str(bad)]) == 2
     err = capsys.readouterr().err
-    assert "buildings[0].height_m = -150.0: must be > 0" in err
+    assert "buildings[0].height_m = -150.0: must be in (0, 10000] m" in err
     assert "Traceback" not in err
 
 

@@ -83,7 +83,7 @@ CASES = [
      "buildings[0].footprint_m", "counter-clockwise"),
     (_set("targets[2].speed_mps", -1.0), "targets[2].speed_mps", "speeds must be >= 0"),
     (_set("targets[2].speed_mps", 20.0), "targets[2].speed_mps", "target_limits"),
-    (_set("uavs[0].speed_min_mps", -5.0), "uavs[0].speed_min_mps", "must be >= 0"),
+    (_set("uavs[0].speed_min_mps", -5.0), "uavs[0].speed_min_mps", "must be in [0, 1000] m/s"),
     (_set("uavs[0].speed_min_mps", 40.0), "uavs[0].speed_min_mps", "<= speed_max_mps"),
     (_set("uavs[1].start_xy_m", [120.0, 200.0]), "uavs[1].start_xy_m",
      "starts inside building 'B1'"),
@@ -95,7 +95,7 @@ CASES = [
     (_set("time.dt_s", _DELETE), "time.dt_s", "required"),
     (_set("buildings[0].height_m", "150"), "buildings[0].height_m", "must be a number"),
     (_set("buildings[0].height_m", True), "buildings[0].height_m", "must be a number"),
-    (_set("buildings[0].height_m", -1.0), "buildings[0].height_m", "must be > 0"),
+    (_set("buildings[0].height_m", -1.0), "buildings[0].height_m", "must be in (0, 10000] m"),
     (_set("time.horizon_steps", 5.0), "time.horizon_steps", "must be an integer"),
     (_set("time.horizon_steps", 0), "time.horizon_steps", "must be >= 1"),
     (_set("uavs[0].heading_change_max_deg", 0.0), "uavs[0].heading_change_max_deg", "(0, 180]"),
@@ -139,7 +139,7 @@ def test_error_message_shows_the_value(build_scenario):
 def test_load_names_the_file(tmp_path: Path):
     bad = tmp_path / "bad.toml"
     bad.write_text(default_scenario_text().replace("dt_s = 1.0", "dt_s = -1.0"))
-    with pytest.raises(ScenarioError, match=r"bad\.toml: time\.dt_s = -1\.0: must be > 0"):
+    with pytest.raises(ScenarioError, match=r"bad\.toml: time\.dt_s = -1\.0: must be in \(0, 3600\] s"):
         load_scenario(bad)
 
 
