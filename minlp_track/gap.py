@@ -18,7 +18,7 @@ from .exact.information_bound import BoundResult, information_bound
 from .exact.results import MethodResult, from_plan, relative_gap
 from .exact.scip import solve_scip
 from .fileio import atomic_path
-from .objective import no_information_objective
+from .objective import check_window_numbers, no_information_objective
 from .planning import NelderMeadPlanner
 from .status import SolutionStatus, TerminationCondition
 from .window import Window
@@ -170,6 +170,7 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     ``gap_tol``, or after ``node_limit`` boxes: a bound that does not depend on the machine's
     speed), SCIP (optional) and the CasADi local solves (optional). Each exact method gets
     ``time_limit_s`` and the heuristic's plan as its start."""
+    check_window_numbers(window)
     say = progress or (lambda _: None)
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
@@ -191,7 +192,7 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
         rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit,
                                      progress=report)[0])
         if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is
-            say("interrupted: the remaining methods are skipped")
+            say("  interrupted: the remaining methods are skipped")
             return GapReport(window, refute_contradicted(tuple(rows)))
     if scip:
         say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")

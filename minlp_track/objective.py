@@ -98,7 +98,10 @@ class Evaluation:
 
     @property
     def feasible(self) -> NDArray[np.bool_]:
-        return np.all([v <= FEASIBILITY_TOL for v in self.violations.values()], axis=0)
+        """Every violation within :data:`FEASIBILITY_TOL`, and a finite objective (a plan whose
+        numbers overflowed is no plan)."""
+        ok = np.all([v <= FEASIBILITY_TOL for v in self.violations.values()], axis=0)
+        return ok & np.isfinite(self.objective)
 
 
 def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64], bool]:
@@ -216,6 +219,17 @@ def no_information_objective(window: Window) -> float:
     information only shrinks covariances (Loewner order) and γ does not depend on the plan."""
     zero = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
     return float(objective_from_cov(window, propagate(window, zero))[0][0])
+
+
+def check_window_numbers(window: Window) -> float:
+    """The no-information objective, or a ValueError if the window's numbers overflow (then no
+    objective, bound or certificate computed from it would mean anything)."""
+    with np.errstate(all="ignore"):  # an overflow is what this looks for
+        value = no_information_objective(window)
+    if not np.isfinite(value):
+        raise ValueError(f"the window's objective overflows (no-information objective = {value}): check its "
+                         "importance sigma, track covariances, process noise and step length")
+    return value
 
 
 def _with_altitude(window: Window, xy: NDArray[np.float64]) -> NDArray[np.float64]:

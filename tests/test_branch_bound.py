@@ -175,7 +175,7 @@ def test_time_limit_returns_what_it_had(scenario, monkeypatch):
 def test_node_and_memory_limits_say_so(scenario):
     w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
     res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
-    assert res.termination == "node limit" and 100 <= res.nodes < 100 + 64  # whole batches
+    assert res.termination == "node limit" and res.nodes == 100  # the limit exactly, not whole batches
     again, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
     assert (again.bound, again.objective, again.nodes) == (res.bound, res.objective, res.nodes)
     res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_open=500)

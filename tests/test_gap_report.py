@@ -60,3 +60,23 @@ def test_the_table_says_infeasible_instead_of_printing_a_gap(tiny):
     data = rep.to_json_dict()
     assert data["gap"] is None and data["heuristic_feasible"] is False
     json.dumps(data, allow_nan=False)
+
+
+def test_a_window_whose_numbers_overflow_is_refused_before_any_work(tiny):
+    from dataclasses import replace
+
+    import pytest
+
+    from minlp_track.exact.branch_bound import branch_and_bound
+    from minlp_track.gap import run_gap
+    from minlp_track.objective import evaluate
+
+    broken = replace(tiny, process_noise_psd=1e300)  # past the validated range: NaN covariances
+    with pytest.raises(ValueError, match="objective overflows"):
+        run_gap(broken, scip=False)
+    with pytest.raises(ValueError, match="objective overflows"):
+        branch_and_bound(broken, max_nodes=10)
+    lo, hi = broken.control_bounds()
+    with np.errstate(all="ignore"):
+        ev = evaluate(broken, (lo + hi) / 2)
+    assert not np.isfinite(ev.objective[0]) and not ev.feasible[0]  # a NaN plan is no plan

@@ -86,7 +86,14 @@ from numpy.typing import NDArray
 
 from ..dynamics import grown_buildings, loiter_centres, sinc
 from ..geometry import footprint_distances
-from ..objective import FEASIBILITY_TOL, evaluate, objective_from_cov, objective_values, propagate
+from ..objective import (
+    FEASIBILITY_TOL,
+    check_window_numbers,
+    evaluate,
+    objective_from_cov,
+    objective_values,
+    propagate,
+)
 from ..scenario import Building, Radar
 from ..sensing import RHO2_FLOOR_M2
 from ..window import Window
@@ -510,6 +517,7 @@ def branch_and_bound(
     True
     """
     t0 = time.perf_counter()
+    check_window_numbers(window)
     ctx = BoxContext.of(window)
     lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
     incumbent = _Incumbent(window, warm_start)
@@ -536,7 +544,8 @@ def branch_and_bound(
             if stop is not None:
                 termination = stop
                 break
-            take, take_lb = boxes.take(batch, incumbent.f)
+            room = batch if max_nodes is None else min(batch, max_nodes - nodes)  # the limit exactly
+            take, take_lb = boxes.take(room, incumbent.f)
             if not take:
                 continue
             nodes += len(take)
