@@ -14,9 +14,12 @@ import numpy as np
 
 from . import __version__
 from .errors import ScenarioError
-from .scenario import Scenario, default_scenario, load_scenario
+from .scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, Scenario, default_scenario, load_scenario
 from .status import SolutionStatus
 from .window import Window, WindowFileError
+
+#: The exact planner's time limit per plan when --exact-time-limit is not given (s).
+EXACT_TIME_LIMIT_S = 10.0
 
 
 class CliError(Exception):
@@ -38,14 +41,43 @@ def _output_path(value: str, option: str, suffixes: tuple[str, ...] = ()) -> Pat
     parent = p.parent if str(p.parent) else Path(".")
     if not parent.is_dir():
         raise CliError(f"{option} {value}: directory {parent} does not exist")
-    if not os.access(parent, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
+    _check_writable_dir(parent, f"{option} {value}")
+    if p.exists() and not os.access(p, os.W_OK):
         raise CliError(f"{option} {value}: not writable")
     return p
+
+
+def _check_writable_dir(folder: Path, what: str) -> None:
+    """Create and remove a file in ``folder``: the only test that also holds for root and for
+    file systems that refuse files whatever the permission bits say (``/proc``)."""
+    import tempfile
+
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".minlp-track-check-"):
+            pass
+    except OSError as exc:
+        raise CliError(f"{what}: cannot write there ({exc.strerror or exc})") from None
+
+
+def _distinct_paths(inputs: dict[str, str | None], outputs: dict[str, str | None]) -> None:
+    """No output may overwrite an input or another output."""
+    seen: dict[Path, str] = {}
+    for option, value in [*inputs.items(), *outputs.items()]:
+        if value is None:
+            continue
+        key = Path(value).resolve()
+        if key in seen:
+            kind = "an input" if seen[key] in inputs else "another output"
+            raise CliError(f"{option} {value}: the same file as {seen[key]} ({kind}); "
+                           "it would be overwritten")
+        seen[key] = option
 
 
 def _input_file(value: str, option: str) -> Path:
     """An input file checked before any work starts."""
     p = Path(value)
+    if p.is_dir():
+        raise CliError(f"{option} {value}: is a directory, expected a file")
     if not p.is_file():
         raise CliError(f"{option} {value}: no such file")
     if not os.access(p, os.R_OK):
@@ -69,9 +101,14 @@ def _checked_number(name: str, check: Callable[[float], bool], rule: str,
     return parse
 
 
+#: The longest time limit accepted (SCIP refuses more than 1e20 s; no run here needs a year).
+TIME_LIMIT_MAX_S = 3.2e7
+
+
 def _positive_seconds(name: str) -> Callable[[str], float]:
-    """A finite number of seconds > 0 (nan and inf would never stop)."""
-    return _checked_number(name, lambda v: v > 0, "must be a finite number of seconds > 0",
+    """A finite number of seconds > 0 (nan and inf would never stop), at most a year."""
+    return _checked_number(name, lambda v: 0 < v <= TIME_LIMIT_MAX_S,
+                           f"must be a finite number of seconds > 0 and <= {TIME_LIMIT_MAX_S:g}",
                            "a number of seconds")
 
 
@@ -145,8 +182,9 @@ def scenario_summary(sc: Scenario) -> str:
 
 
 def cmd_scenario(args: argparse.Namespace) -> int:
+    _distinct_paths({"--scenario": args.scenario}, {"--plot": args.plot})
     sc = _scenario(args.scenario)
-    plot = _output_path(args.plot, "--plot", PICTURE_SUFFIXES) if args.plot else None
+    plot = _output_path(args.plot, "--plot", PICTURE_SUFFIXES) if args.plot is not None else None
     print(scenario_summary(sc))
     if plot is not None:
         from .dynamics import initial_uav_states
@@ -158,8 +196,10 @@ def cmd_scenario(args: argparse.Namespace) -> int:
     return 0
 
 
-def _int_at_least(name: str, minimum: int) -> Callable[[str], int]:
-    """An argparse type: an integer >= ``minimum``; the error names the option and the value."""
+def _int_at_least(name: str, minimum: int, maximum: int | None = None,
+                  why: str = "") -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum`` (and <= ``maximum``, for the reason ``why``);
+    the error names the option and the value."""
 
     def parse(text: str) -> int:
         try:
@@ -168,9 +208,23 @@ def _int_at_least(name: str, minimum: int) -> Callable[[str], int]:
             raise argparse.ArgumentTypeError(f"{name} {text!r}: must be an integer") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"{name} {text!r}: must be >= {minimum}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: must be <= {maximum}{why}")
         return value
 
     return parse
+
+
+def _horizon(name: str = "--horizon") -> Callable[[str], int]:
+    return _int_at_least(name, 1, HORIZON_STEPS_MAX, " (the evaluator's memory grows with the horizon)")
+
+
+def _steps(name: str, minimum: int = 0) -> Callable[[str], int]:
+    return _int_at_least(name, minimum, RUN_STEPS_MAX, " (a run's records grow with its steps)")
+
+
+def _seed() -> Callable[[str], int]:
+    return _int_at_least("--seed", 0)
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -179,12 +233,16 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .planning import NelderMeadPlanner
     from .simulation import LoopOptions, check_contact_margin, simulate
 
+    _distinct_paths({"--scenario": args.scenario},
+                    {"--plot": args.plot, "--animate": args.animate, "--json": args.json})
+    if args.planner == "heuristic" and args.exact_time_limit is not None:
+        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
     sc = _scenario(args.scenario)
     if args.uavs > len(sc.uavs):
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
     outputs = {opt: _output_path(v, opt, suffixes) for opt, v, suffixes in
                (("--plot", args.plot, PICTURE_SUFFIXES), ("--animate", args.animate, (".gif",)),
-                ("--json", args.json, ())) if v}
+                ("--json", args.json, ())) if v is not None}
     steps = args.steps if args.steps is not None else sc.time.run_steps
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
@@ -192,7 +250,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.planner != "heuristic":
         from .exact.planner import ExactPlanner
 
-        planner = ExactPlanner(args.planner, args.exact_time_limit, heuristic=planner)
+        planner = ExactPlanner(args.planner, args.exact_time_limit or EXACT_TIME_LIMIT_S, heuristic=planner)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
@@ -205,7 +263,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     print(f"plans: {plans}, infeasible {infeasible}, median planning time "
           f"{np.median(run.plan_wall_s) * 1e3 if plans else 0.0:.0f} ms; "
           f"building entries {run.building_entries}; min separation "
-          f"{run.min_separation_m if math.isfinite(run.min_separation_m) else float('nan'):.1f} m")
+          + (f"{run.min_separation_m:.1f} m" if math.isfinite(run.min_separation_m) else "- (one UAV)"))
     for j, name in enumerate(run.target_names):
         held = np.flatnonzero(~np.isnan(run.min_det[j]))
         first = f"first tracked at step {held[0]}" if held.size else "never tracked"
@@ -236,7 +294,8 @@ def cmd_window(args: argparse.Namespace) -> int:
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
     if args.uav > args.uavs:
         raise CliError(f"--uav {args.uav}: must be <= --uavs {args.uavs}")
-    out = _output_path(args.out, "--out")
+    _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
+    out = _output_path(args.out, "--out", (".json",))
     planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
     say = _Progress()
     say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
@@ -252,14 +311,27 @@ def cmd_window(args: argparse.Namespace) -> int:
 
 def cmd_gap(args: argparse.Namespace) -> int:
     from .errors import SolverMissingError
-    from .exact.options import read_scip_settings
+    from .exact.options import check_scip_settings, read_scip_settings
     from .gap import run_gap
     from .status import TerminationCondition
 
-    json_out = _output_path(args.json, "--json") if args.json else None
+    _distinct_paths({"--window": args.window, "--scenario": args.scenario,
+                     "--scip-settings": args.scip_settings}, {"--json": args.json})
+    if args.no_branch_bound:
+        given = [f"--{k.replace('_', '-')}" for k in ("node_limit", "gap_tol")
+                 if getattr(args, k) is not None]
+        if given:
+            raise CliError(f"{', '.join(given)}: set the branch and bound, which --no-branch-bound "
+                           "switches off")
+    if args.no_scip and args.scip_settings is not None:
+        raise CliError("--scip-settings: set SCIP, which --no-scip switches off")
+    gap_tol = 0.01 if args.gap_tol is None else args.gap_tol
+    json_out = _output_path(args.json, "--json") if args.json is not None else None
     try:
         settings = read_scip_settings(_input_file(args.scip_settings, "--scip-settings")
-                                      if args.scip_settings else None)
+                                      if args.scip_settings is not None else None)
+        if not args.no_scip:
+            check_scip_settings(settings, args.scip_settings or "<built-in scip.set>")
     except ValueError as exc:
         raise CliError(str(exc)) from None
     say = _Progress()
@@ -268,7 +340,7 @@ def cmd_gap(args: argparse.Namespace) -> int:
         report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
                          progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
                          scip_settings=settings, casadi=args.casadi,
-                         branch_bound=not args.no_branch_bound, gap_tol=args.gap_tol,
+                         branch_bound=not args.no_branch_bound, gap_tol=gap_tol,
                          node_limit=args.node_limit)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
@@ -295,7 +367,7 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
 
     say = say or _Progress()
     chosen = [f"--{k}" for k in ("horizon", "uavs", "step", "scenario") if getattr(args, k) is not None]
-    if args.window:
+    if args.window is not None:
         if chosen:
             raise CliError(f"--window {args.window}: cannot be combined with {', '.join(chosen)} "
                            "(the saved window fixes them)")
@@ -328,20 +400,27 @@ def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0)
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from .export import export_window
+    from .export import check_instance_name, check_table, export_window
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise CliError(f"--out {args.out}: is a file, expected a directory")
-    if not out.exists():
-        if not (out.parent if str(out.parent) else Path(".")).is_dir():
-            raise CliError(f"--out {args.out}: its parent directory does not exist")
-        out.mkdir()
-    if not os.access(out, os.W_OK):
-        raise CliError(f"--out {args.out}: not writable")
+    if not (out.parent if str(out.parent) else Path(".")).is_dir():
+        raise CliError(f"--out {args.out}: its parent directory does not exist")
+    try:
+        if args.name is not None:
+            check_instance_name(args.name)
+        if out.is_dir():
+            check_table(out)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    if args.window is not None:
+        _input_file(args.window, "--window")  # before the folder is made
     win = _window_from_args(args)
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
+    out.mkdir(exist_ok=True)
+    _check_writable_dir(out, f"--out {args.out}")
     try:
         row = export_window(win, name, out, args.seed, args.time_limit)
     except ValueError as exc:
@@ -359,6 +438,9 @@ def _uav_counts(text: str) -> tuple[int, ...]:
         out: list[int] = []
         for part in text.split(","):
             lo, _, hi = part.partition("-")
+            if hi and int(hi) < int(lo):
+                raise argparse.ArgumentTypeError(f"--uavs {text!r}: the range {part} runs backwards "
+                                                 f"(write {hi}-{lo})")
             out.extend(range(int(lo), int(hi) + 1) if hi else [int(lo)])
     except ValueError:
         raise argparse.ArgumentTypeError(
@@ -374,16 +456,19 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     from .experiment import ExperimentSpec, run_experiment
     from .scenario import default_scenario_text
 
-    if args.scenario:
-        text = Path(args.scenario).read_text(encoding="utf-8") if Path(args.scenario).is_file() else ""
+    _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
+    if args.planner == "heuristic" and args.exact_time_limit is not None:
+        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
+    if args.scenario is not None:
         sc = load_scenario(args.scenario)
+        text = Path(args.scenario).read_text(encoding="utf-8")
     else:
         text, sc = default_scenario_text(), default_scenario()
-    out = _output_path(args.out, "--out")
+    out = _output_path(args.out, "--out", (".nc",))
     try:
         steps = args.steps if args.steps is not None else sc.time.run_steps
         spec = ExperimentSpec(args.uavs, args.runs, steps, args.seed, args.planner, args.starts,
-                              args.evaluations, args.exact_time_limit, args.horizon)
+                              args.evaluations, args.exact_time_limit or EXACT_TIME_LIMIT_S, args.horizon)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     bar = tqdm(total=len(spec.uav_counts) * spec.runs, desc="experiment runs", unit="run")
@@ -394,7 +479,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
 
     try:
         ds = run_experiment(sc, text, spec, out, args.workers, args.scheduler, progress)
-    except (ValueError, RuntimeError) as exc:
+    except (ValueError, RuntimeError, OSError) as exc:
         raise CliError(str(exc)) from None
     finally:
         bar.close()
@@ -408,13 +493,21 @@ def cmd_experiment(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
+    from .experiment import check_results_file
     from .plots import save_experiment_figures
 
-    src = Path(args.results)
-    if not src.is_file():
-        raise CliError(f"{args.results}: no such results file")
+    src = _input_file(args.results, "results")
+    try:
+        check_results_file(src)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {args.out}: is a file, expected a directory")
+    if not (out.parent if str(out.parent) else Path(".")).is_dir():
+        raise CliError(f"--out {args.out}: its parent directory does not exist")
+    out.mkdir(exist_ok=True)
+    _check_writable_dir(out, f"--out {args.out}")
     for path in save_experiment_figures(src, out):
         print(f"wrote {path}")
     return 0
@@ -422,11 +515,11 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
     """The options that choose a window (see :func:`_window_from_args`)."""
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default 5)")
+    p.add_argument("--horizon", type=_horizon(), help="horizon H (default 5)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
     p.add_argument("--uavs", type=_int_at_least("--uavs", 1), help="UAVs in the run (default 1)")
-    p.add_argument("--step", type=_int_at_least("--step", 0), help="step of the window (default 5)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run and the heuristic (default 0)")
+    p.add_argument("--step", type=_steps("--step"), help="step of the window (default 5)")
+    p.add_argument("--seed", type=_seed(), default=0, help="seed of the run and the heuristic (default 0)")
     p.add_argument("--window", metavar="FILE.json", help=f"{verb} this saved window instead")
 
 
@@ -445,21 +538,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("simulate", help="run the decentralized receding-horizon closed loop")
     p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="number of UAVs (default 1)")
-    p.add_argument("--steps", type=_int_at_least("--steps", 0),
+    p.add_argument("--steps", type=_steps("--steps"),
                    help="steps (default: the scenario's run_steps)")
-    p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
+    p.add_argument("--seed", type=_seed(), default=0, help="seed of every random draw (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1),
+    p.add_argument("--horizon", type=_horizon(),
                    help="planning horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
                    help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget per plan")
     p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic",
                    help="scip / bnb: SCIP or the branch and bound on the controls (to a 1 %% gap), "
                         "warm-started with the heuristic, the better plan flown")
-    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=10.0,
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
                    help="time limit per plan of --planner scip / bnb (default 10 s)")
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
@@ -469,17 +562,17 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("window", help="run the loop to a step and save one UAV's planning window (JSON)")
     p.add_argument("--uavs", type=_int_at_least("--uavs", 1), default=1, help="UAVs in the run (default 1)")
-    p.add_argument("--step", type=_int_at_least("--step", 0), default=5,
+    p.add_argument("--step", type=_steps("--step"), default=5,
                    help="step of the window (default 5)")
     p.add_argument("--uav", type=_int_at_least("--uav", 1), default=1,
                    help="whose window, 1-based (default 1)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run (default 0)")
+    p.add_argument("--seed", type=_seed(), default=0, help="seed of the run (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
+    p.add_argument("--horizon", type=_horizon(), help="horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
                    help="Nelder-Mead starts of the plans before it")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget of the plans before it")
     p.add_argument("--out", metavar="FILE.json", required=True, help="where to write the window")
     p.set_defaults(func=cmd_window)
@@ -488,7 +581,7 @@ def build_parser() -> argparse.ArgumentParser:
     _window_arguments(p, "solve")
     p.add_argument("--time-limit", type=_positive_seconds("--time-limit"), default=60.0,
                    help="time limit in s of each exact method (default 60)")
-    p.add_argument("--gap-tol", type=_fraction("--gap-tol"), default=0.01,
+    p.add_argument("--gap-tol", type=_fraction("--gap-tol"), default=None,
                    help="branch and bound stops at this certified relative gap (default 0.01)")
     p.add_argument("--node-limit", type=_int_at_least("--node-limit", 1), default=None,
                    help="branch and bound stops after this many boxes: a bound that does not "
@@ -515,19 +608,19 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("experiment", help="the paper's experiment: runs x UAV counts, results as NetCDF")
     p.add_argument("--uavs", type=_uav_counts, default=(1, 2, 3, 4, 5), help="UAV counts, e.g. 1-5 (default)")
-    p.add_argument("--runs", type=_int_at_least("--runs", 1), default=10,
+    p.add_argument("--runs", type=_int_at_least("--runs", 1, 10_000), default=10,
                    help="runs per UAV count (default 10)")
-    p.add_argument("--steps", type=_int_at_least("--steps", 1), help="steps per run (default: scenario)")
-    p.add_argument("--seed", type=int, default=0, help="root seed (default 0)")
+    p.add_argument("--steps", type=_steps("--steps", 1), help="steps per run (default: scenario)")
+    p.add_argument("--seed", type=_seed(), default=0, help="root seed (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
     p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1), default=8,
+    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
                    help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1), default=1200,
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget per plan")
-    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=10.0,
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
                    help="s per plan (--planner scip / bnb)")
-    p.add_argument("--horizon", type=_int_at_least("--horizon", 1), help="horizon H (default: scenario)")
+    p.add_argument("--horizon", type=_horizon(), help="horizon H (default: scenario)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_int_at_least("--workers", 1),
                        help="local Dask cluster of N workers")

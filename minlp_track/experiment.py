@@ -214,6 +214,33 @@ def _save(ds: Any, path: Path) -> None:
         out.to_netcdf(tmp, engine="scipy")
 
 
+#: Attributes every results file of :func:`run_experiment` carries.
+RESULTS_ATTRS = ("spec", "scenario_toml")
+
+
+def _open_results(path: Path) -> Any:
+    """An experiment's results file, loaded; a ValueError naming the file if it is none."""
+    import xarray as xr
+
+    try:
+        with xr.open_dataset(path, engine="scipy") as src:
+            ds = src.load()
+    except Exception as exc:  # xarray/scipy raise many kinds for a file that is not NetCDF 3
+        raise ValueError(f"{path}: not an experiment results file (NetCDF written by minlp-track "
+                         f"experiment): {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+                         ) from None
+    missing = [a for a in RESULTS_ATTRS if a not in ds.attrs]
+    if missing:
+        raise ValueError(f"{path}: a NetCDF file, but not one of minlp-track experiment (no "
+                         f"{', '.join(missing)} attribute)")
+    return ds
+
+
+def check_results_file(path: str | Path) -> None:
+    """Raise a ValueError naming ``path`` unless it is an experiment's results file."""
+    _open_results(Path(path))
+
+
 def run_experiment(
     scenario: Scenario, scenario_toml: str, spec: ExperimentSpec, out: str | Path,
     workers: int | None = None, scheduler: str | None = None,
@@ -225,15 +252,13 @@ def run_experiment(
     fails is recorded with its error and the sweep goes on. With ``workers`` (a local Dask
     cluster) or ``scheduler`` (an existing Dask scheduler's address) runs go in parallel.
     """
-    import xarray as xr
 
     path = Path(out)
     if max(spec.uav_counts) > len(scenario.uavs):
         raise ValueError(f"uav_counts = {spec.uav_counts!r}: the scenario defines {len(scenario.uavs)} UAVs")
     remove_stale_temporaries(path)  # left by a killed write of an earlier sweep into this file
     if path.exists():
-        with xr.open_dataset(path, engine="scipy") as old:
-            ds = old.load()
+        ds = _open_results(path)
         if ds.attrs.get("spec") != spec.to_json() or ds.attrs.get("scenario_toml") != scenario_toml:
             raise ValueError(f"{path}: holds an experiment with another spec or scenario; "
                              "choose another --out or delete the file")

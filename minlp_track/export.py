@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import io
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -22,6 +23,7 @@ from .exact.formulations.pyomo_literal import FormulationOptions, build_model
 from .exact.information_bound import information_bound
 from .fileio import atomic_files, atomic_path
 from .planning import NelderMeadPlanner
+from .status import TerminationCondition
 from .window import Window
 
 TABLE = "bounds.csv"
@@ -47,8 +49,8 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     out = Path(out_dir)
     if not out.is_dir():
         raise FileNotFoundError(f"{out}: directory does not exist")
-    if not name or any(c in name for c in "/\\ ,"):
-        raise ValueError(f"name = {name!r}: use letters, digits, '-', '_' and '.' only")
+    check_instance_name(name)
+    check_table(out)
     window_file = out / f"{name}.window.json"
     same_instance = window_file.is_file() and _window_text(window_file) == _window_text(window)
     model = build_model(window, FormulationOptions(los=window.los_mode))
@@ -100,7 +102,35 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     writer.writerows(rows)
     with atomic_path(table) as tmp:
         tmp.write_text(buf.getvalue(), encoding="utf-8")
+    if bb.termination is TerminationCondition.INTERRUPTED:  # the row holds a valid bound; stop here
+        raise KeyboardInterrupt
     return row
+
+
+_NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")
+
+
+def check_instance_name(name: str) -> None:
+    """An instance name is letters, digits, ``-``, ``_`` and ``.``, not starting with ``.``
+    (it names files: ``NAME.nl``, ``NAME.col``, ...)."""
+    if not _NAME.fullmatch(name or ""):
+        raise ValueError(f"name = {name!r}: use letters, digits, '-', '_' and '.' only (not first)")
+
+
+def check_table(out_dir: str | Path) -> None:
+    """The bounds table in ``out_dir``, if there is one, is a table this module wrote (checked
+    before any file is written beside it)."""
+    table = Path(out_dir) / TABLE
+    if not table.exists():
+        return
+    try:
+        with table.open(newline="", encoding="utf-8") as fh:
+            header = next(csv.reader(fh), [])
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ValueError(f"{table}: not a bounds table this tool can read ({exc})") from None
+    if "instance" not in header or not set(header) <= set(COLUMNS):
+        raise ValueError(f"{table}: not a bounds table of minlp-track (columns {header}); move it or "
+                         "choose another --out")
 
 
 def _window_text(source: Window | Path) -> str:
@@ -120,12 +150,19 @@ def _value(text: str | None) -> float | None:
 
 def merge_rows(old: dict[str, str], new: dict[str, str]) -> dict[str, str]:
     """The better of two table rows of one instance: the lower primal (a plan's value: lower is
-    better) and the higher certified dual, each with its own source and date."""
+    better) and the higher certified dual, each with its own source — unless the recorded dual
+    lies above the merged primal (then it was no bound, and is dropped)."""
     out = dict(new)
     p_old, p_new = _value(old.get("primal")), _value(new.get("primal"))
     if p_old is not None and (p_new is None or p_old < p_new):
         out["primal"], out["primal_source"] = old["primal"], old.get("primal_source", "")
     d_old, d_new = _value(old.get("dual")), _value(new.get("dual"))
+    primal = _value(out.get("primal"))
+    if d_old is not None and primal is not None and d_old > primal + 1e-6 * abs(primal):
+        # a recorded "certified" dual above a plan the evaluator accepts is refuted: drop it
+        out["dual_source"] = (f"{new.get('dual_source', '')}; a recorded dual {old['dual']} above the "
+                              f"plan's {out['primal']} was dropped as refuted")
+        return out
     if d_old is not None and (d_new is None or d_old > d_new):
         out["dual"], out["dual_source"] = old["dual"], old.get("dual_source", "")
     return out

@@ -522,9 +522,12 @@ def load_scenario(path: str | Path) -> Scenario:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise ScenarioError("<file>", str(p), f"cannot be read ({exc.strerror or exc})", str(p)) from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError("<file>", str(p), f"is not UTF-8 text (byte {exc.start}): not a TOML file",
+                            str(p)) from None
     try:
         data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, RecursionError) as exc:
         raise ScenarioError("<file>", str(p), f"is not valid TOML: {exc}", str(p)) from None
     return scenario_from_dict(data, source=str(p))
 

@@ -472,6 +472,10 @@ def load_window(path: str | Path) -> Window:
         data = json.loads(p.read_text(encoding="utf-8"))
     except OSError as exc:
         raise WindowFileError(f"{p}: cannot be read ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise WindowFileError(f"{p}: not UTF-8 text (byte {exc.start}): not a window file") from None
     except json.JSONDecodeError as exc:
         raise WindowFileError(f"{p}: not valid JSON: {exc}") from None
+    except RecursionError:
+        raise WindowFileError(f"{p}: not a window: nested too deeply") from None
     return window_from_dict(data, str(p))

@@ -36,6 +36,36 @@ BAD = [
     (["scenario", "--plot", "{dir}/map.gif"], "the file name must end in .png"),
     (["export", "--out", "{window}"], "is a file, expected a directory"),
     (["export", "--out", "{missing}/a/b"], "its parent directory does not exist"),
+    # found by trying some 500 inputs as a careful user would
+    (["simulate", "--seed", "-1"], "--seed '-1': must be >= 0"),
+    (["gap", "--seed", "-3"], "--seed '-3': must be >= 0"),
+    (["window", "--horizon", "201", "--out", "{dir}/w.json"], "--horizon '201': must be <= 200"),
+    (["simulate", "--steps", "1000000000"], "--steps '1000000000': must be <= 100000"),
+    (["gap", "--step", "1000000000"], "--step '1000000000': must be <= 100000"),
+    (["experiment", "--runs", "100000000", "--out", "{dir}/r.nc"], "--runs '100000000': must be <= 10000"),
+    (["experiment", "--uavs", "5-1", "--out", "{dir}/r.nc"], "the range 5-1 runs backwards"),
+    (["gap", "--time-limit", "1e308"], "must be a finite number of seconds > 0 and <= 3.2e+07"),
+    (["gap", "--window", "{dir}"], "is a directory, expected a file"),
+    (["gap", "--window", ""], "is a directory, expected a file"),
+    (["gap", "--json", ""], "is a directory"),
+    (["gap", "--no-branch-bound", "--node-limit", "5"], "--node-limit: set the branch and bound"),
+    (["gap", "--no-branch-bound", "--gap-tol", "0.1"], "--gap-tol: set the branch and bound"),
+    (["gap", "--no-scip", "--scip-settings", "{settings}"], "--scip-settings: set SCIP"),
+    (["gap", "--scip-settings", "{bad_settings}"], "limits/nosuch = 3: SCIP refuses it"),
+    (["gap", "--scip-settings", "{time_settings}"], "limits/time = 1000: the time limit is set by"),
+    (["gap", "--window", "{window}", "--json", "{window}"], "the same file as --window"),
+    (["simulate", "--json", "{dir}/same.png", "--plot", "{dir}/same.png"], "the same file as --plot"),
+    (["simulate", "--exact-time-limit", "3"], "--exact-time-limit: applies only with --planner"),
+    (["window", "--out", "{dir}/w.toml"], "--out {dir}/w.toml: the file name must end in .json"),
+    (["experiment", "--out", "{dir}/r.txt"], "the file name must end in .nc"),
+    (["experiment", "--out", "{window_nc}", "--runs", "1", "--steps", "1"], "not an experiment results file"),
+    (["plot", "{window}", "--out", "{dir}/figs"], "not an experiment results file"),
+    (["plot", "{dir}", "--out", "{dir}/figs"], "is a directory, expected a file"),
+    (["export", "--name", "..", "--window", "{window}", "--out", "{dir}/e"], "name = '..': use letters"),
+    (["export", "--window", "{window}", "--out", "{foreign_table_dir}"], "not a bounds table of minlp-track"),
+    (["scenario", "--scenario", "{latin1}"], "is not UTF-8 text"),
+    (["gap", "--window", "{binary}"], "not UTF-8 text"),
+    (["simulate", "--json", "/proc/x.json"], "cannot write there"),
 ]
 
 
@@ -43,7 +73,23 @@ BAD = [
 def paths(tmp_path, tiny):
     window = tmp_path / "w.json"
     tiny.save(window)
-    return {"window": str(window), "missing": str(tmp_path / "missing"), "dir": str(tmp_path)}
+    files = {"settings": "limits/gap = 0.01\n", "bad_settings": "limits/nosuch = 3\n",
+             "time_settings": "limits/time = 1000\n"}
+    out = {"window": str(window), "missing": str(tmp_path / "missing"), "dir": str(tmp_path)}
+    for key, text in files.items():
+        (tmp_path / f"{key}.set").write_text(text)
+        out[key] = str(tmp_path / f"{key}.set")
+    (tmp_path / "w.nc").write_text(window.read_text())
+    out["window_nc"] = str(tmp_path / "w.nc")
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "bounds.csv").write_text("foo,bar\n1,2\n")
+    out["foreign_table_dir"] = str(foreign)
+    (tmp_path / "latin1.toml").write_bytes('name = "caf\u00e9"\n'.encode("latin-1"))
+    out["latin1"] = str(tmp_path / "latin1.toml")
+    (tmp_path / "binary.json").write_bytes(bytes(range(256)))
+    out["binary"] = str(tmp_path / "binary.json")
+    return out
 
 
 @pytest.mark.parametrize(("argv", "message"), BAD, ids=[" ".join(a) for a, _ in BAD])

@@ -47,3 +47,25 @@ def test_re_exporting_the_same_window_keeps_a_better_recorded_dual(tiny, tmp_pat
     other = replace(tiny, step=tiny.step + 1)
     export_window(other, "t", tmp_path, time_limit_s=0.5)
     assert _rows(table)["t"]["dual_source"] != "a long run"
+
+
+def test_a_recorded_dual_above_the_plan_is_dropped_not_kept():
+    old = {"primal": "0.5", "primal_source": "edited", "dual": "99.0", "dual_source": "edited"}
+    new = {"primal": "4.3178", "primal_source": "run", "dual": "4.30", "dual_source": "run"}
+    out = merge_rows(old, new)
+    assert out["primal"] == "0.5" and out["dual"] == "4.30" and "refuted" in out["dual_source"]
+
+
+def test_names_and_foreign_tables_are_refused_before_writing(tmp_path):
+    from minlp_track.export import check_instance_name, check_table
+
+    for bad in ("..", "a/b", "x:y", "é", "", ".hidden", "a b"):
+        with pytest.raises(ValueError, match="letters, digits"):
+            check_instance_name(bad)
+    check_instance_name("w_fig2-reconstruction_u1_h5_s5")
+    (tmp_path / "bounds.csv").write_text("foo,bar\n1,2\n")
+    with pytest.raises(ValueError, match="not a bounds table"):
+        check_table(tmp_path)
+    (tmp_path / "bounds.csv").write_bytes(b"\xb4\x00\xff")
+    with pytest.raises(ValueError, match="bounds.csv: not a bounds table"):
+        check_table(tmp_path)

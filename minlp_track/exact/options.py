@@ -6,6 +6,10 @@ The packaged defaults live in ``minlp_track/data/`` so that they exist after a p
 
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
+from collections.abc import Iterator
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -60,3 +64,43 @@ def _number_or_text(value: str) -> Any:
             return float(value)
         except ValueError:
             return value.strip('"')
+
+
+def check_scip_settings(settings: dict[str, Any], source: str = "<settings>") -> None:
+    """Refuse, before any work, SCIP parameters SCIP does not know or whose values it refuses
+    (each is applied to a throw-away SCIP model), and ``limits/time``, which would override the
+    method's own time limit (give that to the driver instead)."""
+    if "limits/time" in settings:
+        raise ValueError(f"{source}: limits/time = {settings['limits/time']!r}: the time limit is set by "
+                         "the driver's time limit (--time-limit), not by the settings file")
+    try:
+        import pyscipopt
+    except ImportError:  # the driver says how to install it
+        return
+    model = pyscipopt.Model()
+    model.hideOutput()
+    for name, value in settings.items():
+        with _quiet_stderr():  # SCIP prints its C error trail for a refused value
+            try:
+                model.setParam(name, value)
+                reason = None
+            except Exception as exc:  # PySCIPOpt raises KeyError, ValueError, Warning, ...
+                reason = str(exc.args[0] if isinstance(exc, KeyError) and exc.args else exc).strip()
+                reason = reason or type(exc).__name__
+        if reason is not None:
+            raise ValueError(f"{source}: {name} = {value!r}: SCIP refuses it ({reason})")
+
+
+@contextlib.contextmanager
+def _quiet_stderr() -> Iterator[None]:
+    """Send the process's standard error (file descriptor 2) to /dev/null for a while."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)

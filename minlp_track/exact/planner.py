@@ -12,7 +12,7 @@ import numpy as np
 from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
 from ..window import Window
 from .branch_bound import branch_and_bound
-from .results import MethodResult
+from .results import MethodResult, TerminationCondition
 from .scip import solve_scip
 
 EXACT_METHODS = ("scip", "bnb")
@@ -52,6 +52,8 @@ class ExactPlanner:
         t0 = time.perf_counter()
         first = (self.heuristic or NelderMeadPlanner()).plan(window, rng)
         exact = self._solve(window, first.controls if first.feasible else None)
+        if exact.termination is TerminationCondition.INTERRUPTED:  # Ctrl-C ends the run, not the plan
+            raise KeyboardInterrupt
         wall = time.perf_counter() - t0
         label = _LABELS[self.method]
         better = exact.objective is not None and (not first.feasible or exact.objective < first.objective)

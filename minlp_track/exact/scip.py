@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from ..errors import SolverMissingError
 from ..window import Window
 from .deadline import call_with_deadline, hard_limit_s
-from .options import read_scip_settings
+from .options import check_scip_settings, read_scip_settings
 from .results import (
     SCIP_TERMINATION,
     MethodResult,
@@ -98,6 +98,8 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
         raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
     if not _scip_solver().available():
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
+    if settings is not None:
+        check_scip_settings(settings)
     t0 = time.perf_counter()
     kind, payload = call_with_deadline(_solve_scip_here, hard_limit_s(time_limit_s), window, time_limit_s,
                                        settings, warm_start, tight, heartbeat=heartbeat)
