@@ -67,5 +67,5 @@ def test_names_and_foreign_tables_are_refused_before_writing(tmp_path):
     with pytest.raises(ValueError, match="not a bounds table"):
         check_table(tmp_path)
     (tmp_path / "bounds.csv").write_bytes(b"\xb4\x00\xff")
-    with pytest.raises(ValueError, match="bounds.csv: not a bounds table"):
+    with pytest.raises(ValueError, match=r"bounds\.csv: not a bounds table"):
         check_table(tmp_path)
