@@ -8,13 +8,10 @@ The model is the tightened Pyomo MINLP, written as AMPL ``.nl`` and imported wit
 
 from __future__ import annotations
 
-import contextlib
 import math
-import os
-import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..window import Window
-from .deadline import call_with_deadline, hard_limit_s
+from .deadline import call_with_deadline, hard_limit_s, silenced
 from .options import read_ipopt_options
 from .results import (
     BONMIN_TERMINATION,
@@ -37,21 +34,6 @@ from .results import (
 CASADI_METHODS = ("ipopt", "bonmin")
 _LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",
            "bonmin": "Bonmin B-BB (local on this nonconvex MINLP)"}
-
-@contextlib.contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Send the process's standard output (file descriptor 1) to /dev/null for a while."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(devnull)
-
 
 def _import_nl(model: Any) -> tuple[Any, list[str]]:
     """The Pyomo model as a CasADi ``NlpBuilder`` and its variables' names, in order.
@@ -72,7 +54,7 @@ def _import_nl(model: Any) -> tuple[Any, list[str]]:
 
 def _solve_quietly(solver: Any, inputs: dict[str, Any]) -> tuple[float, NDArray[np.float64], str]:
     """Run a CasADi solver with the process's stdout silenced: ``(f, x, return status)``."""
-    with _quiet_stdout():  # the COIN-OR solvers print from C++ whatever their log levels
+    with silenced(1):  # the COIN-OR solvers print from C++ whatever their log levels
         sol = solver(**inputs)
     return float(sol["f"]), np.asarray(sol["x"]).ravel(), str(solver.stats().get("return_status", "unknown"))
 

@@ -12,9 +12,12 @@ own interrupted answer (SCIP reports what it has), and otherwise ends it and re-
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
+import os
+import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 #: A call is killed after ``time_limit_s * (1 + HARD_LIMIT_SLACK_REL) + HARD_LIMIT_SLACK_S``.
@@ -101,3 +104,19 @@ def _recv(receive: Any, proc: Any) -> tuple[str, Any]:
         proc.join(1.0)
         return "raised", RuntimeError(f"the solver process ended with exit code {proc.exitcode}")
     return outcome
+
+
+@contextlib.contextmanager
+def silenced(fd: int) -> Iterator[None]:
+    """Send file descriptor ``fd`` of the process (1: stdout, 2: stderr) to /dev/null for a
+    while: the C and C++ solvers print there whatever their log levels say."""
+    (sys.stdout if fd == 1 else sys.stderr).flush()
+    saved = os.dup(fd)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+        yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+        os.close(devnull)

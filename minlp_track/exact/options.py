@@ -6,13 +6,11 @@ The packaged defaults live in ``minlp_track/data/`` so that they exist after a p
 
 from __future__ import annotations
 
-import contextlib
-import os
-import sys
-from collections.abc import Iterator
 from importlib import resources
 from pathlib import Path
 from typing import Any
+
+from .deadline import silenced
 
 
 def _option_file(path: str | Path | None, packaged: str) -> list[tuple[str, int, str]]:
@@ -80,7 +78,7 @@ def check_scip_settings(settings: dict[str, Any], source: str = "<settings>") ->
     model = pyscipopt.Model()
     model.hideOutput()
     for name, value in settings.items():
-        with _quiet_stderr():  # SCIP prints its C error trail for a refused value
+        with silenced(2):  # SCIP prints its C error trail for a refused value
             try:
                 model.setParam(name, value)
                 reason = None
@@ -89,18 +87,3 @@ def check_scip_settings(settings: dict[str, Any], source: str = "<settings>") ->
                 reason = reason or type(exc).__name__
         if reason is not None:
             raise ValueError(f"{source}: {name} = {value!r}: SCIP refuses it ({reason})")
-
-
-@contextlib.contextmanager
-def _quiet_stderr() -> Iterator[None]:
-    """Send the process's standard error (file descriptor 2) to /dev/null for a while."""
-    sys.stderr.flush()
-    saved = os.dup(2)
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 2)
-        yield
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-        os.close(devnull)
