@@ -6,6 +6,7 @@ Layers, lowest first (each imports only those above it in this list, none import
 ==============================================  ========================================================
 :mod:`minlp_track.status`                       the status vocabulary (why it stopped; what came back)
 :mod:`~minlp_track.exact.results`               :class:`MethodResult`, the gap formula, the re-check
+:mod:`~minlp_track.exact.deadline`              hard time limits: solver calls in a child, killed when late
 :mod:`~minlp_track.exact.options`               solver option files (``.set``, ``.opt``)
 :mod:`~minlp_track.exact.shadows`               the shadow test (where no plan can see a target)
 :mod:`~minlp_track.exact.information_bound`     a cheap certified bound
