@@ -309,6 +309,10 @@ def run_experiment(
     return ds
 
 
+#: How long to wait for an existing Dask scheduler to answer (s).
+SCHEDULER_TIMEOUT_S = 10.0
+
+
 def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler: str | None,
                  record: Callable[[int, int, dict[str, Any] | None, str], None]) -> None:
     try:
@@ -321,7 +325,11 @@ def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler
                                host="127.0.0.1", dashboard_address=None)
         client = Client(cluster)
     else:
-        client = Client(scheduler)
+        try:
+            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+        except (OSError, TimeoutError) as exc:
+            raise RuntimeError(f"--scheduler {scheduler}: no Dask scheduler answered within "
+                               f"{SCHEDULER_TIMEOUT_S:g} s ({exc})") from None
     try:
         futures = {client.submit(run_one, *a[2:], pure=False): (a[0], a[1]) for a in args}
         for fut in as_completed(futures):

@@ -465,11 +465,25 @@ def _check_uav_positions(top: Table, w: Window) -> None:
                                        f"outside area_m {[list(q) for q in w.area_m]}", top.source)
 
 
+class _DuplicateKeyError(json.JSONDecodeError):
+    pass
+
+
+def _no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON object's fields, refusing a key given twice (json keeps the last one silently)."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _DuplicateKeyError(f"the key {key!r} appears twice in one object", "", 0)
+        out[key] = value
+    return out
+
+
 def load_window(path: str | Path) -> Window:
     """Read a window written by :meth:`Window.save`."""
     p = Path(path)
     try:
-        data = json.loads(p.read_text(encoding="utf-8"))
+        data = json.loads(p.read_text(encoding="utf-8"), object_pairs_hook=_no_duplicate_keys)
     except OSError as exc:
         raise WindowFileError(f"{p}: cannot be read ({exc.strerror or exc})") from None
     except UnicodeDecodeError as exc:

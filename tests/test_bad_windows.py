@@ -116,3 +116,10 @@ def test_the_gap_command_refuses_a_bad_window_before_any_work(window_dict, tmp_p
 def test_a_saved_window_round_trips(tiny, tmp_path):
     w = load_window(tiny.save(tmp_path / "w.json"))
     assert w.to_dict() == json.loads(json.dumps(tiny.to_dict()))
+
+
+def test_a_key_given_twice_is_refused_not_silently_the_last(tmp_path):
+    path = tmp_path / "w.json"
+    path.write_text('{"format": "minlp-track-window/1", "step": 1, "step": 2}')
+    with pytest.raises(WindowFileError, match="'step' appears twice"):
+        load_window(path)
