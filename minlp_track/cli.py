@@ -59,6 +59,31 @@ def _check_writable_dir(folder: Path, what: str) -> None:
         raise CliError(f"{what}: cannot write there ({exc.strerror or exc})") from None
 
 
+def _output_dir(value: str, option: str) -> Path:
+    """An output folder checked before any work starts: not a file, its parent exists (it is
+    made, with :func:`_make_output_dir`, only once the work is about to write)."""
+    out = Path(value)
+    if out.exists() and not out.is_dir():
+        raise CliError(f"{option} {value}: is a file, expected a directory")
+    if not (out.parent if str(out.parent) else Path(".")).is_dir():
+        raise CliError(f"{option} {value}: its parent directory does not exist")
+    return out
+
+
+def _make_output_dir(out: Path, option: str) -> Path:
+    """Make the folder :func:`_output_dir` checked, and prove it can be written."""
+    out.mkdir(exist_ok=True)
+    _check_writable_dir(out, f"{option} {out}")
+    return out
+
+
+def _exact_time_limit(args: argparse.Namespace) -> float:
+    """``--exact-time-limit``, refused where no exact planner runs (it would be ignored)."""
+    if args.planner == "heuristic" and args.exact_time_limit is not None:
+        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
+    return EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
+
+
 def _distinct_paths(inputs: dict[str, str | None], outputs: dict[str, str | None]) -> None:
     """No output may overwrite an input or another output."""
     seen: dict[Path, str] = {}
@@ -235,8 +260,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
     _distinct_paths({"--scenario": args.scenario},
                     {"--plot": args.plot, "--animate": args.animate, "--json": args.json})
-    if args.planner == "heuristic" and args.exact_time_limit is not None:
-        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
+    exact_time_limit_s = _exact_time_limit(args)
     sc = _scenario(args.scenario)
     if args.uavs > len(sc.uavs):
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
@@ -250,7 +274,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.planner != "heuristic":
         from .exact.planner import ExactPlanner
 
-        planner = ExactPlanner(args.planner, args.exact_time_limit or EXACT_TIME_LIMIT_S, heuristic=planner)
+        planner = ExactPlanner(args.planner, exact_time_limit_s, heuristic=planner)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
@@ -402,11 +426,7 @@ def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0)
 def cmd_export(args: argparse.Namespace) -> int:
     from .export import check_instance_name, check_table, export_window
 
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise CliError(f"--out {args.out}: is a file, expected a directory")
-    if not (out.parent if str(out.parent) else Path(".")).is_dir():
-        raise CliError(f"--out {args.out}: its parent directory does not exist")
+    out = _output_dir(args.out, "--out")
     try:
         if args.name is not None:
             check_instance_name(args.name)
@@ -414,13 +434,10 @@ def cmd_export(args: argparse.Namespace) -> int:
             check_table(out)
     except ValueError as exc:
         raise CliError(str(exc)) from None
-    if args.window is not None:
-        _input_file(args.window, "--window")  # before the folder is made
-    win = _window_from_args(args)
+    win = _window_from_args(args)  # checks --window before the folder is made
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
-    out.mkdir(exist_ok=True)
-    _check_writable_dir(out, f"--out {args.out}")
+    _make_output_dir(out, "--out")
     try:
         row = export_window(win, name, out, args.seed, args.time_limit)
     except ValueError as exc:
@@ -457,8 +474,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     from .scenario import default_scenario_text
 
     _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
-    if args.planner == "heuristic" and args.exact_time_limit is not None:
-        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
+    exact_time_limit_s = _exact_time_limit(args)
     if args.scenario is not None:
         sc = load_scenario(args.scenario)
         text = Path(args.scenario).read_text(encoding="utf-8")
@@ -468,7 +484,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     try:
         steps = args.steps if args.steps is not None else sc.time.run_steps
         spec = ExperimentSpec(args.uavs, args.runs, steps, args.seed, args.planner, args.starts,
-                              args.evaluations, args.exact_time_limit or EXACT_TIME_LIMIT_S, args.horizon)
+                              args.evaluations, exact_time_limit_s, args.horizon)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     bar = tqdm(total=len(spec.uav_counts) * spec.runs, desc="experiment runs", unit="run")
@@ -501,13 +517,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
         check_results_file(src)
     except ValueError as exc:
         raise CliError(str(exc)) from None
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise CliError(f"--out {args.out}: is a file, expected a directory")
-    if not (out.parent if str(out.parent) else Path(".")).is_dir():
-        raise CliError(f"--out {args.out}: its parent directory does not exist")
-    out.mkdir(exist_ok=True)
-    _check_writable_dir(out, f"--out {args.out}")
+    out = _make_output_dir(_output_dir(args.out, "--out"), "--out")
     for path in save_experiment_figures(src, out):
         print(f"wrote {path}")
     return 0
