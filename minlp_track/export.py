@@ -21,6 +21,7 @@ import numpy as np
 from .exact.branch_bound import branch_and_bound
 from .exact.formulations.pyomo_literal import FormulationOptions, build_model
 from .exact.information_bound import information_bound
+from .exact.results import bound_contradicts
 from .fileio import atomic_files, atomic_path
 from .planning import NelderMeadPlanner
 from .status import TerminationCondition
@@ -158,7 +159,7 @@ def merge_rows(old: dict[str, str], new: dict[str, str]) -> dict[str, str]:
         out["primal"], out["primal_source"] = old["primal"], old.get("primal_source", "")
     d_old, d_new = _value(old.get("dual")), _value(new.get("dual"))
     primal = _value(out.get("primal"))
-    if d_old is not None and primal is not None and d_old > primal + 1e-6 * abs(primal):
+    if d_old is not None and primal is not None and bound_contradicts(d_old, primal):
         # a recorded "certified" dual above a plan the evaluator accepts is refuted: drop it
         out["dual_source"] = (f"{new.get('dual_source', '')}; a recorded dual {old['dual']} above the "
                               f"plan's {out['primal']} was dropped as refuted")

@@ -15,7 +15,7 @@ import numpy as np
 from .exact.branch_bound import branch_and_bound
 from .exact.casadi_local import CASADI_METHODS, solve_casadi
 from .exact.information_bound import BoundResult, information_bound
-from .exact.results import MethodResult, from_plan, relative_gap
+from .exact.results import MethodResult, bound_contradicts, from_plan, relative_gap
 from .exact.scip import solve_scip
 from .fileio import atomic_path
 from .objective import check_window_numbers, no_information_objective
@@ -133,10 +133,6 @@ class GapReport:
         return Path(path)
 
 
-#: A certified bound more than this (relative) above a plan the evaluator accepted is refuted.
-CONTRADICTION_RTOL = 1e-6
-
-
 def refute_contradicted(rows: tuple[MethodResult, ...]) -> tuple[MethodResult, ...]:
     """No certificate may contradict a plan the window's evaluator re-checked as feasible: a row
     whose certified bound (or proved infeasibility, a bound of +inf) lies above the best such
@@ -145,10 +141,9 @@ def refute_contradicted(rows: tuple[MethodResult, ...]) -> tuple[MethodResult, .
     if not plans:
         return rows
     best, who = min(plans)
-    cap = best + CONTRADICTION_RTOL * abs(best) + 1e-15
     out = []
     for m in rows:
-        if m.bound_certified and m.bound is not None and m.bound > cap:
+        if m.bound_certified and m.bound is not None and bound_contradicts(m.bound, best):
             claim = "infeasibility" if math.isinf(m.bound) else f"bound {m.bound:.9g}"
             out.append(replace(
                 m, termination=TerminationCondition.ERROR, bound_certified=False,

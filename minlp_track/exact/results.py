@@ -121,6 +121,16 @@ def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
     return (incumbent - bound) / abs(incumbent)
 
 
+#: A certified bound more than this (relative) above a plan the evaluator accepted is refuted.
+CONTRADICTION_RTOL = 1e-6
+
+
+def bound_contradicts(bound: float, objective: float) -> bool:
+    """Whether a "certified" lower ``bound`` lies above the ``objective`` of a plan the window's
+    evaluator accepts (beyond :data:`CONTRADICTION_RTOL`): then it was no bound."""
+    return bound > objective + CONTRADICTION_RTOL * abs(objective) + 1e-15
+
+
 HEURISTIC_NAME = "heuristic (multi-start Nelder-Mead)"
 
 
@@ -157,7 +167,7 @@ def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
 
 
 __all__ = [
-    "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "HEURISTIC_NAME", "IPOPT_TERMINATION",
+    "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "CONTRADICTION_RTOL", "HEURISTIC_NAME", "IPOPT_TERMINATION",
     "SCIP_TERMINATION", "MethodResult", "Recheck", "SolutionStatus", "TerminationCondition",
-    "from_plan", "recheck", "relative_gap", "termination_from",
+    "bound_contradicts", "from_plan", "recheck", "relative_gap", "termination_from",
 ]
