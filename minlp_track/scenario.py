@@ -317,7 +317,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     world = _read_world(top.table("world"))
     time = _read_time(top.table("time"))
     team = _read_team(top.table("team"))
-    buildings = _read_buildings(top, world)
+    buildings = read_buildings(top, world)
     limits = _read_target_limits(top.table("target_limits"))
     targets = _read_targets(top, limits, world, buildings)
     uavs = _read_uavs(top, world, time, team, buildings)
@@ -374,18 +374,18 @@ def read_building(t: Table) -> Building:
     return building
 
 
-def _read_buildings(top: Table, world: World) -> list[Building]:
-    """``[[buildings]]`` (possibly none): unique names, footprints inside the world and not
-    overlapping one another."""
+def read_buildings(top: Table, world: World | None = None) -> list[Building]:
+    """``[[buildings]]`` (possibly none) of a scenario or a window: unique names, footprints
+    (inside the world, if one is given) not overlapping one another."""
     buildings = [read_building(bt) for bt in top.tables("buildings", 0)]
     _check_unique(top, "buildings", [b.name for b in buildings])
     for i, a in enumerate(buildings):
-        _check_inside_extent(top, f"buildings[{i}].footprint_m", a.footprint_m, world)
+        if world is not None:
+            _check_inside_extent(top, f"buildings[{i}].footprint_m", a.footprint_m, world)
         for j in range(i):
             if geometry.polygons_overlap(a.footprint_m, buildings[j].footprint_m):
-                raise ScenarioError(f"buildings[{i}].footprint_m", [list(p) for p in a.footprint_m],
-                                    f"overlaps building {buildings[j].name!r} (buildings[{j}])",
-                                    top.source)
+                raise top.fail(f"buildings[{i}].footprint_m", [list(p) for p in a.footprint_m],
+                               f"overlaps building {buildings[j].name!r} (buildings[{j}])")
     return buildings
 
 
@@ -497,7 +497,7 @@ def _check_unique(top: Table, name: str, names: list[str]) -> None:
     seen: set[str] = set()
     for i, n in enumerate(names):
         if n in seen:
-            raise ScenarioError(f"{name}[{i}].name", n, "names must be unique", top.source)
+            raise top.fail(f"{name}[{i}].name", n, "names must be unique")
         seen.add(n)
 
 

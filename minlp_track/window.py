@@ -56,7 +56,7 @@ from .scenario import (
     Building,
     Importance,
     Radar,
-    read_building,
+    read_buildings,
     read_importance,
     read_radar,
 )
@@ -289,7 +289,7 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
         raise top.fail("track_mean", mean.tolist(), f"positions must lie within +-{COORDINATE_MAX_M:g} m, "
                        f"velocities within +-{TRACK_VELOCITY_MAX_MPS:g} m/s")
     cov = _read_covariances(top, len(names))
-    buildings = _read_buildings(top)
+    buildings = tuple(read_buildings(top))
     area = top.rectangle("area_m", default=None)
     w = Window(
         step=step, dt_s=dt_s, horizon_steps=horizon, uavs=uavs, target_names=names,
@@ -323,21 +323,6 @@ def _arc_substeps(top: Table) -> int:
         raise top.fail("arc_substeps", n, f"must be <= {ARC_SUBSTEPS_MAX} (4 chords already check a step's "
                        "arc to 0.2 m)")
     return n
-
-
-def _read_buildings(top: Table) -> tuple[Building, ...]:
-    """The window's buildings, read with the scenario's rules: unique names, no overlaps."""
-    from .geometry import polygons_overlap
-
-    buildings = tuple(read_building(t) for t in top.tables("buildings", 0))
-    for i, b in enumerate(buildings):
-        for j in range(i):
-            if b.name == buildings[j].name:
-                raise top.fail(f"buildings[{i}].name", b.name, "names must be unique")
-            if polygons_overlap(b.footprint_m, buildings[j].footprint_m):
-                raise top.fail(f"buildings[{i}].footprint_m", [list(p) for p in b.footprint_m],
-                               f"overlaps building {buildings[j].name!r} (buildings[{j}])")
-    return buildings
 
 
 def _read_uav(t: Table, horizon: int) -> WindowUav:
