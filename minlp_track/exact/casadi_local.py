@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..window import Window
-from .deadline import call_with_deadline, hard_limit_s, silenced
+from .deadline import run_bounded, silenced
 from .options import read_ipopt_options
 from .results import (
     BONMIN_TERMINATION,
@@ -92,19 +92,14 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     """
     if method not in CASADI_METHODS:
         raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
-    if not (math.isfinite(time_limit_s) and time_limit_s > 0):
-        raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
-    t0 = time.perf_counter()
-    kind, payload = call_with_deadline(_solve_casadi_here, hard_limit_s(time_limit_s), window, method,
-                                       time_limit_s, warm_start, heartbeat=heartbeat)
-    if kind == "ok":
-        return payload  # type: ignore[no-any-return]
-    if kind == "raised":
-        raise payload
-    return MethodResult(_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
-                        False, time.perf_counter() - t0, None, _solver_name(method), f"killed after "
-                        f"{hard_limit_s(time_limit_s):.1f} s: it did not stop at its time limit of "
-                        f"{time_limit_s:g} s", None, _interface())
+
+    def killed(wall_s: float, hard_s: float) -> MethodResult:
+        return MethodResult(_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None,
+                            None, False, wall_s, None, _solver_name(method), f"killed after {hard_s:.1f} s: "
+                            f"it did not stop at its time limit of {time_limit_s:g} s", None, _interface())
+
+    return run_bounded(_solve_casadi_here, time_limit_s, killed, window, method, time_limit_s, warm_start,
+                       heartbeat=heartbeat)
 
 
 def _solver_name(method: str) -> str:

@@ -13,12 +13,13 @@ own interrupted answer (SCIP reports what it has), and otherwise ends it and re-
 from __future__ import annotations
 
 import contextlib
+import math
 import multiprocessing
 import os
 import sys
 import time
 from collections.abc import Callable, Iterator
-from typing import Any
+from typing import Any, TypeVar
 
 #: A call is killed after ``time_limit_s * (1 + HARD_LIMIT_SLACK_REL) + HARD_LIMIT_SLACK_S``.
 HARD_LIMIT_SLACK_S = 3.0
@@ -82,6 +83,26 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
             proc.kill()
         proc.join()
         receive.close()
+
+
+R = TypeVar("R")
+
+
+def run_bounded(fn: Callable[..., R], time_limit_s: float, killed: Callable[[float, float], R], *args: Any,
+                heartbeat: Callable[[float], None] | None = None) -> R:
+    """A driver's whole call ``fn(*args)`` under the hard limit of ``time_limit_s``: its answer,
+    its exception re-raised, or ``killed(wall_s, hard_limit)`` — the driver's "time limit, no plan"
+    row — when the call outlived :func:`hard_limit_s`."""
+    if not (math.isfinite(time_limit_s) and time_limit_s > 0):
+        raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
+    t0 = time.perf_counter()
+    limit = hard_limit_s(time_limit_s)
+    kind, payload = call_with_deadline(fn, limit, *args, heartbeat=heartbeat)
+    if kind == "raised":
+        raise payload
+    if kind == "killed":
+        return killed(time.perf_counter() - t0, limit)
+    return payload  # type: ignore[no-any-return]
 
 
 def _wait(receive: Any, proc: Any, wall_limit_s: float,

@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..window import Window
-from .deadline import call_with_deadline, hard_limit_s
+from .deadline import run_bounded
 from .options import check_scip_settings, read_scip_settings
 from .results import (
     SCIP_TERMINATION,
@@ -94,23 +94,18 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
     reported as a time limit without a plan or bound. ``heartbeat(elapsed_s)`` is called every
     few seconds while it runs (progress).
     """
-    if not (math.isfinite(time_limit_s) and time_limit_s > 0):
-        raise ValueError(f"time_limit_s = {time_limit_s!r}: must be finite and > 0")
     if not _scip_solver().available():
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
     if settings is not None:
         check_scip_settings(settings)
-    t0 = time.perf_counter()
-    kind, payload = call_with_deadline(_solve_scip_here, hard_limit_s(time_limit_s), window, time_limit_s,
-                                       settings, warm_start, tight, heartbeat=heartbeat)
-    if kind == "ok":
-        return payload  # type: ignore[no-any-return]
-    if kind == "raised":
-        raise payload
-    return MethodResult(_name(tight), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
-                        False, time.perf_counter() - t0, None, "SCIP",
-                        f"killed after {hard_limit_s(time_limit_s):.1f} s: building the model and "
-                        f"solving it did not stop at the time limit of {time_limit_s:g} s")
+
+    def killed(wall_s: float, hard_s: float) -> MethodResult:
+        return MethodResult(_name(tight), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
+                            False, wall_s, None, "SCIP", f"killed after {hard_s:.1f} s: building the model "
+                            f"and solving it did not stop at the time limit of {time_limit_s:g} s")
+
+    return run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
+                       tight, heartbeat=heartbeat)
 
 
 def _name(tight: bool) -> str:
