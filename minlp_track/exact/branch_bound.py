@@ -51,8 +51,8 @@ Bounding a box
    :math:`\Delta\sin\epsilon`: near overhead, where the tangential information is ten times the
    radial, that was +70 % for a 0.85 m disc at 16 m.)
 4. *Whether it can see.* ψ = 0 where the disc is proved hidden (the shadow test of
-   :mod:`minlp_track.exact.information_bound`), out of radar range, or — for a neighbour — out of the planning
-   UAV's comms reach; ψ ≤ 1 elsewhere.
+   :mod:`minlp_track.exact.shadows`), out of radar range, or — for a neighbour — out of the
+   planning UAV's comms reach (the least 3-D distance the two discs allow); ψ ≤ 1 elsewhere.
 5. *Whether the box holds a feasible plan.* A box is discarded when some step's disc lies deeper
    than the evaluator's tolerance inside a building taller than the UAV, strictly inside a building
    grown by the arc margin (then a chord of the arc check crosses it), wholly outside the area
