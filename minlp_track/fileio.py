@@ -10,6 +10,12 @@ from collections.abc import Iterator
 from pathlib import Path
 
 
+def _temporary_prefix(target: Path) -> str:
+    """How :func:`atomic_path`'s temporary files beside ``target`` begin (``mkstemp`` adds 8
+    random characters and the suffix)."""
+    return f".{target.name}."
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success it replaces ``path``, on error it is removed.
@@ -20,7 +26,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     target = Path(path)
     if target.parent and not target.parent.exists():
         raise FileNotFoundError(f"{target}: directory {target.parent} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent)
+    fd, tmp = tempfile.mkstemp(prefix=_temporary_prefix(target), suffix=target.suffix, dir=target.parent)
     os.close(fd)
     tmp_path = Path(tmp)
     umask = os.umask(0)
@@ -61,7 +67,8 @@ def stale_temporaries(path: str | Path) -> list[Path]:
     folder = target.parent if str(target.parent) else Path(".")
     if not folder.is_dir():
         return []
-    pattern = re.compile(re.escape(f".{target.name}.") + r"[A-Za-z0-9_]{8}" + re.escape(target.suffix) + "$")
+    pattern = re.compile(re.escape(_temporary_prefix(target)) + r"[A-Za-z0-9_]{8}" + re.escape(target.suffix)
+                         + "$")
     return sorted(p for p in folder.iterdir() if p.is_file() and pattern.match(p.name))
 
 
