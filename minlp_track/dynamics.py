@@ -29,7 +29,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .geometry import footprint_distances, inflate_footprint, inside_buildings
+from .geometry import inflate_footprint, inside_buildings, packed_footprints
+from .kernels import dynamics as kdyn
 
 if TYPE_CHECKING:  # annotations only: scenario validation uses this module (loiter check)
     from .scenario import Building, Point, Scenario, Target, Uav
@@ -55,12 +56,12 @@ def sinc(u: ArrayLike) -> NDArray[np.float64]:
 def arc_displacement(
     heading: ArrayLike, speed: ArrayLike, dheading: ArrayLike, dt_s: float, fraction: ArrayLike = 1.0
 ) -> NDArray[np.float64]:
-    """Displacement ``(..., 2)`` after ``fraction`` of a step along the exact arc (broadcasts)."""
-    f = np.asarray(fraction, dtype=float)
-    dh = np.asarray(dheading, dtype=float) * f
-    chord = np.asarray(speed, dtype=float) * dt_s * f * sinc(dh / 2)
-    mid = np.asarray(heading, dtype=float) + dh / 2
-    return np.stack([chord * np.cos(mid), chord * np.sin(mid)], axis=-1)
+    """Displacement ``(..., 2)`` after ``fraction`` of a step along the exact arc (broadcasts;
+    compiled: :func:`minlp_track.kernels.dynamics.arc_offset`)."""
+    args = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (heading, speed, dheading, fraction)))
+    shape = args[0].shape
+    flat = [np.ascontiguousarray(x.reshape(-1)) for x in args]
+    return kdyn.arc_offsets(flat[0], flat[1], flat[2], float(dt_s), flat[3]).reshape(*shape, 2)
 
 
 def dubins_step(
@@ -78,19 +79,19 @@ def rollout_arrays(
     """Positions ``(..., H+1, 2)`` and headings ``(..., H+1)`` from controls ``(..., H)``.
 
     ``xy0 (..., 2)`` and ``heading0 (...)`` broadcast against the controls' leading axes; index 0
-    of the result is the start. Vectorised: headings are a cumulative sum, positions a cumulative
-    sum of exact-arc displacements.
+    of the result is the start. Compiled (:func:`minlp_track.kernels.dynamics.rollout_row`, the
+    evaluator's own rollout): headings are running sums of the heading changes, positions
+    running sums of exact-arc displacements.
     """
-    s = np.asarray(speeds, dtype=float)
-    d = np.asarray(dheadings, dtype=float)
-    s, d = np.broadcast_arrays(s, d)
-    th0 = np.asarray(heading0, dtype=float)[..., None]
-    th = np.concatenate([np.broadcast_to(th0, (*s.shape[:-1], 1)), th0 + np.cumsum(d, axis=-1)],
-                        axis=-1)
-    steps = arc_displacement(th[..., :-1], s, d, dt_s)
-    start = np.broadcast_to(np.asarray(xy0, dtype=float)[..., None, :], (*s.shape[:-1], 1, 2))
-    xy = np.concatenate([start, start + np.cumsum(steps, axis=-2)], axis=-2)
-    return xy, th
+    s, d = np.broadcast_arrays(np.asarray(speeds, dtype=float), np.asarray(dheadings, dtype=float))
+    lead = np.broadcast_shapes(s.shape[:-1], np.shape(heading0), np.shape(xy0)[:-1])
+    n_h = s.shape[-1]
+    s = np.ascontiguousarray(np.broadcast_to(s, (*lead, n_h)).reshape(-1, n_h))
+    d = np.ascontiguousarray(np.broadcast_to(d, (*lead, n_h)).reshape(-1, n_h))
+    th0 = np.ascontiguousarray(np.broadcast_to(np.asarray(heading0, dtype=float), lead).reshape(-1))
+    p0 = np.ascontiguousarray(np.broadcast_to(np.asarray(xy0, dtype=float), (*lead, 2)).reshape(-1, 2))
+    xy, th = kdyn.rollout_rows(p0, th0, s, d, float(dt_s))
+    return xy.reshape(*lead, n_h + 1, 2), th.reshape(*lead, n_h + 1)
 
 
 def rollout(
@@ -148,20 +149,17 @@ def loiter_violation(
     far the circle leaves ``area_m``. The result is the smaller of the two (0: at least one
     circle is clear), or both ``(..., 2)`` (left, right) with ``per_direction``.
     """
-    centres, rho = loiter_centres(xy, heading, speed_mps, turn_rad, dt_s)
-    rho2 = np.asarray(rho)[..., None]  # (..., 1) against the two directions
-    out = np.zeros(centres.shape[:-1])
-    if buildings:
-        # distances to the buildings grown by margin_m exactly as the arc check grows them
-        # (edges moved out, mitred corners): a circle clear here is clear for that check too
-        dist = footprint_distances(centres, grown_buildings(tuple(buildings), float(margin_m)))
-        heights = np.array([b.height_m for b in buildings])
-        tall = heights > np.asarray(altitude_m, dtype=float)[..., None, None] - margin_m
-        out += np.where(tall, np.maximum(0.0, rho2[..., None] - dist), 0.0).sum(axis=-1)
-    if area_m is not None:
-        lo, hi = np.asarray(area_m[0]), np.asarray(area_m[1])
-        r = rho2[..., None]
-        out += np.maximum(np.maximum(lo - (centres - r), (centres + r) - hi), 0.0).max(axis=-1)
+    args = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in
+                                 (heading, altitude_m, speed_mps, turn_rad)))
+    shape = np.broadcast_shapes(args[0].shape, np.shape(xy)[:-1])
+    flat = [np.ascontiguousarray(np.broadcast_to(x, shape).reshape(-1)) for x in args]
+    p = np.ascontiguousarray(np.broadcast_to(np.asarray(xy, dtype=float), (*shape, 2)).reshape(-1, 2))
+    grown = grown_buildings(tuple(buildings), float(margin_m))
+    heights = np.array([b.height_m for b in buildings], dtype=float)
+    tall = np.ascontiguousarray(heights[None, :] > flat[1][:, None] - margin_m)
+    area = np.zeros((2, 2)) if area_m is None else np.array(area_m, dtype=float)
+    out = kdyn.loiter_rows(p, flat[0], flat[2], flat[3], float(dt_s), tall, *packed_footprints(grown),
+                           area, area_m is not None).reshape(*shape, 2)
     return out if per_direction else out.min(axis=-1)
 
 

@@ -53,11 +53,12 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .kernels import geometry as kgeo
+
 if TYPE_CHECKING:
     from .scenario import Building, Scenario
 
 LosMode = Literal["line", "segment"]
-_CHUNK = 4096  # sight lines per vectorised block: bounds memory at chunk * faces * edges floats
 
 # ----------------------------------------------------------------------------------------------
 # Planar polygons (footprints)
@@ -178,11 +179,12 @@ def segment_polygon_overlap(
 
 
 @lru_cache(maxsize=64)
-def _packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.float64], ...]:
-    """Vertices, edges, squared edge lengths, outward normals and offsets of all footprints,
-    padded to one vertex count by repeating the last vertex (a zero-length edge, which changes
-    no distance) and the last half-plane (which changes no inside test)."""
-    n_max = max(len(b.footprint_m) for b in buildings)
+def packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.float64], ...]:
+    """Vertices, edges, squared edge lengths, outward normals and offsets of all footprints
+    ``(n_buildings, n, ...)``, padded to one vertex count by repeating the last vertex (a
+    zero-length edge, which changes no distance) and the last half-plane (which changes no inside
+    test): the arrays :mod:`minlp_track.kernels.geometry` reads. Cached; read-only."""
+    n_max = max((len(b.footprint_m) for b in buildings), default=1)
     shape = (len(buildings), n_max)
     v, e, nrm = np.zeros((*shape, 2)), np.zeros((*shape, 2)), np.zeros((*shape, 2))
     off = np.zeros(shape)
@@ -202,39 +204,25 @@ def _packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.floa
     return out
 
 
-def _packed_distances(p: NDArray[np.float64], v: NDArray[np.float64], e: NDArray[np.float64],
-                      len2: NDArray[np.float64], nrm: NDArray[np.float64],
-                      off: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Signed distances from points ``p (..., 1, 2)`` to packed footprints ``(..., n, ...)``
-    (broadcast; the vertex axis n is reduced)."""
-    rel = p - v
-    t = np.clip((rel[..., 0] * e[..., 0] + rel[..., 1] * e[..., 1]) / len2, 0.0, 1.0)
-    dx = rel[..., 0] - t * e[..., 0]
-    dy = rel[..., 1] - t * e[..., 1]
-    d = np.sqrt((dx * dx + dy * dy).min(axis=-1))
-    side = p[..., 0] * nrm[..., 0] + p[..., 1] * nrm[..., 1] + off
-    inside = side.max(axis=-1) < 0
-    return np.where(inside, -d, d)
-
-
 def footprint_distances(xy: ArrayLike, buildings: Sequence[Building]) -> NDArray[np.float64]:
     """Signed distance ``(..., n_buildings)`` from ground points ``(..., 2)`` to each footprint:
     positive outside (Euclidean distance to the polygon), negative inside (minus the distance to
-    the nearest edge). Vectorised over points and buildings."""
+    the nearest edge). Compiled (:func:`minlp_track.kernels.geometry.footprint_distance`)."""
     p = np.asarray(xy, dtype=float)
     if not buildings:
         return np.zeros((*p.shape[:-1], 0))
-    return _packed_distances(p[..., None, None, :], *_packed_footprints(tuple(buildings)))
+    flat = np.ascontiguousarray(p.reshape(-1, 2))
+    out = kgeo.footprint_distance_table(flat, *packed_footprints(tuple(buildings)))
+    return out.reshape(*p.shape[:-1], len(buildings))
 
 
 def paired_footprint_distances(xy: ArrayLike, buildings: Sequence[Building],
                                which: ArrayLike) -> NDArray[np.float64]:
     """Signed distance ``(P,)`` from each point ``xy (P, 2)`` to its own footprint
     ``buildings[which[p]]`` (same convention as :func:`footprint_distances`)."""
-    p = np.asarray(xy, dtype=float)
-    w = np.asarray(which, dtype=np.intp)
-    v, e, len2, nrm, off = _packed_footprints(tuple(buildings))
-    return _packed_distances(p[:, None, :], v[w], e[w], len2[w], nrm[w], off[w])
+    p = np.ascontiguousarray(np.asarray(xy, dtype=float).reshape(-1, 2))
+    w = np.ascontiguousarray(np.asarray(which, dtype=np.intp).ravel())
+    return kgeo.paired_footprint_distance(p, w, *packed_footprints(tuple(buildings)))
 
 
 def polygons_overlap(a: ArrayLike, b: ArrayLike, tol_m: float = 1e-9) -> bool:
@@ -288,9 +276,10 @@ class Faces:
         changes the minimum or maximum of a face's side products.
     building:
         ``(F,)`` index of the building each face belongs to.
-    edge_lines:
-        ``(6, E*F)``: Plücker coordinates of every edge, edge-major, arranged so that
-        ``[d, m] @ edge_lines`` is the side operator of a line ``(d, m)`` with every edge.
+    plucker:
+        ``(F, E, 6)``: Plücker coordinates of every edge arranged as ``(m, d)``, so that
+        ``d_l · plucker[..., :3] + m_l · plucker[..., 3:]`` is the side operator of a line
+        ``(d_l, m_l)`` with it (what the compiled test :mod:`minlp_track.kernels.geometry` reads).
     """
 
     normal: NDArray[np.float64]
@@ -299,7 +288,7 @@ class Faces:
     edge_b: NDArray[np.float64]
     edge_mask: NDArray[np.bool_]
     building: NDArray[np.int64]
-    edge_lines: NDArray[np.float64]
+    plucker: NDArray[np.float64]
 
     @property
     def n_faces(self) -> int:
@@ -348,11 +337,11 @@ def _faces_cached(buildings: tuple[Building, ...], margin_m: float) -> Faces:
         normal[f] = nrm
         offset[f] = -float(nrm @ loop[0])
     de, me = plucker(edge_a, edge_b)
-    edge_lines = np.ascontiguousarray(np.concatenate([me, de], axis=-1).swapaxes(0, 1).reshape(-1, 6).T)
+    lines = np.ascontiguousarray(np.concatenate([me, de], axis=-1)).reshape(n_faces, n_edges, 6)
     building = np.asarray(owner, dtype=np.int64)
-    for arr in (edge_a, edge_b, mask, normal, offset, building, edge_lines):
+    for arr in (edge_a, edge_b, mask, normal, offset, building, lines):
         arr.setflags(write=False)
-    return Faces(normal, offset, edge_a, edge_b, mask, building, edge_lines)
+    return Faces(normal, offset, edge_a, edge_b, mask, building, lines)
 
 
 def building_faces(buildings: Sequence[Building], margin_m: float = 0.0) -> Faces:
@@ -390,55 +379,33 @@ def side(
 def side_products(a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces) -> NDArray[np.float64]:
     """:math:`G(\\Lambda_{ab}, \\hat\\Lambda_{h\\ell u,u+1})` of (15) for lines ``a→b`` ``(N, 3)``.
 
-    Returns shape ``(N, F, E)``: one side product per line, face and edge.
+    Returns shape ``(N, F, E)``: one side product per line, face and edge (for inspection and the
+    exact models' data; the line-of-sight test itself is :func:`blocked`).
     """
     d, m = plucker(a, b)
-    n_f, n_e = faces.edge_mask.shape
-    # one (N, 6) @ (6, E*F) product: [d, m] · [me, de] is the side operator for every pair
-    g = (np.concatenate([d, m], axis=-1) @ faces.edge_lines).reshape(-1, n_e, n_f)
-    return g.swapaxes(1, 2)
-
-
-def faces_pierced(
-    a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces, mode: LosMode
-) -> NDArray[np.bool_]:
-    """Which faces ``(N, F)`` the lines (``"line"``) or segments (``"segment"``) ``a→b`` pierce."""
-    g = side_products(a, b, faces)  # padded edges repeat real ones: min/max are unaffected
-    # closed test (>= / <=): a line through an edge of a face does meet it. With strict signs a
-    # sight line exactly through two opposite corner edges would see through the building.
-    # (min/max by elementwise passes over the few edges: much faster than a reduction over a
-    # short last axis)
-    lo = g[..., 0].copy()
-    hi = lo.copy()
-    for e in range(1, g.shape[-1]):
-        np.minimum(lo, g[..., e], out=lo)
-        np.maximum(hi, g[..., e], out=hi)
-    pierced = (lo >= 0) | (hi <= 0)
-    if mode == "segment":
-        sa = a @ faces.normal.T + faces.offset
-        sb = b @ faces.normal.T + faces.offset
-        pierced &= sa * sb < 0
-    elif mode != "line":
-        raise ValueError(f"mode = {mode!r}: must be 'line' or 'segment'")
-    return pierced
+    return (np.einsum("ni,fei->nfe", d, faces.plucker[..., :3])
+            + np.einsum("ni,fei->nfe", m, faces.plucker[..., 3:]))
 
 
 def blocked(
     a: ArrayLike, b: ArrayLike, faces: Faces, mode: LosMode = "segment"
 ) -> NDArray[np.bool_]:
-    """Whether any face blocks the line/segment between ``a`` and ``b`` (broadcast ``(..., 3)``)."""
+    """Whether any face blocks the line/segment between ``a`` and ``b`` (broadcast ``(..., 3)``).
+
+    A face blocks a line when the line's side products with all the face's edges share one sign,
+    zero included (closed faces: a line through an edge or corner is blocked); a segment, when
+    in addition its end points lie strictly on opposite sides of the face's plane. Compiled
+    (:func:`minlp_track.kernels.geometry.pair_blocked`).
+    """
+    if mode not in ("line", "segment"):
+        raise ValueError(f"mode = {mode!r}: must be 'line' or 'segment'")
     a_arr, b_arr = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
     if a_arr.shape[-1] != 3:
         raise ValueError(f"points must have shape (..., 3), got {a_arr.shape}")
     shape = a_arr.shape[:-1]
-    a_flat = a_arr.reshape(-1, 3)
-    b_flat = b_arr.reshape(-1, 3)
-    out = np.zeros(a_flat.shape[0], dtype=bool)
-    if faces.n_faces == 0:
-        return out.reshape(shape)
-    for lo in range(0, a_flat.shape[0], _CHUNK):
-        hi = lo + _CHUNK
-        out[lo:hi] = np.any(faces_pierced(a_flat[lo:hi], b_flat[lo:hi], faces, mode), axis=-1)
+    a_flat = np.ascontiguousarray(a_arr.reshape(-1, 3))
+    b_flat = np.ascontiguousarray(b_arr.reshape(-1, 3))
+    out = kgeo.blocked_pairs(a_flat, b_flat, faces.normal, faces.offset, faces.plucker, mode == "segment")
     return out.reshape(shape)
 
 

@@ -40,15 +40,18 @@ Constraint violations (each ``(B,)``, 0 when satisfied, in the constraint's own 
 
 from __future__ import annotations
 
+import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .dynamics import arc_displacement, loiter_violation, rollout_arrays
-from .geometry import blocked, building_faces
-from .sensing import expected_ground_covariance
-from .tracking import covariance_determinant, symmetrize
+from .dynamics import grown_buildings
+from .geometry import Faces, building_faces, packed_footprints
+from .kernels import kalman as kkal
+from .kernels import window as kwin
+from .sensing import radar_constants
 from .window import Window
 
 CONSTRAINTS = (
@@ -105,7 +108,7 @@ class Evaluation:
 
 
 def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64], bool]:
-    c = np.asarray(controls, dtype=float)
+    c = np.ascontiguousarray(controls, dtype=float)
     single = c.ndim == 3
     if single:
         c = c[None]
@@ -115,6 +118,103 @@ def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64],
     return c, single
 
 
+@dataclass(frozen=True, eq=False)
+class WindowArrays:
+    """A window flattened into the contiguous arrays the compiled evaluator reads
+    (:mod:`minlp_track.kernels.window`); built once per window (:meth:`of`, cached)."""
+
+    dt: float
+    segment: bool  # the line-of-sight test of segments (else of infinite lines)
+    xy0: NDArray[np.float64]  # (U, 2)
+    th0: NDArray[np.float64]  # (U,)
+    alt: NDArray[np.float64]  # (U,)
+    targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
+    sight: Faces  # buildings grown by the line-of-sight margin
+    comm_r2: float  # squared comms radius of UAV 0 (inf when not limited or alone)
+    range_max: NDArray[np.float64]  # (U,), inf without a range limit
+    radar: NDArray[np.float64]  # (U, 4): sensing.radar_constants per UAV
+    p0: NDArray[np.float64]  # (J, 4, 4)
+    phi: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    gamma: NDArray[np.float64]  # (J, H)
+    full: bool  # |Sigma| of the full state (else of the position block)
+    limits: NDArray[np.float64]  # (U, 3): speed min, speed max, heading change max
+    n_fixed: NDArray[np.int64]  # (U,)
+    fixed: NDArray[np.float64]  # (U, H, 2)
+    faces: Faces  # the buildings themselves
+    face_start: NDArray[np.int64]  # (n_buildings + 1,): faces of building h
+    arc_n: int
+    arc: Faces  # every building grown by the arc margin
+    area: NDArray[np.float64]  # (2, 2)
+    has_area: bool
+    loiter: bool  # the terminal loiter check is on
+    loiter_tall: NDArray[np.bool_]  # (U, n_buildings): buildings the loiter circle must clear
+    loiter_packed: tuple[NDArray[np.float64], ...]  # packed grown footprints
+
+    @classmethod
+    def of(cls, window: Window) -> WindowArrays:
+        cached = _ARRAYS.get(window)
+        if cached is None:
+            cached = _ARRAYS[window] = cls._build(window)
+        return cached
+
+    @classmethod
+    def _build(cls, w: Window) -> WindowArrays:
+        uavs = w.uavs
+        phi, qd = w.transition
+        faces = building_faces(w.buildings)
+        counts = np.bincount(faces.building, minlength=len(w.buildings)) if faces.n_faces else \
+            np.zeros(len(w.buildings), dtype=np.int64)
+        fixed = np.zeros((w.n_uavs, w.horizon_steps, 2))
+        for a, u in enumerate(uavs):
+            if u.fixed_controls:
+                fixed[a, :len(u.fixed_controls)] = np.asarray(u.fixed_controls, dtype=float)
+        alt = np.array([u.altitude_m for u in uavs], dtype=float)
+        heights = np.array([b.height_m for b in w.buildings], dtype=float)
+        c = np.ascontiguousarray
+        return cls(
+            dt=float(w.dt_s), segment=w.los_mode == "segment", xy0=c(np.array([u.xy_m for u in uavs], dtype=float)),
+            th0=np.array([u.heading_rad for u in uavs], dtype=float), alt=alt,
+            targets=c(np.swapaxes(w.predicted_xyz[:, 1:], 0, 1)),
+            sight=building_faces(w.buildings, w.los_margin_m),
+            comm_r2=uavs[0].comm_radius_m ** 2 if w.comm_limited and w.n_uavs > 1 else math.inf,
+            range_max=np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m
+                                for u in uavs], dtype=float),
+            radar=np.array([radar_constants(u.radar) for u in uavs], dtype=float).reshape(-1, 4),
+            p0=c(w.track_cov, dtype=float), phi=c(phi, dtype=float), qd=c(qd, dtype=float),
+            gamma=c(w.gamma, dtype=float), full=w.determinant == "full",
+            limits=np.array([[u.speed_min_mps, u.speed_max_mps, u.heading_change_max_rad] for u in uavs],
+                            dtype=float),
+            n_fixed=np.array([len(u.fixed_controls) for u in uavs], dtype=np.int64), fixed=fixed,
+            faces=faces, face_start=np.concatenate([[0], np.cumsum(counts)]).astype(np.int64),
+            arc_n=w.arc_substeps if w.buildings else 0,
+            arc=building_faces(w.buildings, w.arc_margin_m),
+            area=np.zeros((2, 2)) if w.area_m is None else np.array(w.area_m, dtype=float),
+            has_area=w.area_m is not None, loiter=bool(w.terminal_loiter),
+            loiter_tall=heights[None, :] > alt[:, None] - w.arc_margin_m,
+            loiter_packed=packed_footprints(grown_buildings(w.buildings, float(w.arc_margin_m))),
+        )
+
+    def evaluate(self, controls: NDArray[np.float64], keep: bool) -> tuple[NDArray[np.float64], ...]:
+        """:func:`minlp_track.kernels.window.evaluate_plans` on ``controls (B, U, H, 2)``."""
+        w = self
+        return kwin.evaluate_plans(controls, w.xy0, w.th0, w.alt, w.dt, w.targets, w.sight.normal,
+                                   w.sight.offset, w.sight.plucker, w.segment, w.comm_r2, w.range_max,
+                                   w.radar, w.p0, w.phi, w.qd, w.gamma, w.full, keep)
+
+    def violations(self, controls: NDArray[np.float64], xy: NDArray[np.float64],
+                   heading: NDArray[np.float64], separation_m: float) -> NDArray[np.float64]:
+        """:func:`minlp_track.kernels.window.plan_violations`: ``(B, 8)``."""
+        w = self
+        return kwin.plan_violations(controls, xy, heading, w.dt, w.alt, w.limits, w.n_fixed, w.fixed,
+                                    separation_m, w.faces.normal, w.faces.offset, w.face_start,
+                                    w.arc_n, w.arc.normal, w.arc.offset, w.arc.plucker, w.area,
+                                    w.has_area, w.loiter, w.loiter_tall, *w.loiter_packed)
+
+
+_ARRAYS: weakref.WeakKeyDictionary[Window, WindowArrays] = weakref.WeakKeyDictionary()
+
+
 def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
     r"""Posterior covariances ``(B, H, J, 4, 4)`` given fused measurement information
     ``info (B, H, J, 2, 2)`` (:math:`S_{jk}`; zeros where nothing is measured).
@@ -122,96 +222,19 @@ def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
     Per step: :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`, then
     :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top G H \Sigma^-` with
     :math:`G = (I + S A)^{-1} S` and :math:`A` the position block of :math:`\Sigma^-` (the
-    Woodbury form, valid for singular S). For the constant-velocity transition this is written out
-    on the 2×2 blocks, entry by entry — four times faster than batched 4×4 products on these tiny
-    matrices (the planner and the branch and bound call it for every candidate); other
-    transitions take the general path. Both are tested equal.
+    Woodbury form, valid for singular S). Compiled
+    (:func:`minlp_track.kernels.kalman.propagate_batch`), for any transition.
     """
-    phi, _ = window.transition
-    dt = float(phi[0, 2])
-    eye = np.eye(2)
-    if (np.array_equal(phi[:2, :2], eye) and np.array_equal(phi[:2, 2:], dt * eye)
-            and not phi[2:, :2].any() and np.array_equal(phi[2:, 2:], eye)):
-        return _propagate_cv(window, info, dt)
-    return _propagate_generic(window, info)
-
-
-def _propagate_cv(window: Window, info: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
-    r""":func:`propagate` for :math:`\Phi = [[I, \Delta t I], [0, I]]` on the blocks
-    :math:`\Sigma = [[A, B], [B^\top, C]]` (A, C symmetric), entry by entry."""
-    qd = window.transition[1]
-    n_b = info.shape[0]
-    p = np.broadcast_to(window.track_cov, (n_b, *window.track_cov.shape))
-    a00, a01, a11 = p[..., 0, 0], p[..., 0, 1], p[..., 1, 1]
-    b00, b01, b10, b11 = p[..., 0, 2], p[..., 0, 3], p[..., 1, 2], p[..., 1, 3]
-    c00, c01, c11 = p[..., 2, 2], p[..., 2, 3], p[..., 3, 3]
-    out = np.empty((n_b, window.horizon_steps, window.n_targets, 4, 4))
-    dt2 = dt * dt
-    for k in range(window.horizon_steps):
-        # predict: A + dt (B + B^T) + dt^2 C, B + dt C, C, each + Q_d
-        a00, a01, a11 = (a00 + 2 * dt * b00 + dt2 * c00 + qd[0, 0],
-                         a01 + dt * (b01 + b10) + dt2 * c01 + qd[0, 1],
-                         a11 + 2 * dt * b11 + dt2 * c11 + qd[1, 1])
-        b00, b01, b10, b11 = (b00 + dt * c00 + qd[0, 2], b01 + dt * c01 + qd[0, 3],
-                              b10 + dt * c01 + qd[1, 2], b11 + dt * c11 + qd[1, 3])
-        c00, c01, c11 = c00 + qd[2, 2], c01 + qd[2, 3], c11 + qd[3, 3]
-        s = info[:, k]
-        s00, s01, s11 = s[..., 0, 0], s[..., 0, 1], s[..., 1, 1]
-        # G = (I + S A)^-1 S, symmetric
-        m00, m01 = 1.0 + s00 * a00 + s01 * a01, s00 * a01 + s01 * a11
-        m10, m11 = s01 * a00 + s11 * a01, 1.0 + s01 * a01 + s11 * a11
-        det = m00 * m11 - m01 * m10
-        g00 = (m11 * s00 - m01 * s01) / det
-        g01 = (m11 * s01 - m01 * s11) / det
-        g11 = (m00 * s11 - m10 * s01) / det
-        ag00, ag01 = a00 * g00 + a01 * g01, a00 * g01 + a01 * g11  # A G
-        ag10, ag11 = a01 * g00 + a11 * g01, a01 * g01 + a11 * g11
-        gb00, gb01 = g00 * b00 + g01 * b10, g00 * b01 + g01 * b11  # G B
-        gb10, gb11 = g01 * b00 + g11 * b10, g01 * b01 + g11 * b11
-        # A - A G A, B - A G B, C - B^T G B
-        a00, a01, a11, b00, b01, b10, b11, c00, c01, c11 = (
-            a00 - (ag00 * a00 + ag01 * a01), a01 - (ag00 * a01 + ag01 * a11),
-            a11 - (ag10 * a01 + ag11 * a11),
-            b00 - (ag00 * b00 + ag01 * b10), b01 - (ag00 * b01 + ag01 * b11),
-            b10 - (ag10 * b00 + ag11 * b10), b11 - (ag10 * b01 + ag11 * b11),
-            c00 - (b00 * gb00 + b10 * gb10), c01 - (b00 * gb01 + b10 * gb11),
-            c11 - (b01 * gb01 + b11 * gb11))
-        o = out[:, k]
-        o[..., 0, 0], o[..., 0, 1], o[..., 1, 0], o[..., 1, 1] = a00, a01, a01, a11
-        o[..., 0, 2], o[..., 0, 3], o[..., 1, 2], o[..., 1, 3] = b00, b01, b10, b11
-        o[..., 2, 0], o[..., 3, 0], o[..., 2, 1], o[..., 3, 1] = b00, b01, b10, b11
-        o[..., 2, 2], o[..., 2, 3], o[..., 3, 2], o[..., 3, 3] = c00, c01, c01, c11
-    return out
-
-
-def _propagate_generic(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
-    """:func:`propagate` for any transition, with batched 4×4 matrix products."""
-    phi, qd = window.transition
-    n_b = info.shape[0]
-    p = np.broadcast_to(window.track_cov, (n_b, *window.track_cov.shape)).copy()
-    out = np.empty((n_b, window.horizon_steps, window.n_targets, 4, 4))
-    for k in range(window.horizon_steps):
-        p = phi @ p @ phi.T + qd
-        s = info[:, k]
-        m = s @ p[..., :2, :2]  # I + S A, inverted in closed form (2 x 2)
-        m[..., 0, 0] += 1.0
-        m[..., 1, 1] += 1.0
-        det = m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
-        m_inv = np.empty_like(m)
-        m_inv[..., 0, 0], m_inv[..., 1, 1] = m[..., 1, 1], m[..., 0, 0]
-        m_inv[..., 0, 1], m_inv[..., 1, 0] = -m[..., 0, 1], -m[..., 1, 0]
-        m_inv /= det[..., None, None]
-        gain = p[..., :, :2] @ (m_inv @ s)
-        p = symmetrize(p - gain @ p[..., :2, :])
-        out[:, k] = p
-    return out
+    arr = WindowArrays.of(window)
+    return kkal.propagate_batch(arr.p0, arr.phi, arr.qd, np.ascontiguousarray(info, dtype=float))
 
 
 def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Objective (1) ``(B,)`` and determinants ``(B, H, J)`` from posterior covariances."""
-    det = covariance_determinant(cov, window.determinant)
-    return window.dt_s * np.einsum("bkj,jk->b", det, window.gamma), det
+    arr = WindowArrays.of(window)
+    return kkal.objective_batch(np.ascontiguousarray(cov, dtype=float), arr.gamma, float(window.dt_s),
+                                arr.full)
 
 
 def no_information_objective(window: Window) -> float:
@@ -232,12 +255,6 @@ def check_window_numbers(window: Window) -> float:
     return value
 
 
-def _with_altitude(window: Window, xy: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Append each UAV's altitude to ground positions ``(B, U, ..., 2)`` → ``(B, U, ..., 3)``."""
-    alt = np.array([u.altitude_m for u in window.uavs]).reshape(1, -1, *([1] * (xy.ndim - 3)))
-    return np.concatenate([xy, np.broadcast_to(alt[..., None], (*xy.shape[:-1], 1))], axis=-1)
-
-
 def sight_and_fused_information(
     window: Window, xy: NDArray[np.float64]
 ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
@@ -251,105 +268,22 @@ def sight_and_fused_information(
         (line of sight, in contact with the planning UAV, within radar range if set).
     info:
         ``(B, H, J, 2, 2)`` the fused measurement information (10)
-        :math:`S_{jk} = \sum_u \psi_{ujk} R_{ujk}^{-1}` (1/m²). (Not
-        :func:`minlp_track.tracking.measurement_information`, the :math:`H^\top\bar R^{-1}H` of one
-        covariance.)
+        :math:`S_{jk} = \sum_u \psi_{ujk} R_{ujk}^{-1}` (1/m²), with :math:`R_{ujk}` the converted
+        covariance of :func:`minlp_track.sensing.covariance_entries` (compiled into the kernel).
+        (Not :func:`minlp_track.tracking.measurement_information`, the :math:`H^\top\bar R^{-1}H` of
+        one covariance.)
     """
-    n_b, n_u = xy.shape[:2]
-    n_h, n_j = window.horizon_steps, window.n_targets
-    uav_xyz = _with_altitude(window, xy[:, :, 1:])  # (B, U, H, 3)
-    tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1)  # (H, J, 3)
-    a = uav_xyz[:, :, :, None, :]
-    faces = building_faces(window.buildings, window.los_margin_m)
-    psi = ~blocked(a, tgt[None, None], faces, window.los_mode)  # (B, U, H, J)
-    if window.comm_limited and n_u > 1:  # the paper's ||P_a - P_i||, P = (x, y, Z)
-        dz = np.array([u.altitude_m - window.uavs[0].altitude_m for u in window.uavs])[None, :, None]
-        gap2 = np.sum((xy[:, :, 1:] - xy[:, :1, 1:]) ** 2, axis=-1) + dz**2  # (B, U, H)
-        psi &= (gap2 <= window.uavs[0].comm_radius_m ** 2)[..., None]
-    info = np.zeros((n_b, n_h, n_j, 2, 2))
-    for u, uav in enumerate(window.uavs):
-        if uav.radar.range_max_m is not None:
-            rng = np.linalg.norm(tgt[None] - uav_xyz[:, u, :, None, :], axis=-1)
-            psi[:, u] &= rng <= uav.radar.range_max_m
-        r = expected_ground_covariance(a[:, u], tgt[None], uav.radar)  # (B, H, J, 2, 2)
-        det = r[..., 0, 0] * r[..., 1, 1] - r[..., 0, 1] ** 2
-        r_inv = np.stack([np.stack([r[..., 1, 1], -r[..., 0, 1]], -1),
-                          np.stack([-r[..., 1, 0], r[..., 0, 0]], -1)], -2) / det[..., None, None]
-        info += psi[:, u, :, :, None, None] * r_inv
-    return psi, info
-
-
-def _violations(window: Window, c: NDArray[np.float64], xy: NDArray[np.float64],
-                heading: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
-    n_b, n_u = c.shape[:2]
-    out: dict[str, NDArray[np.float64]] = {}
-    speed_lo = np.array([u.speed_min_mps for u in window.uavs])[None, :, None]
-    speed_hi = np.array([u.speed_max_mps for u in window.uavs])[None, :, None]
-    turn = np.array([u.heading_change_max_rad for u in window.uavs])[None, :, None]
-    out["(5) heading change"] = np.max(np.maximum(0.0, np.abs(c[..., 1]) - turn), axis=(1, 2))
-    out["(6) speed"] = np.max(np.maximum(0.0, np.maximum(speed_lo - c[..., 0], c[..., 0] - speed_hi)),
-                              axis=(1, 2))
-    fixed = np.zeros(n_b)
-    for a, u in enumerate(window.uavs):
-        if u.fixed_controls:
-            pinned = np.asarray(u.fixed_controls)
-            fixed = np.maximum(fixed, np.abs(c[:, a, : len(pinned)] - pinned).max(axis=(1, 2)))
-    out["fixed controls"] = fixed
-    sep = np.zeros(n_b)
-    if n_u > 1:
-        iu, ju = np.triu_indices(n_u, 1)
-        dist = np.linalg.norm(xy[:, iu, 1:] - xy[:, ju, 1:], axis=-1)  # (B, pairs, H)
-        sep = np.max(np.maximum(0.0, window.separation_min_m - dist), axis=(1, 2))
-    out["(7) separation"] = sep
-    p = _with_altitude(window, xy[:, :, 1:])
-    faces = building_faces(window.buildings)
-    depth = np.zeros(n_b)
-    if faces.n_faces:
-        s = p @ faces.normal.T + faces.offset  # (B, U, H, F): > 0 outside that face
-        starts = np.flatnonzero(np.r_[True, np.diff(faces.building) != 0])
-        outer = np.maximum.reduceat(s, starts, axis=-1)  # (B, U, H, buildings)
-        depth = np.max(np.maximum(0.0, -outer), axis=(1, 2, 3))
-    out["(8)-(9) buildings"] = depth
-    arcs = np.zeros(n_b)
-    if window.arc_substeps > 0 and window.buildings:
-        n = window.arc_substeps
-        frac = np.arange(n + 1) / n  # polyline through the arc of each step
-        pts = xy[:, :, :-1, None, :] + arc_displacement(
-            heading[:, :, :-1, None], c[..., 0, None], c[..., 1, None], window.dt_s, frac)
-        pts3 = _with_altitude(window, pts)  # (B, U, H, n+1, 3)
-        grown = building_faces(window.buildings, window.arc_margin_m)
-        hit = blocked(pts3[..., :-1, :], pts3[..., 1:, :], grown, "segment")
-        arcs = hit.sum(axis=(1, 2, 3)).astype(float)
-    out["arcs between samples"] = arcs
-    area = np.zeros(n_b)
-    if window.area_m is not None:
-        lo, hi = np.asarray(window.area_m[0]), np.asarray(window.area_m[1])
-        outside = np.maximum(np.maximum(lo - xy[:, :, 1:], xy[:, :, 1:] - hi), 0.0)
-        area = outside.max(axis=(1, 2, 3))
-    out["area of operations"] = area
-    loiter = np.zeros(n_b)
-    if window.terminal_loiter:
-        per_uav = loiter_violation(
-            window.buildings, window.area_m, xy[:, :, -1], heading[:, :, -1],
-            np.array([u.altitude_m for u in window.uavs]),
-            np.array([u.speed_min_mps for u in window.uavs]),
-            np.array([u.heading_change_max_rad for u in window.uavs]), window.dt_s,
-            window.arc_margin_m)
-        loiter = per_uav.max(axis=1)
-    out["terminal loiter circle"] = loiter
-    return out
-
-
-def _rollout(window: Window, c: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    x0 = np.array([u.xy_m for u in window.uavs])[None]
-    th0 = np.array([u.heading_rad for u in window.uavs])[None]
-    return rollout_arrays(x0, th0, c[..., 0], c[..., 1], window.dt_s)
+    w = WindowArrays.of(window)
+    return kwin.sight_information_batch(np.ascontiguousarray(xy, dtype=float), w.alt, w.targets,
+                                        w.sight.normal, w.sight.offset, w.sight.plucker, w.segment,
+                                        w.comm_r2, w.range_max, w.radar)
 
 
 def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     """Evaluate plans ``(U, H, 2)`` or a batch ``(B, U, H, 2)`` (the result always has a batch axis).
 
-    See the module docstring for the equations and the integration rule.
+    See the module docstring for the equations and the integration rule; the work is done by the
+    compiled kernels of :mod:`minlp_track.kernels.window`, one pass per plan.
 
     Examples
     --------
@@ -370,16 +304,15 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     True
     """
     c, _ = _as_batch(window, controls)
-    xy, heading = _rollout(window, c)
-    psi, info = sight_and_fused_information(window, xy)
-    cov = propagate(window, info)
-    obj, det = objective_from_cov(window, cov)
-    return Evaluation(obj, _violations(window, c, xy, heading), xy, heading, psi, det, cov)
+    arr = WindowArrays.of(window)
+    obj, xy, heading, psi, det, cov = arr.evaluate(c, True)
+    v = arr.violations(c, xy, heading, float(window.separation_min_m))
+    return Evaluation(obj, {name: v[:, i] for i, name in enumerate(CONSTRAINTS)}, xy, heading, psi,
+                      det, cov)
 
 
 def objective_values(window: Window, controls: ArrayLike) -> NDArray[np.float64]:
     """Objective (1) ``(B,)`` alone — :func:`evaluate` without the constraint checks, for callers
     that screen many plans and check only the promising ones."""
     c, _ = _as_batch(window, controls)
-    xy, _ = _rollout(window, c)
-    return objective_from_cov(window, propagate(window, sight_and_fused_information(window, xy)[1]))[0]
+    return WindowArrays.of(window).evaluate(c, False)[0]

@@ -42,6 +42,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba.extending import register_jitable
 from numpy.typing import ArrayLike, NDArray
 
 from .geometry import blocked, building_faces
@@ -188,13 +189,31 @@ def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[
     covariance's eigenvalues, overhead included — tested), so they are valid for what the
     evaluator computes.
     """
-    lp4 = math.exp(-(radar.elevation_std_rad**2) / 2) ** 4
+    return covariance_entries(dx, dy, dz, *radar_constants(radar))
+
+
+def radar_constants(radar: Radar) -> tuple[float, float, float, float]:
+    """The numbers of the converted covariance that depend on the radar alone:
+    :math:`k = 1/L^2 - 2`, :math:`\\lambda_\\theta^4`, :math:`\\lambda_\\phi^4` and
+    :math:`\\sigma_r^2` (see :func:`ground_covariance_entries`)."""
+    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
+    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
+    return 1.0 / (lt * lp) ** 2 - 2.0, lt**4, lp**4, radar.range_std_m**2
+
+
+@register_jitable
+def covariance_entries(dx: Any, dy: Any, dz: Any, k: float, l4: float, lp4: float,
+                       sr2: float) -> tuple[Any, Any, Any]:
+    """:func:`ground_covariance_entries` with the radar's constants (:func:`radar_constants`)
+    passed as numbers. Plain arithmetic: the exact models call it on their expressions, and the
+    compiled evaluator (:mod:`minlp_track.kernels.window`) calls this same function
+    (``register_jitable``: a plain Python function that numba can also compile)."""
     rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
     r2 = rho2 + dz * dz
     e_cc_phi = 0.5 * (1.0 + lp4 * (rho2 - dz * dz) / r2)
     c2t = (dx * dx - dy * dy) / rho2
     s2t = 2.0 * dx * dy / rho2
-    return ground_covariance_from_parts(dx, dy, dz, rho2, c2t, s2t, e_cc_phi, radar)
+    return covariance_from_parts(dx, dy, dz, rho2, c2t, s2t, e_cc_phi, k, l4, sr2)
 
 
 def ground_covariance_from_parts(
@@ -205,11 +224,15 @@ def ground_covariance_from_parts(
     :math:`\\cos 2\\theta`, :math:`\\sin 2\\theta` and :math:`\\mathrm E\\cos^2\\phi` — as a
     polynomial. Exact models lift the parts into bounded variables defined by bilinear equations
     (``cos2theta * rho2 == dx² - dy²``, …) instead of dividing."""
-    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
-    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
-    k = 1.0 / (lt * lp) ** 2 - 2.0
-    l4 = lt**4
-    scale = (rho2 + dz * dz + radar.range_std_m**2) * e_cos2_phi
+    k, l4, _, sr2 = radar_constants(radar)
+    return covariance_from_parts(dx, dy, dz, rho2, cos2theta, sin2theta, e_cos2_phi, k, l4, sr2)
+
+
+@register_jitable
+def covariance_from_parts(dx: Any, dy: Any, dz: Any, rho2: Any, cos2theta: Any, sin2theta: Any,
+                          e_cos2_phi: Any, k: float, l4: float, sr2: float) -> tuple[Any, Any, Any]:
+    """:func:`ground_covariance_from_parts` with the radar's constants passed as numbers."""
+    scale = (rho2 + dz * dz + sr2) * e_cos2_phi
     rxx = k * dx * dx + scale * 0.5 * (1.0 + l4 * cos2theta)
     ryy = k * dy * dy + scale * 0.5 * (1.0 - l4 * cos2theta)
     rxy = k * dx * dy + scale * 0.5 * l4 * sin2theta

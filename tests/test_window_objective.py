@@ -185,8 +185,10 @@ def test_objective_values_is_the_evaluators_objective(scenario):
     assert np.array_equal(objective_values(w, plans), evaluate(w, plans).objective)
 
 
-def test_constant_velocity_propagation_equals_the_general_one(scenario):
-    from minlp_track.objective import _propagate_generic, propagate
+def test_compiled_propagation_equals_batched_matrix_products(scenario):
+    """The compiled Kalman recursion against the Woodbury form with numpy's batched 4×4 products
+    and linear solves (the numpy implementation it replaced), singular information included."""
+    from minlp_track.objective import propagate
     from minlp_track.simulation import synthetic_window
 
     w = synthetic_window(scenario, 1, 7)
@@ -194,6 +196,17 @@ def test_constant_velocity_propagation_equals_the_general_one(scenario):
     info = r @ np.swapaxes(r, -1, -2) * np.logspace(-4, 2, 64)[:, None, None, None, None]
     info[::4] = 0.0  # nothing measured
     info[1::4, :, :, 1] = info[1::4, :, :, :, 1] = 0.0  # singular information
-    fast, slow = propagate(w, info), _propagate_generic(w, info)
-    assert np.allclose(fast, slow, rtol=1e-10, atol=1e-10 * np.abs(slow).max())
+    phi, qd = w.transition
+    p = np.broadcast_to(w.track_cov, (64, *w.track_cov.shape)).copy()
+    ref = np.empty((64, w.horizon_steps, w.n_targets, 4, 4))
+    for k in range(w.horizon_steps):
+        _, p = kf_predict(np.zeros(4), p, phi, qd)
+        s = info[:, k]
+        m = np.eye(2) + s @ p[..., :2, :2]
+        gain = p[..., :, :2] @ np.linalg.solve(m, s)
+        p = p - gain @ p[..., :2, :]
+        p = 0.5 * (p + np.swapaxes(p, -1, -2))
+        ref[:, k] = p
+    fast = propagate(w, info)
+    assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())
     assert np.array_equal(fast, np.swapaxes(fast, -1, -2))
