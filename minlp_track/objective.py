@@ -42,15 +42,18 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .dynamics import grown_buildings
-from .geometry import Faces, building_faces, packed_footprints
+from .geometry import building_faces, packed_footprints
 from .kernels import kalman as kkal
 from .kernels import window as kwin
+from .kernels._jit import entry_point
 from .sensing import radar_constants
 from .window import Window
 
@@ -109,6 +112,8 @@ class Evaluation:
 
 def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64], bool]:
     c = np.ascontiguousarray(controls, dtype=float)
+    if not c.flags.writeable:  # the kernels are compiled for writeable arrays
+        c = c.copy()
     single = c.ndim == 3
     if single:
         c = c[None]
@@ -121,95 +126,78 @@ def _as_batch(window: Window, controls: ArrayLike) -> tuple[NDArray[np.float64],
 @dataclass(frozen=True, eq=False)
 class WindowArrays:
     """A window flattened into the contiguous arrays the compiled evaluator reads
-    (:mod:`minlp_track.kernels.window`); built once per window (:meth:`of`, cached)."""
+    (:mod:`minlp_track.kernels.window`): what the objective depends on (``ev``) and what the
+    constraints depend on (``cons``). Built once per window (:meth:`of`, cached while the window
+    lives)."""
 
-    dt: float
-    segment: bool  # the line-of-sight test of segments (else of infinite lines)
-    xy0: NDArray[np.float64]  # (U, 2)
-    th0: NDArray[np.float64]  # (U,)
-    alt: NDArray[np.float64]  # (U,)
-    targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
-    sight: Faces  # buildings grown by the line-of-sight margin
-    comm_r2: float  # squared comms radius of UAV 0 (inf when not limited or alone)
-    range_max: NDArray[np.float64]  # (U,), inf without a range limit
-    radar: NDArray[np.float64]  # (U, 4): sensing.radar_constants per UAV
-    p0: NDArray[np.float64]  # (J, 4, 4)
-    phi: NDArray[np.float64]
-    qd: NDArray[np.float64]
-    gamma: NDArray[np.float64]  # (J, H)
-    full: bool  # |Sigma| of the full state (else of the position block)
-    limits: NDArray[np.float64]  # (U, 3): speed min, speed max, heading change max
-    n_fixed: NDArray[np.int64]  # (U,)
-    fixed: NDArray[np.float64]  # (U, H, 2)
-    faces: Faces  # the buildings themselves
-    face_start: NDArray[np.int64]  # (n_buildings + 1,): faces of building h
-    arc_n: int
-    arc: Faces  # every building grown by the arc margin
-    area: NDArray[np.float64]  # (2, 2)
-    has_area: bool
-    loiter: bool  # the terminal loiter check is on
-    loiter_tall: NDArray[np.bool_]  # (U, n_buildings): buildings the loiter circle must clear
-    loiter_packed: tuple[NDArray[np.float64], ...]  # packed grown footprints
+    ev: kwin.EvalData
+    cons: kwin.ConstraintData
+    objective_kernel: Callable[..., Any]  # evaluate_plans(controls, ev, keep), types resolved
+    full_kernel: Callable[..., Any]  # evaluate_with_violations(controls, ev, cons)
 
     @classmethod
     def of(cls, window: Window) -> WindowArrays:
         cached = _ARRAYS.get(window)
         if cached is None:
-            cached = _ARRAYS[window] = cls._build(window)
+            ev, cons = _eval_data(window), _constraint_data(window)
+            c = np.empty((0, window.n_uavs, window.horizon_steps, 2))  # the type of every batch
+            cached = _ARRAYS[window] = cls(ev, cons, entry_point(kwin.evaluate_plans, c, ev, True),
+                                           entry_point(kwin.evaluate_with_violations, c, ev, cons))
         return cached
 
-    @classmethod
-    def _build(cls, w: Window) -> WindowArrays:
-        uavs = w.uavs
-        phi, qd = w.transition
-        faces = building_faces(w.buildings)
-        counts = np.bincount(faces.building, minlength=len(w.buildings)) if faces.n_faces else \
-            np.zeros(len(w.buildings), dtype=np.int64)
-        fixed = np.zeros((w.n_uavs, w.horizon_steps, 2))
-        for a, u in enumerate(uavs):
-            if u.fixed_controls:
-                fixed[a, :len(u.fixed_controls)] = np.asarray(u.fixed_controls, dtype=float)
-        alt = np.array([u.altitude_m for u in uavs], dtype=float)
-        heights = np.array([b.height_m for b in w.buildings], dtype=float)
-        c = np.ascontiguousarray
-        return cls(
-            dt=float(w.dt_s), segment=w.los_mode == "segment", xy0=c(np.array([u.xy_m for u in uavs], dtype=float)),
-            th0=np.array([u.heading_rad for u in uavs], dtype=float), alt=alt,
-            targets=c(np.swapaxes(w.predicted_xyz[:, 1:], 0, 1)),
-            sight=building_faces(w.buildings, w.los_margin_m),
-            comm_r2=uavs[0].comm_radius_m ** 2 if w.comm_limited and w.n_uavs > 1 else math.inf,
-            range_max=np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m
-                                for u in uavs], dtype=float),
-            radar=np.array([radar_constants(u.radar) for u in uavs], dtype=float).reshape(-1, 4),
-            p0=c(w.track_cov, dtype=float), phi=c(phi, dtype=float), qd=c(qd, dtype=float),
-            gamma=c(w.gamma, dtype=float), full=w.determinant == "full",
-            limits=np.array([[u.speed_min_mps, u.speed_max_mps, u.heading_change_max_rad] for u in uavs],
-                            dtype=float),
-            n_fixed=np.array([len(u.fixed_controls) for u in uavs], dtype=np.int64), fixed=fixed,
-            faces=faces, face_start=np.concatenate([[0], np.cumsum(counts)]).astype(np.int64),
-            arc_n=w.arc_substeps if w.buildings else 0,
-            arc=building_faces(w.buildings, w.arc_margin_m),
-            area=np.zeros((2, 2)) if w.area_m is None else np.array(w.area_m, dtype=float),
-            has_area=w.area_m is not None, loiter=bool(w.terminal_loiter),
-            loiter_tall=heights[None, :] > alt[:, None] - w.arc_margin_m,
-            loiter_packed=packed_footprints(grown_buildings(w.buildings, float(w.arc_margin_m))),
-        )
+    def evaluate(self, controls: NDArray[np.float64], keep: bool) -> tuple[
+            NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+            NDArray[np.float64], NDArray[np.float64]]:
+        """:func:`minlp_track.kernels.window.evaluate_plans` on ``controls (B, U, H, 2)``
+        (C-contiguous, writeable float64, as :func:`_as_batch` makes them)."""
+        return self.objective_kernel(controls, self.ev, keep)  # type: ignore[no-any-return]
 
-    def evaluate(self, controls: NDArray[np.float64], keep: bool) -> tuple[NDArray[np.float64], ...]:
-        """:func:`minlp_track.kernels.window.evaluate_plans` on ``controls (B, U, H, 2)``."""
-        w = self
-        return kwin.evaluate_plans(controls, w.xy0, w.th0, w.alt, w.dt, w.targets, w.sight.normal,
-                                   w.sight.offset, w.sight.plucker, w.segment, w.comm_r2, w.range_max,
-                                   w.radar, w.p0, w.phi, w.qd, w.gamma, w.full, keep)
 
-    def violations(self, controls: NDArray[np.float64], xy: NDArray[np.float64],
-                   heading: NDArray[np.float64], separation_m: float) -> NDArray[np.float64]:
-        """:func:`minlp_track.kernels.window.plan_violations`: ``(B, 8)``."""
-        w = self
-        return kwin.plan_violations(controls, xy, heading, w.dt, w.alt, w.limits, w.n_fixed, w.fixed,
-                                    separation_m, w.faces.normal, w.faces.offset, w.face_start,
-                                    w.arc_n, w.arc.normal, w.arc.offset, w.arc.plucker, w.area,
-                                    w.has_area, w.loiter, w.loiter_tall, *w.loiter_packed)
+def _eval_data(w: Window) -> kwin.EvalData:
+    uavs = w.uavs
+    phi, qd = w.transition
+    sight = building_faces(w.buildings, w.los_margin_m)
+    c = np.ascontiguousarray
+    return kwin.EvalData(
+        dt=float(w.dt_s), segment=w.los_mode == "segment",
+        xy0=c(np.array([u.xy_m for u in uavs], dtype=float)),
+        th0=np.array([u.heading_rad for u in uavs], dtype=float),
+        alt=np.array([u.altitude_m for u in uavs], dtype=float),
+        targets=c(np.swapaxes(w.predicted_xyz[:, 1:], 0, 1)),
+        normal=sight.normal, offset=sight.offset, plucker=sight.plucker,
+        comm_r2=uavs[0].comm_radius_m ** 2 if w.comm_limited and w.n_uavs > 1 else math.inf,
+        range_max=np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m
+                            for u in uavs], dtype=float),
+        radar=np.array([radar_constants(u.radar) for u in uavs], dtype=float).reshape(-1, 4),
+        p0=c(w.track_cov, dtype=float), phi=c(phi, dtype=float), qd=c(qd, dtype=float),
+        gamma=c(w.gamma, dtype=float), full=w.determinant == "full")
+
+
+def _constraint_data(w: Window) -> kwin.ConstraintData:
+    uavs = w.uavs
+    faces = building_faces(w.buildings)
+    arc = building_faces(w.buildings, w.arc_margin_m)
+    counts = np.bincount(faces.building, minlength=len(w.buildings))
+    fixed = np.zeros((w.n_uavs, w.horizon_steps, 2))
+    for a, u in enumerate(uavs):
+        if u.fixed_controls:
+            fixed[a, :len(u.fixed_controls)] = np.asarray(u.fixed_controls, dtype=float)
+    alt = np.array([u.altitude_m for u in uavs], dtype=float)
+    heights = np.array([b.height_m for b in w.buildings], dtype=float)
+    v, e, len2, nrm, off = packed_footprints(grown_buildings(w.buildings, float(w.arc_margin_m)))
+    return kwin.ConstraintData(
+        dt=float(w.dt_s), alt=alt,
+        limits=np.array([[u.speed_min_mps, u.speed_max_mps, u.heading_change_max_rad] for u in uavs],
+                        dtype=float),
+        n_fixed=np.array([len(u.fixed_controls) for u in uavs], dtype=np.int64), fixed=fixed,
+        separation_m=float(w.separation_min_m), normal=faces.normal, offset=faces.offset,
+        start=np.concatenate([[0], np.cumsum(counts)]).astype(np.int64),
+        arc_n=int(w.arc_substeps) if w.buildings else 0,
+        arc_normal=arc.normal, arc_offset=arc.offset, arc_plucker=arc.plucker,
+        area=np.zeros((2, 2)) if w.area_m is None else np.array(w.area_m, dtype=float),
+        has_area=w.area_m is not None, loiter=bool(w.terminal_loiter),
+        tall=np.ascontiguousarray(heights[None, :] > alt[:, None] - w.arc_margin_m),
+        v=v, e=e, len2=len2, nrm=nrm, off=off)
 
 
 _ARRAYS: weakref.WeakKeyDictionary[Window, WindowArrays] = weakref.WeakKeyDictionary()
@@ -225,16 +213,15 @@ def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
     Woodbury form, valid for singular S). Compiled
     (:func:`minlp_track.kernels.kalman.propagate_batch`), for any transition.
     """
-    arr = WindowArrays.of(window)
-    return kkal.propagate_batch(arr.p0, arr.phi, arr.qd, np.ascontiguousarray(info, dtype=float))
+    d = WindowArrays.of(window).ev
+    return kkal.propagate_batch(d.p0, d.phi, d.qd, np.ascontiguousarray(info, dtype=float))
 
 
 def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Objective (1) ``(B,)`` and determinants ``(B, H, J)`` from posterior covariances."""
-    arr = WindowArrays.of(window)
-    return kkal.objective_batch(np.ascontiguousarray(cov, dtype=float), arr.gamma, float(window.dt_s),
-                                arr.full)
+    d = WindowArrays.of(window).ev
+    return kkal.objective_batch(np.ascontiguousarray(cov, dtype=float), d.gamma, d.dt, d.full)
 
 
 def no_information_objective(window: Window) -> float:
@@ -273,10 +260,7 @@ def sight_and_fused_information(
         (Not :func:`minlp_track.tracking.measurement_information`, the :math:`H^\top\bar R^{-1}H` of
         one covariance.)
     """
-    w = WindowArrays.of(window)
-    return kwin.sight_information_batch(np.ascontiguousarray(xy, dtype=float), w.alt, w.targets,
-                                        w.sight.normal, w.sight.offset, w.sight.plucker, w.segment,
-                                        w.comm_r2, w.range_max, w.radar)
+    return kwin.sight_information_batch(np.ascontiguousarray(xy, dtype=float), WindowArrays.of(window).ev)
 
 
 def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
@@ -305,8 +289,7 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     """
     c, _ = _as_batch(window, controls)
     arr = WindowArrays.of(window)
-    obj, xy, heading, psi, det, cov = arr.evaluate(c, True)
-    v = arr.violations(c, xy, heading, float(window.separation_min_m))
+    obj, xy, heading, psi, det, cov, v = arr.full_kernel(c, arr.ev, arr.cons)
     return Evaluation(obj, {name: v[:, i] for i, name in enumerate(CONSTRAINTS)}, xy, heading, psi,
                       det, cov)
 

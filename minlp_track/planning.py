@@ -40,7 +40,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .dynamics import loiter_violation
-from .objective import Evaluation, evaluate, no_information_objective
+from .kernels import planner as kplan
+from .objective import CONSTRAINTS, WindowArrays, evaluate, no_information_objective
 from .status import SolutionStatus
 from .window import Window
 
@@ -105,6 +106,8 @@ class ControlEncoding:
         self.lo, self.hi = lo, hi
         self.free = (hi - lo) > 0  # pinned (fixed) controls are not variables
         self.n = int(self.free.sum())
+        self.free_index = np.flatnonzero(self.free.ravel()).astype(np.int64)  # flat, C order
+        self.span = np.ascontiguousarray((hi - lo)[self.free], dtype=float)
 
     def decode(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
         """``z (..., n)`` → controls ``(..., U, H, 2)`` within bounds."""
@@ -184,8 +187,9 @@ class NelderMeadPlanner:
         q, _ = np.linalg.qr(rng.normal(size=(len(x0), n, n)))
         simplex = np.concatenate([x0[:, None, :], x0[:, None, :] + self.initial_step * np.swapaxes(q, 1, 2)],
                                  axis=1)  # (S, n+1, n)
+        simplex = np.ascontiguousarray(simplex)
         fvals = counter(simplex.reshape(-1, n)).reshape(len(x0), n + 1)
-        _nelder_mead_lockstep(counter, simplex, fvals, self.max_evaluations, self.xatol, self.fatol)
+        counter.descend(simplex, fvals, self.max_evaluations, self.xatol, self.fatol)
         best = enc.decode(counter.best_z)
         res = result_from_evaluation(self.name, window, best, counter.evaluations,
                                      time.perf_counter() - t0)
@@ -236,7 +240,8 @@ class SearchObjective:
     """The planner's penalised objective over z, batched (module docstring): a feasible plan
     scores its objective, an infeasible one ``cap (1 + v)``, ``v`` its violations weighted by
     :data:`SAFETY_WEIGHT` and ``cap`` just above the no-information objective. Counts evaluations
-    and keeps the best point seen."""
+    and keeps the best point seen. Compiled (:func:`minlp_track.kernels.planner.penalised_batch`,
+    on the evaluator's per-plan kernels); :meth:`descend` runs the lock-step Nelder–Mead on it."""
 
     def __init__(self, window: Window, enc: ControlEncoding | None = None, cap: float | None = None) -> None:
         enc = enc or ControlEncoding(window)
@@ -245,68 +250,30 @@ class SearchObjective:
         self.evaluations = 0
         self.best_f = np.inf
         self.best_z = np.zeros(enc.n)
+        arrays = WindowArrays.of(window)
+        self._weights = np.array([SAFETY_WEIGHT.get(name, 1.0) for name in CONSTRAINTS])
+        self._problem = (np.ascontiguousarray(enc.lo.ravel()), enc.span, enc.free_index,
+                         window.n_uavs, window.horizon_steps, arrays.ev, arrays.cons, self._weights,
+                         float(cap))
 
     def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
-        ev: Evaluation = evaluate(self.window, self.enc.decode(z))
+        f: NDArray[np.float64] = kplan.penalised_batch(np.ascontiguousarray(z, dtype=float),
+                                                       *self._problem)
         self.evaluations += len(z)
-        # among infeasible plans, staying out of buildings comes first: a plan that only breaks
-        # separation beats any that clips a building (safety order of the fallback plan)
-        weighted = sum(v * SAFETY_WEIGHT.get(name, 1.0) for name, v in ev.violations.items())
-        f = np.where(ev.feasible, ev.objective, self.cap * (1.0 + weighted))
-        k = int(np.argmin(f))
-        if f[k] < self.best_f:
-            self.best_f, self.best_z = float(f[k]), z[k].copy()
+        if len(f):
+            k = int(np.argmin(f))
+            if f[k] < self.best_f:
+                self.best_f, self.best_z = float(f[k]), np.array(z[k], dtype=float)
         return f
 
-
-def _nelder_mead_lockstep(
-    fun: SearchObjective, x: NDArray[np.float64], f: NDArray[np.float64], budget: int,
-    xatol: float, fatol: float,
-) -> None:
-    """Run Nelder–Mead on every simplex ``x (S, n+1, n)`` at once, in place, within ``budget``."""
-    n_s, n1, n = x.shape
-    rho, chi = 1.0, 1.0 + 2.0 / n  # adaptive coefficients (Gao & Han 2012)
-    gam, sig = 0.75 - 1.0 / (2 * n), 1.0 - 1.0 / n
-    active = np.ones(n_s, dtype=bool)
-    rows = np.arange(n_s)
-    while fun.evaluations < budget and active.any():
-        order = np.argsort(f, axis=1)
-        x[:] = np.take_along_axis(x, order[..., None], axis=1)
-        f[:] = np.take_along_axis(f, order, axis=1)
-        size = np.max(np.abs(x[:, 1:] - x[:, :1]), axis=(1, 2))
-        spread = np.max(np.abs(f[:, 1:] - f[:, :1]), axis=1)
-        active &= ~((size <= xatol) & (spread <= fatol * np.maximum(1.0, np.abs(f[:, 0]))))
-        idx = rows[active]
-        if idx.size == 0:
-            break
-        xbar = x[idx, :-1].mean(axis=1)
-        xw = x[idx, -1]
-        xr = xbar + rho * (xbar - xw)
-        fr = fun(xr)
-        f0, fsw, fw = f[idx, 0], f[idx, -2], f[idx, -1]
-        expand = fr < f0
-        accept_r = (fr >= f0) & (fr < fsw)
-        outside = (fr >= fsw) & (fr < fw)
-        inside = fr >= fw
-        # second trial point per simplex: expansion, outside or inside contraction
-        trial = np.where(expand[:, None], xbar + rho * chi * (xbar - xw),
-                         np.where(outside[:, None], xbar + rho * gam * (xbar - xw),
-                                  xbar - gam * (xbar - xw)))
-        need = expand | outside | inside
-        ft = np.full(idx.size, np.inf)
-        if need.any() and fun.evaluations < budget:
-            ft[need] = fun(trial[need])
-        new_x = np.where(accept_r[:, None], xr, xw)
-        new_f = np.where(accept_r, fr, fw)
-        take_e = expand & (ft < fr)
-        new_x = np.where(take_e[:, None], trial, np.where((expand & ~take_e)[:, None], xr, new_x))
-        new_f = np.where(take_e, ft, np.where(expand & ~take_e, fr, new_f))
-        ok_out = outside & (ft <= fr)
-        ok_in = inside & (ft < fw)
-        new_x = np.where((ok_out | ok_in)[:, None], trial, new_x)
-        new_f = np.where(ok_out | ok_in, ft, new_f)
-        x[idx, -1], f[idx, -1] = new_x, new_f
-        shrink = idx[(outside & ~ok_out) | (inside & ~ok_in)]
-        if shrink.size and fun.evaluations < budget:
-            x[shrink, 1:] = x[shrink, :1] + sig * (x[shrink, 1:] - x[shrink, :1])
-            f[shrink, 1:] = fun(x[shrink, 1:].reshape(-1, n)).reshape(shrink.size, n1 - 1)
+    def descend(self, simplex: NDArray[np.float64], values: NDArray[np.float64], budget: int,
+                xatol: float, fatol: float) -> None:
+        """Nelder–Mead on every simplex ``(S, n+1, n)`` (values ``(S, n+1)``) in lock step, in
+        place, until ``budget`` evaluations in all or convergence
+        (:func:`minlp_track.kernels.planner.nelder_mead_lockstep`)."""
+        best_f = np.array([self.best_f])
+        best_z = self.best_z.copy()
+        self.evaluations = int(kplan.nelder_mead_lockstep(
+            simplex, values, int(budget), int(self.evaluations), float(xatol), float(fatol),
+            *self._problem, best_z, best_f))
+        self.best_f, self.best_z = float(best_f[0]), best_z

@@ -112,3 +112,25 @@ def test_bad_planner_settings_are_refused():
     with pytest.raises(ValueError, match="max_evaluations"):
         NelderMeadPlanner(max_evaluations=0)
     assert math.isfinite(NelderMeadPlanner().initial_step)
+
+
+def test_compiled_penalty_equals_the_evaluators_verdict(scenario):
+    """The compiled penalised objective against its definition on the evaluator's output:
+    objective where feasible, cap (1 + weighted violations) elsewhere."""
+    from minlp_track.kernels.planner import FEASIBILITY_TOL as KERNEL_TOL
+    from minlp_track.objective import FEASIBILITY_TOL, evaluate
+    from minlp_track.planning import SAFETY_WEIGHT, ControlEncoding, SearchObjective
+    from minlp_track.simulation import synthetic_window
+
+    assert KERNEL_TOL == FEASIBILITY_TOL
+    w = synthetic_window(scenario, 3, 8)
+    enc = ControlEncoding(w)
+    z = np.random.default_rng(5).uniform(-3, 3, (200, enc.n))
+    fun = SearchObjective(w, enc)
+    got = fun(z)
+    ev = evaluate(w, enc.decode(z))
+    weighted = sum(v * SAFETY_WEIGHT.get(name, 1.0) for name, v in ev.violations.items())
+    want = np.where(ev.feasible, ev.objective, fun.cap * (1.0 + weighted))
+    assert ev.feasible.any() and (~ev.feasible).any()  # both branches are exercised
+    np.testing.assert_allclose(got, want, rtol=1e-12)
+    assert fun.evaluations == 200 and fun.best_f == got.min()

@@ -9,7 +9,7 @@ raising; ``nogil`` lets threaded callers (Dask's threaded scheduler) run kernels
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import numba
 
@@ -18,9 +18,21 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 def jit(fn: F) -> F:
     """Compile ``fn`` with numba (lazily, at its first call; cached on disk)."""
-    return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)  # type: ignore[no-any-return]
+    return cast(F, numba.njit(cache=True, nogil=True, error_model="numpy")(fn))
 
 
 def inline(fn: F) -> F:
     """Like :func:`jit`, for small helpers that are inlined into the kernels calling them."""
-    return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")(fn)  # type: ignore[no-any-return]
+    return cast(F, numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")(fn))
+
+
+def entry_point(kernel: Callable[..., Any], *args: Any) -> Callable[..., Any]:
+    """The compiled entry of ``kernel`` for the types of ``args`` (compiled, or loaded from the
+    cache, now). Calling it skips numba's per-call type dispatch, which costs several µs for a
+    named tuple of arrays — as much as evaluating a plan. Only for arguments of exactly these
+    types (same dtypes, dimensions, layout and writeability). Under ``NUMBA_DISABLE_JIT`` the
+    kernel itself."""
+    compile_ = getattr(kernel, "compile", None)
+    if compile_ is None:
+        return kernel
+    return cast(Callable[..., Any], compile_(tuple(numba.typeof(a) for a in args)))

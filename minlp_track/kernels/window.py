@@ -8,6 +8,7 @@ arrays they read.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -56,40 +57,124 @@ def sight_information(xy: NDArray[np.float64], alt: NDArray[np.float64], targets
                     info[k, j, 1, 1] += rxx / det
 
 
+class EvalData(NamedTuple):
+    """What the objective of a window's plans depends on (built by
+    :class:`minlp_track.objective.WindowArrays`)."""
+
+    dt: float
+    segment: bool  # the line-of-sight test of segments (else of infinite lines)
+    xy0: NDArray[np.float64]  # (U, 2) starts
+    th0: NDArray[np.float64]  # (U,) headings
+    alt: NDArray[np.float64]  # (U,) altitudes
+    targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
+    normal: NDArray[np.float64]  # faces of the buildings grown by the line-of-sight margin
+    offset: NDArray[np.float64]
+    plucker: NDArray[np.float64]
+    comm_r2: float  # squared comms radius of UAV 0 (inf: not limited)
+    range_max: NDArray[np.float64]  # (U,), inf without a range limit
+    radar: NDArray[np.float64]  # (U, 4): sensing.radar_constants
+    p0: NDArray[np.float64]  # (J, 4, 4) track covariances at the start
+    phi: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    gamma: NDArray[np.float64]  # (J, H) importance weights
+    full: bool  # |Sigma| of the full state (else of the position block)
+
+
+class ConstraintData(NamedTuple):
+    """What the violations of a window's plans depend on."""
+
+    dt: float
+    alt: NDArray[np.float64]  # (U,)
+    limits: NDArray[np.float64]  # (U, 3): speed min, speed max, heading change max per step
+    n_fixed: NDArray[np.int64]  # (U,): steps pinned
+    fixed: NDArray[np.float64]  # (U, H, 2): their controls
+    separation_m: float
+    normal: NDArray[np.float64]  # faces of the buildings themselves
+    offset: NDArray[np.float64]
+    start: NDArray[np.int64]  # (n_buildings + 1,): faces of building h are start[h]:start[h+1]
+    arc_n: int  # chords per step of the arc check (0: off)
+    arc_normal: NDArray[np.float64]  # faces of the buildings grown by the arc margin
+    arc_offset: NDArray[np.float64]
+    arc_plucker: NDArray[np.float64]
+    area: NDArray[np.float64]  # (2, 2)
+    has_area: bool
+    loiter: bool
+    tall: NDArray[np.bool_]  # (U, n_buildings): what the loiter circle must clear
+    v: NDArray[np.float64]  # packed footprints grown by the arc margin
+    e: NDArray[np.float64]
+    len2: NDArray[np.float64]
+    nrm: NDArray[np.float64]
+    off: NDArray[np.float64]
+
+
+@inline
+def objective_plan(controls: NDArray[np.float64], d: EvalData, xy: NDArray[np.float64],
+                   th: NDArray[np.float64], psi: NDArray[np.bool_], det: NDArray[np.float64],
+                   cov: NDArray[np.float64], info: NDArray[np.float64], p: NDArray[np.float64],
+                   tmp: NDArray[np.float64]) -> float:
+    """Objective (1) of one plan ``controls (U, H, 2)``, filling its trajectory, ψ, determinants
+    and covariances (``info``, ``p``, ``tmp``: scratch)."""
+    for u in range(controls.shape[0]):
+        rollout_row(d.xy0[u, 0], d.xy0[u, 1], d.th0[u], controls[u, :, 0], controls[u, :, 1], d.dt,
+                    xy[u], th[u])
+    sight_information(xy, d.alt, d.targets, d.normal, d.offset, d.plucker, d.segment, d.comm_r2,
+                      d.range_max, d.radar, psi, info)
+    propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
+    return objective_one(cov, d.gamma, d.dt, d.full, det)
+
+
+class Scratch(NamedTuple):
+    """One batch's outputs and a plan's scratch (:func:`scratch`)."""
+
+    xy: NDArray[np.float64]
+    th: NDArray[np.float64]
+    psi: NDArray[np.bool_]
+    det: NDArray[np.float64]
+    cov: NDArray[np.float64]
+    info: NDArray[np.float64]
+    p: NDArray[np.float64]
+    tmp: NDArray[np.float64]
+
+
+@inline
+def scratch(n_b: int, n_u: int, n_h: int, n_j: int, keep: bool) -> Scratch:
+    """Outputs for ``n_b`` plans (covariances for one only unless ``keep``) and scratch."""
+    return Scratch(np.empty((n_b, n_u, n_h + 1, 2)), np.empty((n_b, n_u, n_h + 1)),
+                    np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_), np.empty((n_b, n_h, n_j)),
+                    np.empty((n_b if keep else 1, n_h, n_j, 4, 4)), np.empty((n_h, n_j, 2, 2)),
+                    np.empty((4, 4)), np.empty((4, 4)))
+
+
 @jit
-def evaluate_plans(controls: NDArray[np.float64], xy0: NDArray[np.float64], th0: NDArray[np.float64],
-                   alt: NDArray[np.float64], dt: float, targets: NDArray[np.float64],
-                   normal: NDArray[np.float64], offset: NDArray[np.float64],
-                   plucker: NDArray[np.float64], segment: bool, comm_r2: float,
-                   range_max: NDArray[np.float64], radar: NDArray[np.float64],
-                   p0: NDArray[np.float64], phi: NDArray[np.float64], qd: NDArray[np.float64],
-                   gamma: NDArray[np.float64], full: bool, keep: bool) -> tuple[
+def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tuple[
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
         NDArray[np.float64], NDArray[np.float64]]:
     """Objective (1) of plans ``controls (B, U, H, 2)``, with the trajectories ``(B, U, H+1, 2)``,
     headings ``(B, U, H+1)``, ψ ``(B, U, H, J)``, determinants ``(B, H, J)`` and covariances
     ``(B, H, J, 4, 4)`` — the last only with ``keep`` (else one plan's, overwritten)."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    n_j = targets.shape[1]
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], keep)
     obj = np.empty(n_b)
-    xy = np.empty((n_b, n_u, n_h + 1, 2))
-    th = np.empty((n_b, n_u, n_h + 1))
-    psi = np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_)
-    det = np.empty((n_b, n_h, n_j))
-    cov = np.empty((n_b if keep else 1, n_h, n_j, 4, 4))
-    info = np.empty((n_h, n_j, 2, 2))
-    p = np.empty((4, 4))
-    tmp = np.empty((4, 4))
     for b in range(n_b):
-        for u in range(n_u):
-            rollout_row(xy0[u, 0], xy0[u, 1], th0[u], controls[b, u, :, 0], controls[b, u, :, 1],
-                        dt, xy[b, u], th[b, u])
-        sight_information(xy[b], alt, targets, normal, offset, plucker, segment, comm_r2,
-                          range_max, radar, psi[b], info)
-        c = cov[b if keep else 0]
-        propagate_one(p0, phi, qd, info, c, p, tmp)
-        obj[b] = objective_one(c, gamma, dt, full, det[b])
-    return obj, xy, th, psi, det, cov
+        obj[b] = objective_plan(controls[b], d, s.xy[b], s.th[b], s.psi[b], s.det[b],
+                                s.cov[b if keep else 0], s.info, s.p, s.tmp)
+    return obj, s.xy, s.th, s.psi, s.det, s.cov
+
+
+@jit
+def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: ConstraintData) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`evaluate_plans` (covariances kept) and the ``(B, 8)`` violations, in one call."""
+    n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], True)
+    obj = np.empty(n_b)
+    viol = np.empty((n_b, N_CONSTRAINTS))
+    for b in range(n_b):
+        obj[b] = objective_plan(controls[b], d, s.xy[b], s.th[b], s.psi[b], s.det[b], s.cov[b],
+                                s.info, s.p, s.tmp)
+        violations_plan(controls[b], s.xy[b], s.th[b], c, viol[b])
+    return obj, s.xy, s.th, s.psi, s.det, s.cov, viol
 
 
 @inline
@@ -121,66 +206,50 @@ def _arc_crossings(x: float, y: float, z: float, th: float, s: float, d: float, 
     return count
 
 
-@jit
-def plan_violations(controls: NDArray[np.float64], xy: NDArray[np.float64], th: NDArray[np.float64],
-                    dt: float, alt: NDArray[np.float64], limits: NDArray[np.float64],
-                    n_fixed: NDArray[np.int64], fixed: NDArray[np.float64], separation_m: float,
-                    normal: NDArray[np.float64], offset: NDArray[np.float64], start: NDArray[np.int64],
-                    arc_n: int, arc_normal: NDArray[np.float64], arc_offset_: NDArray[np.float64],
-                    arc_plucker: NDArray[np.float64], area: NDArray[np.float64], has_area: bool,
-                    loiter: bool, tall: NDArray[np.bool_], v: NDArray[np.float64],
-                    e: NDArray[np.float64], len2: NDArray[np.float64], nrm: NDArray[np.float64],
-                    off: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(B, 8)`` violations of plans ``controls (B, U, H, 2)`` with trajectories ``xy, th`` in
-    the order of :data:`minlp_track.objective.CONSTRAINTS`. ``limits (U, 3)``: speed bounds and
-    the heading change bound; UAV u's first ``n_fixed[u]`` steps are pinned to ``fixed``;
-    ``normal, offset, start``: the buildings' faces; ``arc_*``: the faces grown by the arc margin
-    (``arc_n`` chords a step, 0: no check); ``tall (U, n_buildings)`` and the packed grown
-    footprints: the loiter check."""
-    n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    out = np.zeros((n_b, N_CONSTRAINTS))
-    for b in range(n_b):
-        turn_v = speed_v = fixed_v = sep_v = depth_v = arcs_v = area_v = loiter_v = 0.0
-        for u in range(n_u):
-            for k in range(n_h):
-                s, d = controls[b, u, k, 0], controls[b, u, k, 1]
-                turn_v = max(turn_v, abs(d) - limits[u, 2])
-                speed_v = max(speed_v, limits[u, 0] - s, s - limits[u, 1])
-                if k < n_fixed[u]:
-                    fixed_v = max(fixed_v, abs(s - fixed[u, k, 0]), abs(d - fixed[u, k, 1]))
-                x, y = xy[b, u, k + 1, 0], xy[b, u, k + 1, 1]
-                for w in range(u + 1, n_u):
-                    gx, gy = x - xy[b, w, k + 1, 0], y - xy[b, w, k + 1, 1]
-                    sep_v = max(sep_v, separation_m - math.sqrt(gx * gx + gy * gy))
-                depth_v = max(depth_v, _depth(x, y, alt[u], normal, offset, start))
-                if arc_n > 0:
-                    arcs_v += _arc_crossings(xy[b, u, k, 0], xy[b, u, k, 1], alt[u], th[b, u, k], s,
-                                             d, dt, arc_n, arc_normal, arc_offset_, arc_plucker)
-                if has_area:
-                    area_v = max(area_v, area[0, 0] - x, x - area[1, 0], area[0, 1] - y, y - area[1, 1])
-            if loiter:
-                left, right = loiter_one(xy[b, u, n_h, 0], xy[b, u, n_h, 1], th[b, u, n_h],
-                                         limits[u, 0], limits[u, 2], dt, tall[u], v, e, len2, nrm, off,
-                                         area, has_area)
-                loiter_v = max(loiter_v, min(left, right))
-        out[b, 0], out[b, 1], out[b, 2], out[b, 3] = turn_v, speed_v, fixed_v, sep_v
-        out[b, 4], out[b, 5], out[b, 6], out[b, 7] = depth_v, arcs_v, area_v, loiter_v
-    return out
+@inline
+def violations_plan(controls: NDArray[np.float64], xy: NDArray[np.float64], th: NDArray[np.float64],
+                    c: ConstraintData, out: NDArray[np.float64]) -> None:
+    """The 8 violations ``out`` of one plan ``controls (U, H, 2)`` with its trajectory ``xy, th``,
+    in the order of :data:`minlp_track.objective.CONSTRAINTS` (units in its module docstring)."""
+    n_u, n_h = controls.shape[0], controls.shape[1]
+    turn_v = speed_v = fixed_v = sep_v = depth_v = arcs_v = area_v = loiter_v = 0.0
+    for u in range(n_u):
+        for k in range(n_h):
+            s, d = controls[u, k, 0], controls[u, k, 1]
+            turn_v = max(turn_v, abs(d) - c.limits[u, 2])
+            speed_v = max(speed_v, c.limits[u, 0] - s, s - c.limits[u, 1])
+            if k < c.n_fixed[u]:
+                fixed_v = max(fixed_v, abs(s - c.fixed[u, k, 0]), abs(d - c.fixed[u, k, 1]))
+            x, y = xy[u, k + 1, 0], xy[u, k + 1, 1]
+            for w in range(u + 1, n_u):
+                gx, gy = x - xy[w, k + 1, 0], y - xy[w, k + 1, 1]
+                sep_v = max(sep_v, c.separation_m - math.sqrt(gx * gx + gy * gy))
+            depth_v = max(depth_v, _depth(x, y, c.alt[u], c.normal, c.offset, c.start))
+            if c.arc_n > 0:
+                arcs_v += _arc_crossings(xy[u, k, 0], xy[u, k, 1], c.alt[u], th[u, k], s, d, c.dt,
+                                         c.arc_n, c.arc_normal, c.arc_offset, c.arc_plucker)
+            if c.has_area:
+                area_v = max(area_v, c.area[0, 0] - x, x - c.area[1, 0], c.area[0, 1] - y,
+                             y - c.area[1, 1])
+        if c.loiter:
+            left, right = loiter_one(xy[u, n_h, 0], xy[u, n_h, 1], th[u, n_h], c.limits[u, 0],
+                                     c.limits[u, 2], c.dt, c.tall[u], c.v, c.e, c.len2, c.nrm, c.off,
+                                     c.area, c.has_area)
+            loiter_v = max(loiter_v, min(left, right))
+    out[0], out[1], out[2], out[3] = turn_v, speed_v, fixed_v, sep_v
+    out[4], out[5], out[6], out[7] = depth_v, arcs_v, area_v, loiter_v
 
 
 @jit
-def sight_information_batch(xy: NDArray[np.float64], alt: NDArray[np.float64],
-                            targets: NDArray[np.float64], normal: NDArray[np.float64],
-                            offset: NDArray[np.float64], plucker: NDArray[np.float64], segment: bool,
-                            comm_r2: float, range_max: NDArray[np.float64],
-                            radar: NDArray[np.float64]) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+def sight_information_batch(xy: NDArray[np.float64], d: EvalData) -> tuple[
+        NDArray[np.bool_], NDArray[np.float64]]:
     """:func:`sight_information` for trajectories ``xy (B, U, H+1, 2)``: ψ ``(B, U, H, J)`` and
     information ``(B, H, J, 2, 2)``."""
     n_b, n_u, n_h = xy.shape[0], xy.shape[1], xy.shape[2] - 1
-    n_j = targets.shape[1]
+    n_j = d.targets.shape[1]
     psi = np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_)
     info = np.empty((n_b, n_h, n_j, 2, 2))
     for b in range(n_b):
-        sight_information(xy[b], alt, targets, normal, offset, plucker, segment, comm_r2, range_max,
-                          radar, psi[b], info[b])
+        sight_information(xy[b], d.alt, d.targets, d.normal, d.offset, d.plucker, d.segment, d.comm_r2,
+                          d.range_max, d.radar, psi[b], info[b])
     return psi, info
