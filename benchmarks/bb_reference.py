@@ -32,7 +32,7 @@ from .bench_gap import _window
 
 REFERENCE = Path(__file__).resolve().parent.parent / "tests" / "data" / "bb_reference.json"
 NODE_LIMIT = 2000
-WINDOWS = tuple((n, h, NODE_LIMIT) for n in (1, 2, 3) for h in (1, 2, 3, 5)) + ((1, 5, 20_000),)
+WINDOWS = (*((n, h, NODE_LIMIT) for n in (1, 2, 3) for h in (1, 2, 3, 5)), (1, 5, 20_000))
 
 
 def solve(window: Window, warm_start: np.ndarray, node_limit: int) -> tuple[float, float, int]:
@@ -52,7 +52,8 @@ def record(path: Path = REFERENCE) -> list[dict[str, Any]]:
         entries.append({"uavs": n, "horizon": h, "node_limit": limit, "bound": bound,
                         "objective": obj, "nodes": nodes, "warm_start": warm.tolist(),
                         "window": w.to_dict()})
-        print(f"UAVs {n}, H {h}, {limit} boxes: bound {bound:.12g}, incumbent {obj:.12g}, {nodes} boxes", flush=True)
+        print(f"UAVs {n}, H {h}, {limit} boxes: bound {bound:.12g}, incumbent {obj:.12g}, "
+              f"{nodes} boxes", flush=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps({"entries": entries}, indent=1), encoding="utf-8")
     return entries

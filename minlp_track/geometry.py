@@ -59,6 +59,8 @@ if TYPE_CHECKING:
     from .scenario import Building, Scenario
 
 LosMode = Literal["line", "segment"]
+Packed = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
+               NDArray[np.float64]]  # packed footprints: vertices, edges, |edge|², normals, offsets
 
 # ----------------------------------------------------------------------------------------------
 # Planar polygons (footprints)
@@ -179,7 +181,7 @@ def segment_polygon_overlap(
 
 
 @lru_cache(maxsize=64)
-def packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.float64], ...]:
+def packed_footprints(buildings: tuple[Building, ...]) -> Packed:
     """Vertices, edges, squared edge lengths, outward normals and offsets of all footprints
     ``(n_buildings, n, ...)``, padded to one vertex count by repeating the last vertex (a
     zero-length edge, which changes no distance) and the last half-plane (which changes no inside
@@ -198,7 +200,7 @@ def packed_footprints(buildings: tuple[Building, ...]) -> tuple[NDArray[np.float
         nrm[h, :k], nrm[h, k:] = normals, normals[-1]
         off[h, :k], off[h, k:] = offsets, offsets[-1]
     len2 = np.einsum("hni,hni->hn", e, e)
-    out = (v, e, np.where(len2 > 0, len2, 1.0), nrm, off)
+    out: Packed = (v, e, np.where(len2 > 0, len2, 1.0), nrm, off)
     for arr in out:
         arr.setflags(write=False)
     return out
@@ -280,6 +282,10 @@ class Faces:
         ``(F, E, 6)``: Plücker coordinates of every edge arranged as ``(m, d)``, so that
         ``d_l · plucker[..., :3] + m_l · plucker[..., 3:]`` is the side operator of a line
         ``(d_l, m_l)`` with it (what the compiled test :mod:`minlp_track.kernels.geometry` reads).
+    start:
+        ``(n_buildings + 1,)``: the faces of building h are ``start[h]:start[h+1]``.
+    box:
+        ``(n_buildings, 6)``: each (grown) building's bounding box, minimum then maximum corner.
     """
 
     normal: NDArray[np.float64]
@@ -289,6 +295,8 @@ class Faces:
     edge_mask: NDArray[np.bool_]
     building: NDArray[np.int64]
     plucker: NDArray[np.float64]
+    start: NDArray[np.int64]
+    box: NDArray[np.float64]
 
     @property
     def n_faces(self) -> int:
@@ -339,9 +347,14 @@ def _faces_cached(buildings: tuple[Building, ...], margin_m: float) -> Faces:
     de, me = plucker(edge_a, edge_b)
     lines = np.ascontiguousarray(np.concatenate([me, de], axis=-1)).reshape(n_faces, n_edges, 6)
     building = np.asarray(owner, dtype=np.int64)
-    for arr in (edge_a, edge_b, mask, normal, offset, building, lines):
+    start = np.concatenate([[0], np.cumsum(np.bincount(building, minlength=len(buildings)))]).astype(np.int64)
+    box = np.zeros((len(buildings), 6))
+    for h in range(len(buildings)):
+        corners = edge_a[start[h]:start[h + 1]].reshape(-1, 3)
+        box[h, :3], box[h, 3:] = corners.min(axis=0), corners.max(axis=0)
+    for arr in (edge_a, edge_b, mask, normal, offset, building, lines, start, box):
         arr.setflags(write=False)
-    return Faces(normal, offset, edge_a, edge_b, mask, building, lines)
+    return Faces(normal, offset, edge_a, edge_b, mask, building, lines, start, box)
 
 
 def building_faces(buildings: Sequence[Building], margin_m: float = 0.0) -> Faces:
@@ -405,7 +418,8 @@ def blocked(
     shape = a_arr.shape[:-1]
     a_flat = np.ascontiguousarray(a_arr.reshape(-1, 3))
     b_flat = np.ascontiguousarray(b_arr.reshape(-1, 3))
-    out = kgeo.blocked_pairs(a_flat, b_flat, faces.normal, faces.offset, faces.plucker, mode == "segment")
+    out = kgeo.blocked_pairs(a_flat, b_flat, faces.normal, faces.offset, faces.plucker, faces.start,
+                             faces.box, mode == "segment")
     return out.reshape(shape)
 
 

@@ -164,7 +164,8 @@ def _eval_data(w: Window) -> kwin.EvalData:
         th0=np.array([u.heading_rad for u in uavs], dtype=float),
         alt=np.array([u.altitude_m for u in uavs], dtype=float),
         targets=c(np.swapaxes(w.predicted_xyz[:, 1:], 0, 1)),
-        normal=sight.normal, offset=sight.offset, plucker=sight.plucker,
+        normal=sight.normal, offset=sight.offset, plucker=sight.plucker, start=sight.start,
+        box=sight.box,
         comm_r2=uavs[0].comm_radius_m ** 2 if w.comm_limited and w.n_uavs > 1 else math.inf,
         range_max=np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m
                             for u in uavs], dtype=float),
@@ -177,7 +178,6 @@ def _constraint_data(w: Window) -> kwin.ConstraintData:
     uavs = w.uavs
     faces = building_faces(w.buildings)
     arc = building_faces(w.buildings, w.arc_margin_m)
-    counts = np.bincount(faces.building, minlength=len(w.buildings))
     fixed = np.zeros((w.n_uavs, w.horizon_steps, 2))
     for a, u in enumerate(uavs):
         if u.fixed_controls:
@@ -191,9 +191,9 @@ def _constraint_data(w: Window) -> kwin.ConstraintData:
                         dtype=float),
         n_fixed=np.array([len(u.fixed_controls) for u in uavs], dtype=np.int64), fixed=fixed,
         separation_m=float(w.separation_min_m), normal=faces.normal, offset=faces.offset,
-        start=np.concatenate([[0], np.cumsum(counts)]).astype(np.int64),
+        start=faces.start,
         arc_n=int(w.arc_substeps) if w.buildings else 0,
-        arc_normal=arc.normal, arc_offset=arc.offset, arc_plucker=arc.plucker,
+        arc_normal=arc.normal, arc_offset=arc.offset, arc_plucker=arc.plucker, arc_box=arc.box,
         area=np.zeros((2, 2)) if w.area_m is None else np.array(w.area_m, dtype=float),
         has_area=w.area_m is not None, loiter=bool(w.terminal_loiter),
         tall=np.ascontiguousarray(heights[None, :] > alt[:, None] - w.arc_margin_m),

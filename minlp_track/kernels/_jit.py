@@ -12,6 +12,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar, cast
 
 import numba
+import numpy as np
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -30,9 +31,28 @@ def entry_point(kernel: Callable[..., Any], *args: Any) -> Callable[..., Any]:
     """The compiled entry of ``kernel`` for the types of ``args`` (compiled, or loaded from the
     cache, now). Calling it skips numba's per-call type dispatch, which costs several µs for a
     named tuple of arrays — as much as evaluating a plan. Only for arguments of exactly these
-    types (same dtypes, dimensions, layout and writeability). Under ``NUMBA_DISABLE_JIT`` the
-    kernel itself."""
+    types (same dtypes, dimensions, layout and writeability). Remembered per kernel and
+    :func:`_fingerprint` of the arguments, so that a new window of the same kind costs a lookup.
+    Under ``NUMBA_DISABLE_JIT`` the kernel itself."""
     compile_ = getattr(kernel, "compile", None)
     if compile_ is None:
         return kernel
-    return cast(Callable[..., Any], compile_(tuple(numba.typeof(a) for a in args)))
+    key = (kernel, _fingerprint(args))
+    found = _ENTRIES.get(key)
+    if found is None:
+        found = _ENTRIES[key] = cast(Callable[..., Any], compile_(tuple(numba.typeof(a) for a in args)))
+    return found
+
+
+_ENTRIES: dict[tuple[Any, Any], Callable[..., Any]] = {}
+
+
+def _fingerprint(value: Any) -> Any:
+    """What numba's type of ``value`` depends on, cheaply: for an array its dtype, dimensions,
+    layout and writeability; for a tuple its class and its items'; for a scalar its class."""
+    if isinstance(value, np.ndarray):
+        f = value.flags
+        return (value.dtype.str, value.ndim, f.c_contiguous, f.f_contiguous, f.writeable, f.aligned)
+    if isinstance(value, tuple):
+        return (type(value), tuple(_fingerprint(v) for v in value))
+    return type(value)

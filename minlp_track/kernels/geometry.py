@@ -21,45 +21,56 @@ from ._jit import inline, jit
 @inline
 def pair_blocked(ax: float, ay: float, az: float, bx: float, by: float, bz: float,
                  normal: NDArray[np.float64], offset: NDArray[np.float64],
-                 plucker: NDArray[np.float64], segment: bool) -> bool:
+                 plucker: NDArray[np.float64], start: NDArray[np.int64], box: NDArray[np.float64],
+                 segment: bool) -> bool:
     """Whether a face blocks the line (``segment=False``) or segment (``True``) a→b.
 
     A face is pierced when the side products with all its edges share one sign, zero included
     (closed faces); in segment mode the end points must also lie strictly on opposite sides of
-    its plane (tested first: it is the cheap test that rejects most faces).
+    its plane (tested first: it is the cheap test that rejects most faces). In segment mode a
+    building (faces ``start[h]:start[h+1]``) whose bounding box ``box[h] = (min xyz, max xyz)``,
+    grown by 1 µm, the segment's own bounding box does not meet is skipped: the segment cannot
+    touch it, so this changes no answer.
     """
     dx, dy, dz = bx - ax, by - ay, bz - az
     mx, my, mz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    n_f, n_e = plucker.shape[0], plucker.shape[1]
-    for f in range(n_f):
-        if segment:
-            sa = ax * normal[f, 0] + ay * normal[f, 1] + az * normal[f, 2] + offset[f]
-            sb = bx * normal[f, 0] + by * normal[f, 1] + bz * normal[f, 2] + offset[f]
-            if not sa * sb < 0.0:
-                continue
-        lo = math.inf
-        hi = -math.inf
-        for e in range(n_e):
-            q = plucker[f, e]
-            g = (dx * q[0] + dy * q[1] + dz * q[2]) + (mx * q[3] + my * q[4] + mz * q[5])
-            lo = min(lo, g)
-            hi = max(hi, g)
-            if lo < 0.0 < hi:
-                break
-        if lo >= 0.0 or hi <= 0.0:
-            return True
+    n_e = plucker.shape[1]
+    lox, hix = min(ax, bx) - 1e-6, max(ax, bx) + 1e-6
+    loy, hiy = min(ay, by) - 1e-6, max(ay, by) + 1e-6
+    loz, hiz = min(az, bz) - 1e-6, max(az, bz) + 1e-6
+    for h in range(start.shape[0] - 1):
+        if segment and (hix < box[h, 0] or lox > box[h, 3] or hiy < box[h, 1] or loy > box[h, 4]
+                        or hiz < box[h, 2] or loz > box[h, 5]):
+            continue
+        for f in range(start[h], start[h + 1]):
+            if segment:
+                sa = ax * normal[f, 0] + ay * normal[f, 1] + az * normal[f, 2] + offset[f]
+                sb = bx * normal[f, 0] + by * normal[f, 1] + bz * normal[f, 2] + offset[f]
+                if not sa * sb < 0.0:
+                    continue
+            lo = math.inf
+            hi = -math.inf
+            for e in range(n_e):
+                q = plucker[f, e]
+                g = (dx * q[0] + dy * q[1] + dz * q[2]) + (mx * q[3] + my * q[4] + mz * q[5])
+                lo = min(lo, g)
+                hi = max(hi, g)
+                if lo < 0.0 < hi:
+                    break
+            if lo >= 0.0 or hi <= 0.0:
+                return True
     return False
 
 
 @jit
 def blocked_pairs(a: NDArray[np.float64], b: NDArray[np.float64], normal: NDArray[np.float64],
-                  offset: NDArray[np.float64], plucker: NDArray[np.float64],
-                  segment: bool) -> NDArray[np.bool_]:
+                  offset: NDArray[np.float64], plucker: NDArray[np.float64], start: NDArray[np.int64],
+                  box: NDArray[np.float64], segment: bool) -> NDArray[np.bool_]:
     """``(N,)``: :func:`pair_blocked` for the rows of ``a, b (N, 3)``."""
     out = np.zeros(a.shape[0], dtype=np.bool_)
     for i in range(a.shape[0]):
         out[i] = pair_blocked(a[i, 0], a[i, 1], a[i, 2], b[i, 0], b[i, 1], b[i, 2],
-                              normal, offset, plucker, segment)
+                              normal, offset, plucker, start, box, segment)
     return out
 
 

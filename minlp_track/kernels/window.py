@@ -25,9 +25,9 @@ N_CONSTRAINTS = 8  # the order of minlp_track.objective.CONSTRAINTS
 @inline
 def sight_information(xy: NDArray[np.float64], alt: NDArray[np.float64], targets: NDArray[np.float64],
                       normal: NDArray[np.float64], offset: NDArray[np.float64],
-                      plucker: NDArray[np.float64], segment: bool, comm_r2: float,
-                      range_max: NDArray[np.float64], radar: NDArray[np.float64],
-                      psi: NDArray[np.bool_], info: NDArray[np.float64]) -> None:
+                      plucker: NDArray[np.float64], start: NDArray[np.int64], box: NDArray[np.float64],
+                      segment: bool, comm_r2: float, range_max: NDArray[np.float64],
+                      radar: NDArray[np.float64], psi: NDArray[np.bool_], info: NDArray[np.float64]) -> None:
     """ψ ``(U, H, J)`` and fused information ``info (H, J, 2, 2)`` of one plan's trajectories
     ``xy (U, H+1, 2)``: line of sight, contact with UAV 0 (3-D distance within ``comm_r2``, inf
     when not limited) and radar range; then :math:`S_{jk} = \\sum_u \\psi_{ujk} R_{ujk}^{-1}`."""
@@ -45,7 +45,8 @@ def sight_information(xy: NDArray[np.float64], alt: NDArray[np.float64], targets
                 dx, dy, dz = tx - x, ty - y, tz - z
                 ok = talk and math.sqrt(dx * dx + dy * dy + dz * dz) <= range_max[u]
                 if ok:
-                    ok = not pair_blocked(x, y, z, tx, ty, tz, normal, offset, plucker, segment)
+                    ok = not pair_blocked(x, y, z, tx, ty, tz, normal, offset, plucker, start, box,
+                                          segment)
                 psi[u, k, j] = ok
                 if ok:
                     rxx, rxy, ryy = covariance_entries(dx, dy, dz, radar[u, 0], radar[u, 1], radar[u, 2],
@@ -70,6 +71,8 @@ class EvalData(NamedTuple):
     normal: NDArray[np.float64]  # faces of the buildings grown by the line-of-sight margin
     offset: NDArray[np.float64]
     plucker: NDArray[np.float64]
+    start: NDArray[np.int64]  # their buildings' faces and bounding boxes
+    box: NDArray[np.float64]
     comm_r2: float  # squared comms radius of UAV 0 (inf: not limited)
     range_max: NDArray[np.float64]  # (U,), inf without a range limit
     radar: NDArray[np.float64]  # (U, 4): sensing.radar_constants
@@ -96,6 +99,7 @@ class ConstraintData(NamedTuple):
     arc_normal: NDArray[np.float64]  # faces of the buildings grown by the arc margin
     arc_offset: NDArray[np.float64]
     arc_plucker: NDArray[np.float64]
+    arc_box: NDArray[np.float64]
     area: NDArray[np.float64]  # (2, 2)
     has_area: bool
     loiter: bool
@@ -117,8 +121,8 @@ def objective_plan(controls: NDArray[np.float64], d: EvalData, xy: NDArray[np.fl
     for u in range(controls.shape[0]):
         rollout_row(d.xy0[u, 0], d.xy0[u, 1], d.th0[u], controls[u, :, 0], controls[u, :, 1], d.dt,
                     xy[u], th[u])
-    sight_information(xy, d.alt, d.targets, d.normal, d.offset, d.plucker, d.segment, d.comm_r2,
-                      d.range_max, d.radar, psi, info)
+    sight_information(xy, d.alt, d.targets, d.normal, d.offset, d.plucker, d.start, d.box, d.segment,
+                      d.comm_r2, d.range_max, d.radar, psi, info)
     propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
     return objective_one(cov, d.gamma, d.dt, d.full, det)
 
@@ -193,14 +197,15 @@ def _depth(x: float, y: float, z: float, normal: NDArray[np.float64], offset: ND
 @inline
 def _arc_crossings(x: float, y: float, z: float, th: float, s: float, d: float, dt: float, n: int,
                    normal: NDArray[np.float64], offset: NDArray[np.float64],
-                   plucker: NDArray[np.float64]) -> int:
+                   plucker: NDArray[np.float64], start: NDArray[np.int64],
+                   box: NDArray[np.float64]) -> int:
     """How many of the ``n`` chords of the polyline through one step's arc cross a (grown) face."""
     count = 0
     px, py = x, y
     for i in range(1, n + 1):
         ox, oy = arc_offset(th, s, d, dt, i / n)
         qx, qy = x + ox, y + oy
-        if pair_blocked(px, py, z, qx, qy, z, normal, offset, plucker, True):
+        if pair_blocked(px, py, z, qx, qy, z, normal, offset, plucker, start, box, True):
             count += 1
         px, py = qx, qy
     return count
@@ -227,7 +232,8 @@ def violations_plan(controls: NDArray[np.float64], xy: NDArray[np.float64], th: 
             depth_v = max(depth_v, _depth(x, y, c.alt[u], c.normal, c.offset, c.start))
             if c.arc_n > 0:
                 arcs_v += _arc_crossings(xy[u, k, 0], xy[u, k, 1], c.alt[u], th[u, k], s, d, c.dt,
-                                         c.arc_n, c.arc_normal, c.arc_offset, c.arc_plucker)
+                                         c.arc_n, c.arc_normal, c.arc_offset, c.arc_plucker, c.start,
+                                         c.arc_box)
             if c.has_area:
                 area_v = max(area_v, c.area[0, 0] - x, x - c.area[1, 0], c.area[0, 1] - y,
                              y - c.area[1, 1])
@@ -250,6 +256,6 @@ def sight_information_batch(xy: NDArray[np.float64], d: EvalData) -> tuple[
     psi = np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_)
     info = np.empty((n_b, n_h, n_j, 2, 2))
     for b in range(n_b):
-        sight_information(xy[b], d.alt, d.targets, d.normal, d.offset, d.plucker, d.segment, d.comm_r2,
-                          d.range_max, d.radar, psi[b], info[b])
+        sight_information(xy[b], d.alt, d.targets, d.normal, d.offset, d.plucker, d.start, d.box,
+                          d.segment, d.comm_r2, d.range_max, d.radar, psi[b], info[b])
     return psi, info
