@@ -134,6 +134,7 @@ class WindowArrays:
     cons: kwin.ConstraintData
     objective_kernel: Callable[..., Any]  # evaluate_plans(controls, ev, keep), types resolved
     full_kernel: Callable[..., Any]  # evaluate_with_violations(controls, ev, cons)
+    values_kernel: Callable[..., Any]  # objective_values(controls, ev)
 
     @classmethod
     def of(cls, window: Window) -> WindowArrays:
@@ -142,7 +143,8 @@ class WindowArrays:
             ev, cons = _eval_data(window), _constraint_data(window)
             c = np.empty((0, window.n_uavs, window.horizon_steps, 2))  # the type of every batch
             cached = _ARRAYS[window] = cls(ev, cons, entry_point(kwin.evaluate_plans, c, ev, True),
-                                           entry_point(kwin.evaluate_with_violations, c, ev, cons))
+                                           entry_point(kwin.evaluate_with_violations, c, ev, cons),
+                                           entry_point(kwin.objective_values, c, ev))
         return cached
 
     def evaluate(self, controls: NDArray[np.float64], keep: bool) -> tuple[
@@ -290,12 +292,12 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
     c, _ = _as_batch(window, controls)
     arr = WindowArrays.of(window)
     obj, xy, heading, psi, det, cov, v = arr.full_kernel(c, arr.ev, arr.cons)
-    return Evaluation(obj, {name: v[:, i] for i, name in enumerate(CONSTRAINTS)}, xy, heading, psi,
-                      det, cov)
+    return Evaluation(obj, dict(zip(CONSTRAINTS, v.T, strict=True)), xy, heading, psi, det, cov)
 
 
 def objective_values(window: Window, controls: ArrayLike) -> NDArray[np.float64]:
     """Objective (1) ``(B,)`` alone — :func:`evaluate` without the constraint checks, for callers
     that screen many plans and check only the promising ones."""
     c, _ = _as_batch(window, controls)
-    return WindowArrays.of(window).evaluate(c, False)[0]
+    arr = WindowArrays.of(window)
+    return arr.values_kernel(c, arr.ev)  # type: ignore[no-any-return]

@@ -166,6 +166,18 @@ def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tu
 
 
 @jit
+def objective_values(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.float64]:
+    """Objective (1) ``(B,)`` of plans ``controls (B, U, H, 2)`` alone."""
+    n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
+    s = scratch(1, n_u, n_h, d.targets.shape[1], False)
+    obj = np.empty(n_b)
+    for b in range(n_b):
+        obj[b] = objective_plan(controls[b], d, s.xy[0], s.th[0], s.psi[0], s.det[0], s.cov[0], s.info,
+                                s.p, s.tmp)
+    return obj
+
+
+@jit
 def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: ConstraintData) -> tuple[
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
