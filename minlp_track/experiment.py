@@ -331,7 +331,10 @@ def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler
             raise RuntimeError(f"--scheduler {scheduler}: no Dask scheduler answered within "
                                f"{SCHEDULER_TIMEOUT_S:g} s ({exc})") from None
     try:
-        futures = {client.submit(run_one, *a[2:], pure=False): (a[0], a[1]) for a in args}
+        # the runs with most UAVs first (Dask runs higher priorities first): the longest jobs do
+        # not end up as the sweep's tail on one worker while the others idle
+        futures = {client.submit(run_one, *a[2:], pure=False, priority=int(a[4])): (a[0], a[1])
+                   for a in args}
         for fut in as_completed(futures):
             c, r = futures[fut]
             try:
