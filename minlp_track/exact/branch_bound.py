@@ -67,6 +67,13 @@ The incumbent is the best feasible box centre (each re-checked by the window's e
 warm start. The certified bound at any moment is the least bound over the open boxes (or the
 incumbent, if smaller); boxes whose bound is not below the incumbent are pruned.
 
+The computation is compiled (:mod:`minlp_track.kernels.box`): one pass per box over points 1–5
+and the evaluator's Kalman recursion, in the same floating-point operations as the numpy code it
+replaced; what a box shares with the box bounded before it (the steps before the first control in
+which they differ, and each target's recursion up to the first step whose information differs)
+is taken over, not recomputed, which gives the same numbers. The search hands siblings to it next
+to each other, so a split at step i spares the second sibling's first i steps.
+
 What is *not* covered: the bound is valid for the evaluator's objective (the integration rule of
 :mod:`minlp_track.objective`); a bound on the literal collocated model equals it only as far as the
 two agree (the consistency tests, 1e-7). Information is capped at 1e12 (m⁻²), as in
@@ -82,240 +89,157 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from ..dynamics import grown_buildings, loiter_centres, sinc
-from ..geometry import footprint_distances
+from ..dynamics import grown_buildings
+from ..geometry import packed_footprints
+from ..kernels import box as kbox
+from ..kernels.box import INFO_CAP, MU_GRID  # noqa: F401  (the bound's constants, named here too)
 from ..objective import (
     FEASIBILITY_TOL,
     check_window_numbers,
     evaluate,
-    objective_from_cov,
     objective_values,
-    propagate,
 )
-from ..scenario import Building, Radar
-from ..sensing import RHO2_FLOOR_M2
+from ..scenario import Radar
+from ..sensing import radar_constants
 from ..window import Window
-from .information_bound import min_eigenvalue_bound
+from .information_bound import eigenvalue_constants
 from .results import MethodResult, SolutionStatus, TerminationCondition, recheck, relative_gap
 from .shadows import ShadowSet, window_shadows
 
-INFO_CAP = 1e12
-MU_GRID = tuple(float(v) for v in np.geomspace(1e-4, 10.0, 25))
+
+def box_radar_constants(radar: Radar) -> NDArray[np.float64]:
+    r"""The numbers of point 2 that depend on the radar alone, in the layout of
+    :mod:`minlp_track.kernels.box` (``RC_*``): :math:`k, \lambda_\theta^4, \lambda_\phi^4,
+    \sigma_r^2` (:func:`minlp_track.sensing.radar_constants`), :math:`\kappa = k +
+    \tfrac14(1+\lambda_\theta^4)(1+\lambda_\phi^4)` and the eigenvalue bound's
+    (:func:`minlp_track.exact.information_bound.eigenvalue_constants`)."""
+    k, l4, lp4, sr2 = radar_constants(radar)
+    kappa = k + 0.25 * (1.0 + l4) * (1.0 + lp4)
+    return np.array([k, l4, lp4, sr2, kappa, *eigenvalue_constants(radar)], dtype=float)
 
 
 @dataclass(frozen=True, eq=False)
 class BoxContext:
-    """Everything about a window the box bound needs, computed once."""
+    """Everything about a window the box bound needs, computed once, as the arrays the compiled
+    box bound (:func:`minlp_track.kernels.box.box_bounds`) reads."""
 
     window: Window
     xy0: NDArray[np.float64]  # (U, 2)
     heading0: NDArray[np.float64]  # (U,)
+    altitude: NDArray[np.float64]  # (U,)
     targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
-    shadows: tuple[ShadowSet, ...]  # per UAV
-    tall: tuple[tuple[Building, ...], ...]  # per UAV: buildings it cannot fly over
-    grown: tuple[tuple[Building, ...], ...]  # per UAV: the same grown as the arc check grows them
+    radar: NDArray[np.float64]  # (U, 8): box_radar_constants per UAV
+    range_max: NDArray[np.float64]  # (U,), inf without a range limit
+    comm_r2: float  # squared comms radius of UAV 0
+    dz_uav2: NDArray[np.float64]  # (U,) squared altitude difference to UAV 0
+    shadows: ShadowSet  # disc index a H + k: UAV a at step k+1
+    footprints: tuple[NDArray[np.float64], ...]  # packed: the buildings grown as the arc check grows
+    # them, then the buildings themselves
+    inside_mask: NDArray[np.bool_]  # (U, 2 buildings): the footprints a disc may not lie inside (point 5)
+    inside_pad: NDArray[np.float64]  # (U,) how deep it may (1e-9 in grown ones, the tolerance else)
+    loiter_mask: NDArray[np.bool_]  # (U, 2 buildings): the grown buildings a loiter circle must clear
+    loiter_limits: NDArray[np.float64]  # (U, 2) loiter speed (the least) and turn (the largest)
+    area: NDArray[np.float64]  # (2, 2) lo, hi (zeros without an area)
+    kalman: tuple[NDArray[np.float64], ...]  # (p0 (J, 4, 4), phi, qd, gamma (J, H)) of the recursion
     weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
 
     @classmethod
     def of(cls, window: Window) -> BoxContext:
-        xy0 = np.array([u.xy_m for u in window.uavs], dtype=float)
-        th0 = np.array([u.heading_rad for u in window.uavs], dtype=float)
-        tgt = np.swapaxes(window.predicted_xyz[:, 1:], 0, 1).copy()
-        tall = tuple(tuple(b for b in window.buildings
-                           if b.height_m - u.altitude_m > FEASIBILITY_TOL) for u in window.uavs)
-        grown = tuple(grown_buildings(tuple(b for b in window.buildings
-                                            if b.height_m + window.arc_margin_m > u.altitude_m),
-                                      window.arc_margin_m) for u in window.uavs)
-        n_h = window.horizon_steps
+        uavs, n_h, tol, margin = window.uavs, window.horizon_steps, FEASIBILITY_TOL, window.arc_margin_m
+        alt = np.array([u.altitude_m for u in uavs], dtype=float)
+        n_bld = len(window.buildings)
+        # point 5: per UAV the buildings it cannot fly over, grown as the arc check grows them
+        # (when it is on), else the buildings taller than it (when it flies above the tolerance)
+        grown = np.array([[b.height_m + margin > u.altitude_m for b in window.buildings] for u in uavs],
+                         dtype=bool).reshape(len(uavs), n_bld)
+        tall = np.array([[b.height_m - u.altitude_m > tol for b in window.buildings] for u in uavs],
+                        dtype=bool).reshape(len(uavs), n_bld)
+        use_grown = np.logical_and(grown.any(axis=1), window.arc_substeps > 0)
+        use_tall = ~use_grown & tall.any(axis=1) & (alt > tol)
+        inside = np.concatenate([grown & use_grown[:, None], tall & use_tall[:, None]], axis=1)
+        loiter = np.concatenate([grown & bool(window.terminal_loiter), np.zeros_like(tall)], axis=1)
         w = np.zeros((window.n_uavs, n_h, 2))
-        for a, u in enumerate(window.uavs):
+        for a, u in enumerate(uavs):
             step = u.speed_max_mps * window.dt_s
             for i in range(n_h):
                 # how much one unit of width widens the sum of the position discs' radii (point 1)
                 w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
                 w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
-        shadows = tuple(ShadowSet.of(per_u) for per_u in window_shadows(window))
-        return cls(window, xy0, th0, tgt, shadows, tall, grown, w)
+        c = np.ascontiguousarray
+        return cls(
+            window, c(np.array([u.xy_m for u in uavs], dtype=float)),
+            np.array([u.heading_rad for u in uavs], dtype=float), alt,
+            c(np.swapaxes(window.predicted_xyz[:, 1:], 0, 1), dtype=float),
+            np.array([box_radar_constants(u.radar) for u in uavs]),
+            np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m for u in uavs],
+                     dtype=float),
+            uavs[0].comm_radius_m ** 2,
+            np.array([(u.altitude_m - uavs[0].altitude_m) ** 2 for u in uavs], dtype=float),
+            ShadowSet.of([per_k for per_u in window_shadows(window) for per_k in per_u]),
+            packed_footprints(grown_buildings(window.buildings, margin) + window.buildings),
+            inside, np.where(use_grown, 1e-9, tol), loiter,
+            np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
+            np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
+            tuple(c(x, dtype=float) for x in (window.track_cov, *window.transition, window.gamma)), w)
+
+    def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
+            NDArray[np.float64], NDArray[np.bool_]]:
+        """:func:`minlp_track.kernels.box.box_bounds` on boxes ``(N, U, H, 2)`` (contiguous)."""
+        w, sh = self.window, self.shadows
+        screens = (self.inside_mask, self.inside_pad, self.loiter_mask, self.loiter_limits,
+                   w.area_m is not None, self.area, w.separation_min_m - FEASIBILITY_TOL, FEASIBILITY_TOL)
+        return kbox.box_bounds(lo, hi, float(w.dt_s), self.xy0, self.heading0, self.altitude,
+                               self.targets, self.radar, self.range_max, bool(w.comm_limited),
+                               self.comm_r2, self.dz_uav2, screens, self.footprints,
+                               (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman,
+                               w.determinant == "full")
 
 
 def position_discs(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Centres ``(N, U, H, 2)`` and radii ``(N, U, H)`` of discs holding the positions at steps
-    1..H of every plan in the boxes ``lo, hi (N, U, H, 2)`` (point 1 of the module docstring)."""
-    dt = ctx.window.dt_s
-    d_lo, d_hi = lo[..., 1], hi[..., 1]
-    zero = np.zeros((*lo.shape[:-2], 1))
-    before_lo = np.concatenate([zero, np.cumsum(d_lo, axis=-1)[..., :-1]], axis=-1)
-    before_hi = np.concatenate([zero, np.cumsum(d_hi, axis=-1)[..., :-1]], axis=-1)
-    phi_lo = ctx.heading0[:, None] + before_lo + d_lo / 2
-    phi_hi = ctx.heading0[:, None] + before_hi + d_hi / 2
-    phi_mid, width = (phi_lo + phi_hi) / 2, phi_hi - phi_lo
-    abs_max = np.maximum(np.abs(d_lo), np.abs(d_hi))
-    abs_min = np.where((d_lo <= 0) & (d_hi >= 0), 0.0, np.minimum(np.abs(d_lo), np.abs(d_hi)))
-    chord_lo = lo[..., 0] * dt * sinc(abs_max / 2)
-    chord_hi = hi[..., 0] * dt * sinc(abs_min / 2)
-    chord_mid = (chord_lo + chord_hi) / 2
-    spread = np.where(width < 2 * math.pi, 2 * np.sin(np.minimum(width, 2 * math.pi) / 4), 2.0)
-    rad = (chord_hi - chord_lo) / 2 + chord_mid * spread
-    step = chord_mid[..., None] * np.stack([np.cos(phi_mid), np.sin(phi_mid)], axis=-1)
-    centres = ctx.xy0[:, None, :] + np.cumsum(step, axis=-2)
-    radii = np.cumsum(rad, axis=-1)
-    # rounding: a relative 1e-12 of the distances involved, far below any tolerance
-    radii = radii + 1e-12 * (1.0 + np.abs(centres).max(axis=-1))
-    return centres, radii
+    1..H of every plan in the boxes ``lo, hi (N, U, H, 2)`` (point 1 of the module docstring;
+    compiled: :func:`minlp_track.kernels.box.uav_discs`)."""
+    return kbox.disc_table(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float),
+                           ctx.xy0, ctx.heading0, float(ctx.window.dt_s))
 
 
-def _variance_lower_bounds(radar: Radar, x_lo: NDArray[np.float64], x_hi: NDArray[np.float64],
-                           dz: float | NDArray[np.float64]) -> tuple[
+def _variance_lower_bounds(radar: Radar, x_lo: ArrayLike, x_hi: ArrayLike, dz: ArrayLike) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Lower bounds on the radial and tangential converted variances ``a, b`` over squared ground
-    ranges in ``[x_lo, x_hi]`` (point 2 of the module docstring)."""
-    lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
-    lp = math.exp(-(radar.elevation_std_rad**2) / 2)
-    k = 1.0 / (lt * lp) ** 2 - 2.0
-    l4, lp4, dz2, eps = lt**4, lp**4, dz * dz, RHO2_FLOOR_M2
-
-    def scale(x: NDArray[np.float64]) -> NDArray[np.float64]:  # increasing in x
-        y = x + eps
-        return (y + dz2 + radar.range_std_m**2) * 0.5 * (1.0 + lp4 * (y - dz2) / (y + dz2))
-
-    def frac(x: NDArray[np.float64]) -> NDArray[np.float64]:  # x / (x + eps), increasing, <= 1
-        return x / (x + eps)
-
-    # a(x) = h(x) - l4 scale(x) eps / (2 (x + eps)) with h(x) = k x + (1 + l4) scale(x) / 2. Written
-    # out, h(x) = kappa (x + eps) + const - C / (x + eps + dz2) with C >= 0: the two O(x) terms of
-    # h cancel to the small slope kappa, so bound kappa's term and the increasing rest apart
-    # (bounding k x and scale(x) apart would lose O(x) to the cancellation).
-    kappa = k + 0.25 * (1.0 + l4) * (1.0 + lp4)
-
-    def h(x: NDArray[np.float64]) -> NDArray[np.float64]:
-        return k * x + 0.5 * (1.0 + l4) * scale(x)
-
-    rest_lo = h(x_lo) - kappa * (x_lo + eps)  # increasing in x: its minimum
-    a = (np.minimum(kappa * (x_lo + eps), kappa * (x_hi + eps)) + rest_lo
-         - 0.5 * l4 * scale(x_hi) * eps / (x_lo + eps))
-    b = 0.5 * scale(x_lo) * (1.0 - l4 * frac(x_hi))
-    ell = min_eigenvalue_bound(radar, x_lo, dz)
-    return np.maximum(a, ell), np.maximum(b, ell)
+    ranges in ``[x_lo, x_hi]`` (point 2 of the module docstring; broadcasts; compiled:
+    :func:`minlp_track.kernels.box.variance_lower_bounds`)."""
+    lo_b, hi_b, dz_b = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (x_lo, x_hi, dz)))
+    flat = [np.ascontiguousarray(x.reshape(-1)) for x in (lo_b, hi_b, dz_b)]
+    a, b = kbox.variance_table(flat[0], flat[1], flat[2], box_radar_constants(radar)[None])
+    return a.reshape(lo_b.shape), b.reshape(lo_b.shape)
 
 
-def dominating_information(radar: Radar, centre: NDArray[np.float64], radius: NDArray[np.float64],
-                           target_xy: NDArray[np.float64], dz: NDArray[np.float64]) -> tuple[
-        NDArray[np.float64], NDArray[np.float64]]:
+def dominating_information(radar: Radar, centre: ArrayLike, radius: ArrayLike, target_xy: ArrayLike,
+                           dz: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """An information matrix ``(..., 2, 2)`` above (Loewner order) :math:`R^{-1}` of a measurement
     from every point of the disc (``centre (..., 2)``, ``radius (...)``) of a target at
     ``target_xy (..., 2)`` and height difference ``dz`` (target minus UAV); and the least squared
-    ground range over the disc ``(...)``. Points 2–3 of the module docstring; broadcasts."""
-    off = np.asarray(target_xy, dtype=float) - np.asarray(centre, dtype=float)
-    dist = np.linalg.norm(off, axis=-1)
-    rr = np.asarray(radius, dtype=float)
-    dist, rr, dz_b = np.broadcast_arrays(dist, rr, np.asarray(dz, dtype=float))
-    x_lo = np.maximum(0.0, dist - rr) ** 2
-    x_hi = (dist + rr) ** 2
-    a_var, b_var = _variance_lower_bounds(radar, x_lo, x_hi, dz_b)
-    with np.errstate(divide="ignore"):
-        alpha = np.minimum(np.where(a_var > 0, 1.0 / a_var, np.inf), INFO_CAP)
-        beta = np.minimum(np.where(b_var > 0, 1.0 / b_var, np.inf), INFO_CAP)
-    # point 3: A(phi) = small I + delta u(phi) u(phi)^T with u the direction of the larger
-    # information, within eps of its direction u_c at the centre. For every mu > 0,
-    # u u^T <= (1 + mu) u_c u_c^T + m2(mu) u_c' u_c'^T with m2 = s^2 (1 + mu) / (mu + s^2),
-    # s = sin(eps) (the 2 x 2 condition is tightest at |phi - phi_c| = eps); mu -> 0 is the
-    # isotropic bound. Take the mu of a fixed grid with the least determinant.
-    s2 = np.where(dist > rr, np.minimum(rr / np.where(dist > rr, dist, 1.0), 1.0) ** 2, 1.0)
-    big, small = np.maximum(alpha, beta), np.minimum(alpha, beta)
-    delta = big - small
-    best_det = big * big  # mu = 0: isotropic
-    best_mu = np.zeros_like(big)
-    best_m2 = np.ones_like(big)
-    for mu in MU_GRID:
-        m2 = s2 * (1.0 + mu) / (mu + s2)
-        det = (big + delta * mu) * (small + delta * m2)
-        better = det < best_det
-        best_det = np.where(better, det, best_det)
-        best_mu = np.where(better, mu, best_mu)
-        best_m2 = np.where(better, m2, best_m2)
-    radial_larger = alpha >= beta
-    e = off / np.where(dist > 0, dist, 1.0)[..., None]
-    e_t = np.stack([-e[..., 1], e[..., 0]], axis=-1)
-    u = np.where(radial_larger[..., None], e, e_t)
-    # M = small I + delta ((1 + mu) u u^T + m2 (I - u u^T))
-    coef = delta * (1.0 + best_mu - best_m2)
-    m = coef[..., None, None] * (u[..., :, None] * u[..., None, :])
-    iso = small + delta * best_m2
-    m[..., 0, 0] += iso
-    m[..., 1, 1] += iso
-    return m, x_lo
-
-
-def _loiter_impossible(ctx: BoxContext, a: int, lo: NDArray[np.float64], hi: NDArray[np.float64],
-                       end_xy: NDArray[np.float64], end_r: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """``(N,)``: whether both terminal loiter circles of UAV a reach into one grown building for
-    every plan of the boxes (``lo, hi (N, H, 2)``, final-position discs ``end_xy, end_r``), i.e.
-    the evaluator's terminal-loiter check fails everywhere in them. The circle centre is the final
-    position moved by the loiter radius normal to the final heading; over the box's heading
-    interval of width W it moves by at most ``rho 2 sin(W/4)``."""
-    u = ctx.window.uavs[a]
-    th_lo = ctx.heading0[a] + lo[..., 1].sum(axis=-1)
-    th_hi = ctx.heading0[a] + hi[..., 1].sum(axis=-1)
-    centres, rho = loiter_centres(end_xy, 0.5 * (th_lo + th_hi), u.speed_min_mps,
-                                  u.heading_change_max_rad, ctx.window.dt_s)  # (N, 2, 2), (N,)
-    rho = np.broadcast_to(rho, th_lo.shape)
-    spread = end_r + rho * 2.0 * np.sin(np.minimum(th_hi - th_lo, 2 * math.pi) / 4)  # (N,)
-    dist = footprint_distances(centres, ctx.grown[a])  # (N, 2, buildings)
-    reach = (rho - FEASIBILITY_TOL)[:, None, None]
-    blocked_dir = np.any(dist + spread[:, None, None] < reach, axis=-1)  # (N, 2)
-    return np.all(blocked_dir, axis=-1)
+    ground range over the disc ``(...)``. Points 2–3 of the module docstring; broadcasts;
+    compiled: :func:`minlp_track.kernels.box.information_above`."""
+    c, t = np.asarray(centre, dtype=float), np.asarray(target_xy, dtype=float)
+    shape = np.broadcast_shapes(c.shape[:-1], t.shape[:-1], np.shape(radius), np.shape(dz))
+    flat_c = np.ascontiguousarray(np.broadcast_to(c, (*shape, 2)).reshape(-1, 2))
+    flat_t = np.ascontiguousarray(np.broadcast_to(t, (*shape, 2)).reshape(-1, 2))
+    flat_r, flat_dz = (np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), shape).reshape(-1))
+                       for x in (radius, dz))
+    m, x_lo = kbox.information_table(flat_c, flat_r, flat_t, flat_dz, box_radar_constants(radar)[None])
+    return m.reshape(*shape, 2, 2), x_lo.reshape(shape)
 
 
 def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.bool_]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)``, and which
-    boxes provably hold no feasible plan ``(N,)`` (their bound is then meaningless)."""
-    w = ctx.window
-    n_b, n_u, n_h = lo.shape[:3]
-    n_j = w.n_targets
-    centres, radii = position_discs(ctx, lo, hi)
-    info = np.zeros((n_b, n_h, n_j, 2, 2))
-    infeasible = np.zeros(n_b, dtype=bool)
-    tol = FEASIBILITY_TOL
-    for a, u in enumerate(w.uavs):
-        c, r = centres[:, a], radii[:, a]  # (N, H, 2), (N, H)
-        # 5. feasibility
-        if w.arc_substeps > 0 and ctx.grown[a]:
-            # a sample strictly inside a grown building makes its chords cross it (this implies
-            # the test against the buildings themselves, which the grown ones contain)
-            fd = footprint_distances(c, ctx.grown[a])  # (N, H, buildings)
-            infeasible |= np.any(fd < -(r[..., None] + 1e-9), axis=(1, 2))
-        elif ctx.tall[a] and u.altitude_m > tol:
-            fd = footprint_distances(c, ctx.tall[a])
-            infeasible |= np.any(fd < -(r[..., None] + tol), axis=(1, 2))
-        if w.terminal_loiter and ctx.grown[a]:
-            infeasible |= _loiter_impossible(ctx, a, lo[:, a], hi[:, a], c[:, -1], r[:, -1])
-        if w.area_m is not None:
-            a_lo, a_hi = np.asarray(w.area_m[0]), np.asarray(w.area_m[1])
-            out = (c - r[..., None] > a_hi + tol) | (c + r[..., None] < a_lo - tol)
-            infeasible |= np.any(out, axis=(1, 2))
-        for b in range(a + 1, n_u):
-            far = np.linalg.norm(c - centres[:, b], axis=-1) + r + radii[:, b]
-            infeasible |= np.any(far < w.separation_min_m - tol, axis=1)
-        # 2.-3. information
-        dz = ctx.targets[..., 2] - u.altitude_m  # (H, J)
-        m, x_lo = dominating_information(u.radar, c[:, :, None, :], r[:, :, None],
-                                         ctx.targets[None, :, :, :2], dz[None])
-        # 4. sight
-        possible = ~ctx.shadows[a].hidden(c, r, n_j)
-        if u.radar.range_max_m is not None:
-            near = np.sqrt(x_lo + dz[None] ** 2)
-            possible &= near <= u.radar.range_max_m
-        if a > 0 and w.comm_limited:  # the least 3-D distance the two discs allow
-            apart = np.maximum(0.0, np.linalg.norm(c - centres[:, 0], axis=-1) - r - radii[:, 0])
-            dz_uav = u.altitude_m - w.uavs[0].altitude_m
-            possible &= (apart**2 + dz_uav**2 <= w.uavs[0].comm_radius_m ** 2)[..., None]
-        info += possible[..., None, None] * m
-    lb = objective_from_cov(w, propagate(w, info))[0]
-    return np.maximum(lb, 0.0), infeasible
+    boxes provably hold no feasible plan ``(N,)`` (their bound is then meaningless). Points 1–5 of
+    the module docstring, compiled (:func:`minlp_track.kernels.box.box_bounds`: one pass per box)."""
+    return ctx.bounds(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float))
 
 
 class PseudoCosts:
@@ -464,7 +388,10 @@ def _branch(ctx: BoxContext, boxes: _OpenBoxes, costs: PseudoCosts, incumbent: _
     c_hi = np.concatenate([phi, phi])
     c_hi[rows_i, dim] = mid
     c_lo[len(idx) + rows_i, dim] = mid
-    lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape))
+    pairs = np.arange(2 * len(idx)).reshape(2, -1).T.ravel()  # siblings next to each other
+    lb_p, inf_p = box_lower_bounds(ctx, c_lo[pairs].reshape(-1, *shape), c_hi[pairs].reshape(-1, *shape))
+    lb, infeasible = np.empty_like(lb_p), np.empty_like(inf_p)
+    lb[pairs], infeasible[pairs] = lb_p, inf_p
     parent = np.array(take_lb * 2)
     lb = np.maximum(lb, parent)  # a child lies in its parent: the parent's bound holds too
     pair = np.where(infeasible, math.inf, lb).reshape(2, -1).min(axis=0)

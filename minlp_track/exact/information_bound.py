@@ -32,6 +32,9 @@ Argument
 
 Buildings and communication enter only through 4 and 5 (otherwise every UAV sees every target at
 its best possible range), which is what makes the bound cheap.
+
+The arithmetic of :math:`\ell` is one function shared with the compiled box bound of
+:mod:`minlp_track.exact.branch_bound` (:func:`minlp_track.kernels.box.eigenvalue_floor`).
 """
 
 from __future__ import annotations
@@ -43,22 +46,28 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..kernels.box import eigenvalue_floor
 from ..objective import objective_from_cov, propagate
 from ..scenario import Radar
 from ..window import Window
 from .shadows import reachable_discs, sight_possible
 
 
-def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float,
-                         dz: NDArray[np.float64] | float) -> NDArray[np.float64]:
-    """:math:`\\ell(\\rho)`: a lower bound on the smallest eigenvalue of the ground covariance at
-    squared ground range ``rho2`` and height difference ``dz`` (see the module docstring)."""
+def eigenvalue_constants(radar: Radar) -> tuple[float, float, float]:
+    r"""The numbers of :math:`\ell` that depend on the radar alone: :math:`\sigma_r^2L^2`,
+    :math:`\lambda_\phi^2` and :math:`1-\lambda_\theta^4` (see the module docstring)."""
     lt = math.exp(-(radar.azimuth_std_rad**2) / 2)
     lp = math.exp(-(radar.elevation_std_rad**2) / 2)
-    r2 = np.asarray(rho2, dtype=float)
-    radial = radar.range_std_m**2 * (lt * lp) ** 2 * r2 / (r2 + dz * dz)
-    tangential = r2 * lp**2 * 0.5 * (1.0 - lt**4)
-    return np.minimum(radial, tangential)
+    return radar.range_std_m**2 * (lt * lp) ** 2, lp**2, 1.0 - lt**4
+
+
+def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float,
+                         dz: NDArray[np.float64] | float) -> NDArray[np.float64]:
+    r""":math:`\ell(\rho)`: a lower bound on the smallest eigenvalue of the ground covariance at
+    squared ground range ``rho2`` and height difference ``dz`` (see the module docstring). The
+    arithmetic is :func:`minlp_track.kernels.box.eigenvalue_floor`, which the compiled box bound
+    calls too."""
+    return np.asarray(eigenvalue_floor(np.asarray(rho2, dtype=float), dz, *eigenvalue_constants(radar)))
 
 
 def min_ground_range2(window: Window) -> NDArray[np.float64]:

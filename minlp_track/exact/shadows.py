@@ -21,6 +21,10 @@ information.
 
 Who cannot talk: a neighbour's information counts only within the planning UAV's comms radius;
 if their reachable discs are farther apart than that, it contributes none (:func:`sight_possible`).
+
+The shadows are built here (:func:`shadow_of`, :class:`ShadowSet`); the test of discs against
+them is compiled (:func:`minlp_track.kernels.box.disc_hidden`), called by :meth:`ShadowSet.hidden`
+and, inside its per-box kernel, by the branch and bound.
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..geometry import inflate_footprint, paired_footprint_distances, polygon_area
+from ..geometry import inflate_footprint, packed_footprints, polygon_area
+from ..kernels import box as kbox
 from ..scenario import Building
 from ..window import Window
 
@@ -101,63 +106,59 @@ def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
 
 @dataclass(frozen=True, eq=False)
 class ShadowSet:
-    """One UAV's shadows over a window, stacked for a vectorised test: shadow s hides discs of
-    step ``step[s]`` from target ``target[s]``; ``front[s]`` indexes its front triangles in
-    ``triangles`` (padded by repeating one)."""
+    """Shadows stacked for the compiled test (:func:`minlp_track.kernels.box.disc_hidden`), for
+    ``n_discs`` discs (the steps of one UAV, or every (UAV, step) pair) and ``n_targets`` targets:
+    the shadows that may hide disc g from target j are ``start[g J + j] : start[g J + j + 1]``.
+    Row s of ``wedge`` holds shadow s's target position, axis, angles ``lo, hi`` and the numbers
+    of the kernel's quick refusal (columns ``kernels.box.W_*``); ``front[s]`` indexes its front
+    triangles in the packed ``triangles`` (padded by repeating one; ``-1`` where it has none)."""
 
-    step: NDArray[np.intp]
-    target: NDArray[np.intp]
-    origin: NDArray[np.float64]  # (S, 2)
-    axis: NDArray[np.float64]  # (S, 2)
-    lo: NDArray[np.float64]
-    hi: NDArray[np.float64]
+    n_discs: int
+    n_targets: int
+    start: NDArray[np.intp]  # (n_discs * n_targets + 1,)
+    wedge: NDArray[np.float64]  # (S, 8)
     front: NDArray[np.intp]  # (S, T)
-    triangles: tuple[Building, ...]
+    triangles: tuple[NDArray[np.float64], ...]  # geometry.packed_footprints of the front triangles
 
     @classmethod
-    def of(cls, per_step: list[list[list[Shadow]]]) -> ShadowSet:
-        flat = [(k, j, s) for k, per_j in enumerate(per_step) for j, ss in enumerate(per_j) for s in ss]
+    def of(cls, per_disc: list[list[list[Shadow]]]) -> ShadowSet:
+        """From ``per_disc[g][j]``, the shadows that may hide disc g from target j."""
+        n_j = len(per_disc[0]) if per_disc else 0
+        flat = [s for per_j in per_disc for ss in per_j for s in ss]
+        counts = [len(ss) for per_j in per_disc for ss in per_j]
         tris: list[Building] = []
-        n_t = max((len(f[2].front) for f in flat), default=1)
+        n_t = max((len(s.front) for s in flat), default=1)
         front = np.zeros((len(flat), max(n_t, 1)), dtype=np.intp)
-        for i, (_, _, s) in enumerate(flat):
+        for i, s in enumerate(flat):
             ids = list(range(len(tris), len(tris) + len(s.front)))
             tris.extend(s.front)
             front[i] = (ids + [ids[-1]] * (front.shape[1] - len(ids))) if ids else -1
-        return cls(np.array([f[0] for f in flat], dtype=np.intp),
-                   np.array([f[1] for f in flat], dtype=np.intp),
-                   np.array([f[2].target_xy for f in flat]).reshape(-1, 2),
-                   np.array([f[2].axis for f in flat]).reshape(-1, 2),
-                   np.array([f[2].lo for f in flat]), np.array([f[2].hi for f in flat]),
-                   front, tuple(tris))
+        wedge = np.zeros((len(flat), 8))
+        for i, s in enumerate(flat):
+            wedge[i, kbox.W_OX:kbox.W_OY + 1] = s.target_xy
+            wedge[i, kbox.W_AX:kbox.W_AY + 1] = s.axis
+            wedge[i, kbox.W_LO], wedge[i, kbox.W_HI] = s.lo, s.hi
+            # the quick refusal of directions outside the wedge needs the axis inside it
+            usable = s.lo < 0 < s.hi
+            size = float(np.linalg.norm(s.axis))
+            wedge[i, kbox.W_REJECT_LO] = ((math.cos(s.lo) - 1e-9) if usable else -2.0) * size
+            wedge[i, kbox.W_REJECT_HI] = ((math.cos(s.hi) - 1e-9) if usable else -2.0) * size
+        start = np.concatenate([[0], np.cumsum(counts)]).astype(np.intp)
+        return cls(len(per_disc), n_j, start, wedge, front, packed_footprints(tuple(tris)))
 
     def hidden(self, centres: NDArray[np.float64], radii: NDArray[np.float64],
                n_targets: int) -> NDArray[np.bool_]:
-        """``(N, H, J)``: whether every point of disc (``centres (N, H, 2)``, ``radii (N, H)``) of
-        step k is proved hidden from target j by one of the shadows (module docstring).
-        Conservative: False unless proved."""
-        n_b, n_h = radii.shape
-        out = np.zeros((n_b, n_h, n_targets), dtype=bool)
-        if not len(self.step):
-            return out
-        c = centres[:, self.step]  # (N, S, 2)
-        r = radii[:, self.step]
-        d = c - self.origin
-        dist = np.linalg.norm(d, axis=-1)
-        ax = self.axis
-        a_c = np.arctan2(ax[:, 0] * d[..., 1] - ax[:, 1] * d[..., 0],
-                         ax[:, 0] * d[..., 0] + ax[:, 1] * d[..., 1])
-        half = np.arcsin(np.clip(r / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
-        n_i, s_i = np.nonzero((dist > r) & (a_c - half > self.lo) & (a_c + half < self.hi))
-        if len(n_i):  # the front distances only where the wedge test passed (the costly part)
-            ok = np.ones(len(n_i), dtype=bool)
-            for col in range(self.front.shape[1]):
-                tri = self.front[s_i, col]
-                has = tri >= 0
-                ok[has] &= paired_footprint_distances(c[n_i[has], s_i[has]], self.triangles,
-                                                      tri[has]) > r[n_i[has], s_i[has]]
-            out[n_i[ok], self.step[s_i[ok]], self.target[s_i[ok]]] = True
-        return out
+        """``(N, G, J)``: whether every point of disc (``centres (N, G, 2)``, ``radii (N, G)``) g
+        is proved hidden from target j by one of the shadows (module docstring).
+        Conservative: False unless proved. Compiled
+        (:func:`minlp_track.kernels.box.hidden_table`)."""
+        if radii.shape[1:] != (self.n_discs,) or n_targets != self.n_targets:
+            raise ValueError(f"discs {radii.shape[1:]} and {n_targets} targets: the set is for "
+                             f"({self.n_discs},) and {self.n_targets}")
+        c = np.ascontiguousarray(centres, dtype=float)
+        r = np.ascontiguousarray(radii, dtype=float)
+        v, e, len2, nrm, off = self.triangles
+        return kbox.hidden_table(c, r, n_targets, self.start, self.wedge, self.front, v, e, len2, nrm, off)
 
 
 def sight_possible(window: Window) -> NDArray[np.bool_]:
