@@ -15,7 +15,8 @@ from minlp_track.simulation import LoopOptions, synthetic_window
 WINDOWS = [(1, 5, 5), (2, 8, 3), (3, 15, 2)]
 
 
-def _siblings(lo: np.ndarray, hi: np.ndarray, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _siblings(lo: np.ndarray, hi: np.ndarray, rng: np.random.Generator,
+              n: int) -> tuple[np.ndarray, np.ndarray]:
     """Random boxes, each followed by its sibling (split at a random control), a copy of itself,
     and a box that differs from it only at the last step: the sharing the search meets."""
     width = (hi - lo) * rng.uniform(0.001, 0.3, (n, 1, 1, 1)) * rng.uniform(0.2, 1.0, (n, *lo.shape))
@@ -59,8 +60,9 @@ def _hidden_reference(shadows: ShadowSet, per_disc, centres: np.ndarray, radii: 
                 a_c = np.arctan2(s.axis[0] * d[:, 1] - s.axis[1] * d[:, 0], d @ s.axis)
                 half = np.arcsin(np.clip(radii[:, g] / np.where(dist > 0, dist, 1.0), 0.0, 1.0))
                 ok = (dist > radii[:, g]) & (a_c - half > s.lo) & (a_c + half < s.hi)
+                first = np.zeros(len(d), dtype=int)
                 for tri in s.front:
-                    ok &= paired_footprint_distances(centres[:, g], [tri], np.zeros(len(d), dtype=int)) > radii[:, g]
+                    ok &= paired_footprint_distances(centres[:, g], [tri], first) > radii[:, g]
                 out[:, g, j] |= ok
     return out
 
@@ -82,3 +84,30 @@ def test_shadow_test_with_its_quick_refusal_equals_the_wedge_test(scenario, step
     want = _hidden_reference(shadows, per_disc, centres, radii)
     assert want.sum() > 100  # many discs are proved hidden
     assert np.array_equal(got, want)
+
+
+def test_open_boxes_pop_in_the_order_of_pythons_heap():
+    """The compiled heap is Python's heapq algorithm on (bound, row): equal bounds (common: a
+    child inherits its parent's) come off in row order, pruned boxes are dropped on the way."""
+    import heapq
+
+    from minlp_track.exact.branch_bound import _OpenBoxes
+
+    rng = np.random.default_rng(5)
+    boxes, ref = _OpenBoxes(np.zeros(4), np.ones(4)), []
+    popped, want, n_rows = [], [], 0
+    for step in range(300):
+        bounds = rng.integers(0, 40, rng.integers(0, 9)).astype(float)  # many ties
+        lo = rng.random((len(bounds), 4))
+        boxes.push(lo, lo + 1.0, bounds)
+        for b in bounds:
+            heapq.heappush(ref, (float(b), n_rows))
+            n_rows += 1
+        cutoff = 35.0 if step % 3 else np.inf
+        take, take_lb = boxes.take(int(rng.integers(1, 6)), cutoff)
+        popped += list(zip(take_lb.tolist(), take.tolist(), strict=True))
+        while ref and len(want) < len(popped):
+            b, r = heapq.heappop(ref)
+            if b < cutoff:
+                want.append((b, r))
+    assert len(popped) > 300 and popped == want

@@ -82,7 +82,6 @@ two agree (the consistency tests, 1e-7). Information is capped at 1e12 (m⁻²),
 
 from __future__ import annotations
 
-import heapq
 import math
 import time
 from collections.abc import Callable
@@ -252,7 +251,7 @@ class PseudoCosts:
     pinned down, this is what makes the search split UAV 1's controls first)."""
 
     def __init__(self, ctx: BoxContext) -> None:
-        self.weights = ctx.weights.ravel()
+        self.weights = np.ascontiguousarray(ctx.weights.ravel())
         self.gain = np.zeros(self.weights.size)
         self.count = np.zeros(self.weights.size)
 
@@ -266,18 +265,20 @@ class PseudoCosts:
             return np.ones_like(self.gain)
         return np.maximum(np.where(seen, rate, mean), 0.1 * mean)
 
-    def choose(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[np.intp]:
-        """The flat index of the control to split, for each box ``(N, D)``."""
-        return np.argmax((hi - lo) * self.weights * self.rates(), axis=1)
+    def choose(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[np.int64]:
+        """The flat index of the control to split, for each box ``(N, D)``: the first largest
+        ``(hi - lo) * weights * rates()`` (compiled: :func:`minlp_track.kernels.box.choose_dims`)."""
+        return kbox.choose_dims(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float),
+                                self.weights, self.rates())
 
-    def update(self, dim: NDArray[np.intp], lo: NDArray[np.float64], hi: NDArray[np.float64],
+    def update(self, dim: NDArray[np.int64], lo: NDArray[np.float64], hi: NDArray[np.float64],
                gain: NDArray[np.float64]) -> None:
-        """Record the bound gains ``(N,)`` of splitting boxes ``(N, D)`` at ``dim``."""
-        rows = np.arange(len(dim))
-        score = (hi[rows, dim] - lo[rows, dim]) * self.weights[dim]
-        ok = score > 0
-        np.add.at(self.gain, dim[ok], np.maximum(gain[ok], 0.0) / score[ok])
-        np.add.at(self.count, dim[ok], 1.0)
+        """Record the bound gains ``(N,)`` of splitting boxes ``(N, D)`` at ``dim``: per split
+        ``max(gain, 0) / score`` to its dimension's sum, if the score is positive
+        (:func:`minlp_track.kernels.box.record_gain`, which the search calls inside its kernel)."""
+        kbox.record_gains(np.asarray(dim, dtype=np.int64), np.ascontiguousarray(lo, dtype=float),
+                          np.ascontiguousarray(hi, dtype=float), np.asarray(gain, dtype=float),
+                          self.weights, self.gain, self.count)
 
 
 @dataclass(frozen=True, eq=False)
@@ -314,44 +315,47 @@ class _Incumbent:
 
 
 class _OpenBoxes:
-    """The open boxes, best first: their corners in a store grown by doubling, a heap of
-    ``(bound, row)``. ``pending`` is the least bound of boxes taken off the heap whose children
-    are not yet stored (so the certified bound never skips them)."""
+    """The open boxes, best first: their corners in a store grown by doubling, and a binary heap
+    of ``(bound, row)`` in two arrays (:func:`minlp_track.kernels.box.heap_push`: Python's
+    ``heapq`` algorithm, so the same order). ``pending`` is the least bound of boxes taken off
+    the heap whose children are not yet stored (so the certified bound never skips them)."""
 
     def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> None:
         self.lo = np.empty((1024, lo.size))
         self.hi = np.empty((1024, lo.size))
-        self.n = 0
-        self.heap: list[tuple[float, int]] = []
+        self.keys = np.empty(1024)
+        self.rows = np.empty(1024, dtype=np.int64)
+        self.n = 0  # rows stored
+        self.size = 0  # boxes on the heap
         self.pending = math.inf
 
     def __len__(self) -> int:
-        return len(self.heap)
+        return self.size
 
     def least(self) -> float:
-        return min(self.heap[0][0] if self.heap else math.inf, self.pending)
+        return min(float(self.keys[0]) if self.size else math.inf, self.pending)
+
+    def reserve(self, more: int) -> None:
+        """Room for ``more`` rows (and heap entries)."""
+        if self.n + more > len(self.lo):
+            grow = max(len(self.lo), more)
+            self.lo = np.concatenate([self.lo, np.empty_like(self.lo[:grow])])
+            self.hi = np.concatenate([self.hi, np.empty_like(self.hi[:grow])])
+            self.keys = np.concatenate([self.keys, np.empty(grow)])
+            self.rows = np.concatenate([self.rows, np.empty(grow, dtype=np.int64)])
 
     def push(self, lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64]) -> None:
         """Store boxes ``(N, D)`` with their bounds ``(N,)``."""
-        if self.n + len(lo) > len(self.lo):
-            grow = max(len(self.lo), len(lo))
-            self.lo = np.concatenate([self.lo, np.empty_like(self.lo[:grow])])
-            self.hi = np.concatenate([self.hi, np.empty_like(self.hi[:grow])])
-        self.lo[self.n:self.n + len(lo)] = lo
-        self.hi[self.n:self.n + len(lo)] = hi
-        for i, lb_i in enumerate(bounds.tolist()):
-            heapq.heappush(self.heap, (lb_i, self.n + i))
+        self.reserve(len(lo))
+        c = np.ascontiguousarray
+        self.size = kbox.push_boxes(self.keys, self.rows, self.size, self.lo, self.hi, self.n,
+                                    c(lo, dtype=float), c(hi, dtype=float), c(bounds, dtype=float))
         self.n += len(lo)
 
-    def take(self, batch: int, cutoff: float) -> tuple[list[int], list[float]]:
-        """Up to ``batch`` best boxes whose bound is below ``cutoff`` (the others are pruned)."""
-        take: list[int] = []
-        take_lb: list[float] = []
-        while self.heap and len(take) < batch:
-            lb_i, i_box = heapq.heappop(self.heap)
-            if lb_i < cutoff:
-                take.append(i_box)
-                take_lb.append(lb_i)
+    def take(self, batch: int, cutoff: float) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """Up to ``batch`` best boxes whose bound is below ``cutoff`` (the others are pruned):
+        their rows and bounds."""
+        self.size, take, take_lb = kbox.take_boxes(self.keys, self.rows, self.size, batch, cutoff)
         return take, take_lb
 
 
@@ -374,30 +378,19 @@ def _stop_reason(n_open: int, incumbent: float, bound: float, wall: float, nodes
 
 
 def _branch(ctx: BoxContext, boxes: _OpenBoxes, costs: PseudoCosts, incumbent: _Incumbent,
-            take: list[int], take_lb: list[float]) -> None:
+            take: NDArray[np.int64], take_lb: NDArray[np.float64]) -> None:
     """Split each taken box in two along its pseudo-cost control, bound the children and store
-    those that may hold a plan better than the incumbent."""
-    shape = ctx.window.control_bounds()[0].shape
-    idx = np.array(take)
-    plo, phi = boxes.lo[idx], boxes.hi[idx]
-    incumbent.consider(0.5 * (plo + phi).reshape(-1, *shape))  # each branched box's centre, once
-    dim = costs.choose(plo, phi)
-    rows_i = np.arange(len(idx))
-    mid = 0.5 * (plo[rows_i, dim] + phi[rows_i, dim])
-    c_lo = np.concatenate([plo, plo])
-    c_hi = np.concatenate([phi, phi])
-    c_hi[rows_i, dim] = mid
-    c_lo[len(idx) + rows_i, dim] = mid
-    pairs = np.arange(2 * len(idx)).reshape(2, -1).T.ravel()  # siblings next to each other
-    lb_p, inf_p = box_lower_bounds(ctx, c_lo[pairs].reshape(-1, *shape), c_hi[pairs].reshape(-1, *shape))
-    lb, infeasible = np.empty_like(lb_p), np.empty_like(inf_p)
-    lb[pairs], infeasible[pairs] = lb_p, inf_p
-    parent = np.array(take_lb * 2)
-    lb = np.maximum(lb, parent)  # a child lies in its parent: the parent's bound holds too
-    pair = np.where(infeasible, math.inf, lb).reshape(2, -1).min(axis=0)
-    costs.update(dim, plo, phi, np.minimum(pair, incumbent.f) - parent[: len(idx)])
-    keep = np.flatnonzero(~infeasible & (lb < incumbent.f))
-    boxes.push(c_lo[keep], c_hi[keep], lb[keep])
+    those that may hold a plan better than the incumbent (compiled bookkeeping:
+    :func:`minlp_track.kernels.box.split_boxes`, :func:`~minlp_track.kernels.box.settle_children`)."""
+    shape = ctx.weights.shape
+    dim, centre, c_lo, c_hi = kbox.split_boxes(boxes.lo, boxes.hi, take, costs.weights, costs.rates())
+    incumbent.consider(centre.reshape(-1, *shape))  # each branched box's centre, once
+    lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape))
+    boxes.reserve(len(c_lo))
+    boxes.n, boxes.size = kbox.settle_children(
+        np.array(lb, dtype=float), np.asarray(infeasible, dtype=np.bool_), c_lo, c_hi, take, take_lb, dim,
+        incumbent.f, costs.weights, costs.gain, costs.count, boxes.lo, boxes.hi, boxes.n, boxes.keys,
+        boxes.rows, boxes.size)
 
 
 def branch_and_bound(
@@ -473,10 +466,10 @@ def branch_and_bound(
                 break
             room = batch if max_nodes is None else min(batch, max_nodes - nodes)  # the limit exactly
             take, take_lb = boxes.take(room, incumbent.f)
-            if not take:
+            if not len(take):
                 continue
             nodes += len(take)
-            boxes.pending = min(take_lb)  # off the heap but not yet replaced by their children
+            boxes.pending = float(take_lb.min())  # off the heap but not yet replaced by their children
             _branch(ctx, boxes, costs, incumbent, take, take_lb)
             boxes.pending = math.inf
     except KeyboardInterrupt:

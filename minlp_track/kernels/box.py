@@ -550,3 +550,209 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
         resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
         lb[b] = max(objective_one(cov, gamma, dt, full, det), 0.0)
     return lb, infeasible
+
+
+# ---------------------------------------------------------------------------------------------
+# the search's bookkeeping (exact.branch_bound): the open boxes' heap, children, pseudo-costs
+# ---------------------------------------------------------------------------------------------
+
+
+@inline
+def _before(k1: float, r1: int, k2: float, r2: int) -> bool:
+    """``(k1, r1) < (k2, r2)`` as Python compares tuples (a key equal to the other: by row)."""
+    if k1 == k2:
+        return r1 < r2
+    return k1 < k2
+
+
+@inline
+def _sift_down(keys: NDArray[np.float64], rows: NDArray[np.int64], start: int, pos: int) -> None:
+    """``heapq._siftdown``: move the entry at ``pos`` up towards ``start`` to its place."""
+    key, row = keys[pos], rows[pos]
+    while pos > start:
+        parent = (pos - 1) >> 1
+        if _before(key, row, keys[parent], rows[parent]):
+            keys[pos], rows[pos] = keys[parent], rows[parent]
+            pos = parent
+            continue
+        break
+    keys[pos], rows[pos] = key, row
+
+
+@inline
+def heap_push(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int, key: float,
+              row: int) -> int:
+    """``heapq.heappush`` of ``(key, row)`` on the heap ``keys[:size], rows[:size]``; the new size."""
+    keys[size], rows[size] = key, row
+    _sift_down(keys, rows, 0, size)
+    return size + 1
+
+
+@inline
+def heap_pop(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int) -> tuple[float, int, int]:
+    """``heapq.heappop``: the least ``(key, row)`` and the new size (the same algorithm, so the
+    same order as the Python heap even among equal keys)."""
+    size -= 1
+    last_key, last_row = keys[size], rows[size]
+    if size == 0:
+        return last_key, last_row, 0
+    key, row = keys[0], rows[0]
+    keys[0], rows[0] = last_key, last_row
+    pos = 0
+    child = 1
+    while child < size:  # heapq._siftup: down to a leaf along the lesser children, then back up
+        right = child + 1
+        if right < size and not _before(keys[child], rows[child], keys[right], rows[right]):
+            child = right
+        keys[pos], rows[pos] = keys[child], rows[child]
+        pos = child
+        child = 2 * pos + 1
+    keys[pos], rows[pos] = last_key, last_row
+    _sift_down(keys, rows, 0, pos)
+    return key, row, size
+
+
+@jit
+def take_boxes(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int, batch: int,
+               cutoff: float) -> tuple[int, NDArray[np.int64], NDArray[np.float64]]:
+    """Pop up to ``batch`` boxes whose bound is below ``cutoff`` off the heap (the others popped
+    on the way are pruned): the new size, their rows and bounds."""
+    take = np.empty(batch, dtype=np.int64)
+    take_lb = np.empty(batch)
+    n = 0
+    while size > 0 and n < batch:
+        key, row, size = heap_pop(keys, rows, size)
+        if key < cutoff:
+            take[n], take_lb[n] = row, key
+            n += 1
+    return size, take[:n], take_lb[:n]
+
+
+@jit
+def push_boxes(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int,
+               store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], n_rows: int,
+               lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64]) -> int:
+    """Store boxes ``lo, hi (N, D)`` at rows ``n_rows, n_rows + 1, …`` and push their bounds, in
+    order; the heap's new size."""
+    for i in range(lo.shape[0]):
+        store_lo[n_rows + i] = lo[i]
+        store_hi[n_rows + i] = hi[i]
+        size = heap_push(keys, rows, size, bounds[i], n_rows + i)
+    return size
+
+
+@inline
+def _split_dim(lo: NDArray[np.float64], hi: NDArray[np.float64], r: int, weights: NDArray[np.float64],
+               rates: NDArray[np.float64]) -> int:
+    """``argmax((hi - lo) * weights * rates)`` over row r (the first largest; a NaN first)."""
+    best = 0
+    best_v = (hi[r, 0] - lo[r, 0]) * weights[0] * rates[0]
+    if best_v != best_v:
+        return 0
+    for d in range(1, lo.shape[1]):
+        v = (hi[r, d] - lo[r, d]) * weights[d] * rates[d]
+        if v != v:
+            return d
+        if v > best_v:
+            best, best_v = d, v
+    return best
+
+
+@jit
+def choose_dims(lo: NDArray[np.float64], hi: NDArray[np.float64], weights: NDArray[np.float64],
+                rates: NDArray[np.float64]) -> NDArray[np.int64]:
+    """:func:`_split_dim` for every row of boxes ``(N, D)``."""
+    dim = np.empty(lo.shape[0], dtype=np.int64)
+    for r in range(lo.shape[0]):
+        dim[r] = _split_dim(lo, hi, r, weights, rates)
+    return dim
+
+
+@jit
+def split_boxes(store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], take: NDArray[np.int64],
+                weights: NDArray[np.float64], rates: NDArray[np.float64]) -> tuple[
+                    NDArray[np.int64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """For each stored box ``take[i]``: the control to split (:func:`_split_dim`), its centre
+    ``(n, D)``, and its two halves at rows ``2i`` (lower) and ``2i + 1`` (upper) of ``(2n, D)``:
+    siblings next to each other, for :func:`box_bounds` to share their common steps."""
+    n, n_d = take.shape[0], store_lo.shape[1]
+    dim = np.empty(n, dtype=np.int64)
+    centre = np.empty((n, n_d))
+    c_lo = np.empty((2 * n, n_d))
+    c_hi = np.empty((2 * n, n_d))
+    for i in range(n):
+        t = take[i]
+        for d in range(n_d):
+            lo_d, hi_d = store_lo[t, d], store_hi[t, d]
+            centre[i, d] = 0.5 * (lo_d + hi_d)
+            c_lo[2 * i, d], c_hi[2 * i, d] = lo_d, hi_d
+            c_lo[2 * i + 1, d], c_hi[2 * i + 1, d] = lo_d, hi_d
+        dim[i] = _split_dim(store_lo, store_hi, t, weights, rates)
+        mid = centre[i, dim[i]]
+        c_hi[2 * i, dim[i]] = mid
+        c_lo[2 * i + 1, dim[i]] = mid
+    return dim, centre, c_lo, c_hi
+
+
+@inline
+def _np_max(x: float, y: float) -> float:
+    """``numpy.maximum`` of two numbers (a NaN wins)."""
+    return x if (x >= y or x != x) else y
+
+
+@inline
+def _np_min(x: float, y: float) -> float:
+    """``numpy.minimum`` of two numbers (a NaN wins)."""
+    return x if (x <= y or x != x) else y
+
+
+@inline
+def record_gain(dim: int, width: float, gain: float, weights: NDArray[np.float64],
+                gains: NDArray[np.float64], counts: NDArray[np.float64]) -> None:
+    """A pseudo-cost observation: a split of ``width`` at ``dim`` gained ``gain`` in bound."""
+    score = width * weights[dim]
+    if score > 0:
+        gains[dim] += _np_max(gain, 0.0) / score
+        counts[dim] += 1.0
+
+
+@jit
+def record_gains(dim: NDArray[np.int64], lo: NDArray[np.float64], hi: NDArray[np.float64],
+                 gain: NDArray[np.float64], weights: NDArray[np.float64], gains: NDArray[np.float64],
+                 counts: NDArray[np.float64]) -> None:
+    """:func:`record_gain` for splits of boxes ``(N, D)`` at ``dim``, in order."""
+    for i in range(dim.shape[0]):
+        record_gain(dim[i], hi[i, dim[i]] - lo[i, dim[i]], gain[i], weights, gains, counts)
+
+
+@jit
+def settle_children(lb: NDArray[np.float64], infeasible: NDArray[np.bool_], c_lo: NDArray[np.float64],
+                    c_hi: NDArray[np.float64], take: NDArray[np.int64], take_lb: NDArray[np.float64],
+                    dim: NDArray[np.int64], incumbent: float, weights: NDArray[np.float64],
+                    gains: NDArray[np.float64], counts: NDArray[np.float64],
+                    store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], n_rows: int,
+                    keys: NDArray[np.float64], rows: NDArray[np.int64], size: int) -> tuple[int, int]:
+    """After :func:`split_boxes` and :func:`box_bounds`: each child's bound is raised to its
+    parent's (a child lies in its parent), each split's gain — the better child's bound (∞ if
+    infeasible) capped at the incumbent, minus the parent's — is recorded as a pseudo-cost, and
+    the feasible children whose bound is below the incumbent are stored and pushed, the lower
+    halves first, then the upper ones, each in the order of their parents. The new row count and
+    heap size."""
+    n = take.shape[0]
+    for i in range(n):
+        low, high = 2 * i, 2 * i + 1
+        lb[low] = _np_max(lb[low], take_lb[i])
+        lb[high] = _np_max(lb[high], take_lb[i])
+        pair = _np_min(math.inf if infeasible[low] else lb[low], math.inf if infeasible[high] else lb[high])
+        t, d = take[i], dim[i]
+        record_gain(d, store_hi[t, d] - store_lo[t, d], _np_min(pair, incumbent) - take_lb[i], weights,
+                    gains, counts)
+    for half in range(2):
+        for i in range(n):
+            c = 2 * i + half
+            if not infeasible[c] and lb[c] < incumbent:
+                store_lo[n_rows] = c_lo[c]
+                store_hi[n_rows] = c_hi[c]
+                size = heap_push(keys, rows, size, lb[c], n_rows)
+                n_rows += 1
+    return n_rows, size
