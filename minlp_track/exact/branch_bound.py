@@ -320,11 +320,11 @@ class _OpenBoxes:
     ``heapq`` algorithm, so the same order). ``pending`` is the least bound of boxes taken off
     the heap whose children are not yet stored (so the certified bound never skips them)."""
 
-    def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> None:
-        self.lo = np.empty((1024, lo.size))
-        self.hi = np.empty((1024, lo.size))
-        self.keys = np.empty(1024)
-        self.rows = np.empty(1024, dtype=np.int64)
+    def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64], capacity: int = 1024) -> None:
+        self.lo = np.empty((capacity, lo.size))
+        self.hi = np.empty((capacity, lo.size))
+        self.keys = np.empty(capacity)
+        self.rows = np.empty(capacity, dtype=np.int64)
         self.n = 0  # rows stored
         self.size = 0  # boxes on the heap
         self.pending = math.inf
@@ -441,7 +441,8 @@ def branch_and_bound(
     ctx = BoxContext.of(window)
     lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
     incumbent = _Incumbent(window, warm_start)
-    boxes = _OpenBoxes(lo0, hi0)
+    # a node-limited run stores at most 1 + 2 max_nodes boxes: room for them at once, up to 65,536
+    boxes = _OpenBoxes(lo0, hi0, 1024 if max_nodes is None else min(max(1 + 2 * max_nodes, 1), 1 << 16))
     incumbent.consider(((lo0 + hi0) / 2)[None])
     lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None])
     boxes.push(lo0.ravel()[None], hi0.ravel()[None], lb0[:1] if not inf0[0] else lb0[:0])
