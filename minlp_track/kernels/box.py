@@ -1,29 +1,38 @@
 r"""Compiled box bound of the branch and bound: position discs, variance bounds, dominating
 information, the shadow test, the feasibility screens and the Kalman recursion of the bound, one
-pass per box without temporaries, the loop over boxes inside the kernel. The maths — why each
-piece bounds every plan of a box — is in :mod:`minlp_track.exact.branch_bound` (points 1–5 of its
+pass per box without temporaries, the loop over boxes inside the kernel; and the search's
+bookkeeping (the open boxes' heap, child construction, pseudo-costs). The maths — why each piece
+bounds every plan of a box — is in :mod:`minlp_track.exact.branch_bound` (points 1–5 of its
 docstring), :mod:`minlp_track.exact.shadows` (the shadow test) and
 :mod:`minlp_track.exact.information_bound` (the eigenvalue bound :math:`\ell`); those modules
 call these kernels through their public numpy-array functions.
 
-The arithmetic is the numpy code's, operation for operation where the order is visible (the one
-exception: a sum of heading changes is a running sum, where numpy summed pairwise from eight
-terms on), so the bounds are the ones the numpy code computed.
+The arithmetic is the numpy code's, operation for operation where the order is visible, so the
+bounds are the ones the numpy code computed, with two exceptions at the level of rounding: the
+chord's sinc is the evaluator's :math:`\sin u/u` (:func:`minlp_track.kernels.dynamics.sinc`;
+numpy's ``sinc(u/π)`` differs in the last bit for 1 % of arguments), and a sum of heading changes
+is a running sum (numpy summed pairwise from eight terms on). The shortcuts — a box takes over
+what it shares with the box before it (:func:`box_bounds`), the shadow test refuses directions
+far outside a wedge before computing angles (:func:`disc_hidden`), the inside test looks at the
+half-planes before the distance (:func:`first_bad_step`) — change no result.
 
 Array layouts (built by :class:`minlp_track.exact.branch_bound.BoxContext`):
 
 - boxes ``lo, hi (N, U, H, 2)``; discs ``centres (U, H, 2)``, ``radii (U, H)`` per box;
 - ``radar (U, 8)``: the constants of :func:`variance_lower_bounds` (indices ``RC_*``);
-- packed footprints as :func:`minlp_track.geometry.packed_footprints` makes them, with masks
-  ``(U, n_buildings)`` saying which footprints concern which UAV;
+- packed footprints as :func:`minlp_track.geometry.packed_footprints` makes them (the buildings
+  grown by the arc margin, then the buildings themselves), with masks ``(U, 2 n_buildings)``
+  saying which footprints concern which UAV;
 - shadows (:class:`minlp_track.exact.shadows.ShadowSet`): row s of ``wedge (S, 8)`` holds its
   target's position, the wedge's axis, its angles ``lo, hi`` from the axis and the quick-refusal
   numbers of :func:`disc_hidden` (columns ``W_*``); ``front (S, T)`` indexes its front triangles
   in a packed set (``-1``: none); the shadows of disc index ``g`` and target j are
   ``start[g J + j] : start[g J + j + 1]``.
 
-Helpers index whole arrays (``a[b, k, 0]``) rather than take slices or tuples of them: a view made
-inside a loop costs an atomic reference count, which was most of the time of a first version.
+Helpers index whole arrays (``a[b, k, 0]``) rather than take slices or tuples of them, and the
+stages with many arrays and early exits are functions of their own rather than inlined in a
+loop: a view or an inlined call made inside a loop costs atomic reference counts, which were most
+of the time of a first version.
 """
 
 from __future__ import annotations
@@ -51,6 +60,18 @@ _TWO_PI = 2 * math.pi
 RC_K, RC_L4, RC_LP4, RC_SR2, RC_KAPPA, RC_RADIAL, RC_LP2, RC_T4 = range(8)
 # the columns of a shadow's row (exact.shadows.ShadowSet.wedge)
 W_OX, W_OY, W_AX, W_AY, W_LO, W_HI, W_REJECT_LO, W_REJECT_HI = range(8)
+
+
+@inline
+def _np_max(x: float, y: float) -> float:
+    """``numpy.maximum`` of two numbers (a NaN wins)."""
+    return x if (x >= y or x != x) else y
+
+
+@inline
+def _np_min(x: float, y: float) -> float:
+    """``numpy.minimum`` of two numbers (a NaN wins)."""
+    return x if (x <= y or x != x) else y
 
 
 @register_jitable
@@ -86,8 +107,8 @@ def uav_discs(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int, a: int, 
         before_lo += d_lo
         before_hi += d_hi
         phi_mid, width = (phi_lo + phi_hi) / 2, phi_hi - phi_lo
-        abs_max = max(abs(d_lo), abs(d_hi))
-        abs_min = 0.0 if (d_lo <= 0 and d_hi >= 0) else min(abs(d_lo), abs(d_hi))
+        abs_max = _np_max(abs(d_lo), abs(d_hi))
+        abs_min = 0.0 if (d_lo <= 0 and d_hi >= 0) else _np_min(abs(d_lo), abs(d_hi))
         chord_lo = lo[b, a, i, 0] * dt * sinc(abs_max / 2)
         chord_hi = hi[b, a, i, 0] * dt * sinc(abs_min / 2)
         chord_mid = (chord_lo + chord_hi) / 2
@@ -99,7 +120,7 @@ def uav_discs(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int, a: int, 
         centres[a, i, 0] = cx
         centres[a, i, 1] = cy
         # rounding: a relative 1e-12 of the distances involved, far below any tolerance
-        radii[a, i] = rsum + 1e-12 * (1.0 + max(abs(cx), abs(cy)))
+        radii[a, i] = rsum + 1e-12 * (1.0 + _np_max(abs(cx), abs(cy)))
 
 
 @inline
@@ -157,11 +178,11 @@ def variance_lower_bounds(x_lo: float, x_hi: float, dz: float, rc: NDArray[np.fl
     s_lo = _scale(x_lo, dz2, lp4, sr2)
     s_hi = _scale(x_hi, dz2, lp4, sr2)
     rest_lo = (k * x_lo + 0.5 * (1.0 + l4) * s_lo) - kappa * (x_lo + eps)  # increasing: its minimum
-    var_a = (min(kappa * (x_lo + eps), kappa * (x_hi + eps)) + rest_lo
+    var_a = (_np_min(kappa * (x_lo + eps), kappa * (x_hi + eps)) + rest_lo
              - 0.5 * l4 * s_hi * eps / (x_lo + eps))
     var_b = 0.5 * s_lo * (1.0 - l4 * (x_hi / (x_hi + eps)))
     ell = eigenvalue_floor(x_lo, dz, rc[a, RC_RADIAL], rc[a, RC_LP2], rc[a, RC_T4])
-    return max(var_a, ell), max(var_b, ell)
+    return _np_max(var_a, ell), _np_max(var_b, ell)
 
 
 @inline
@@ -171,7 +192,7 @@ def ground_offset(cx: float, cy: float, r: float, tx: float,
     largest squared ground range over the disc."""
     ox, oy = tx - cx, ty - cy
     dist = math.sqrt(ox * ox + oy * oy)
-    near = max(0.0, dist - r)
+    near = _np_max(0.0, dist - r)
     far = dist + r
     return ox, oy, dist, near * near, far * far
 
@@ -187,14 +208,14 @@ def information_above(ox: float, oy: float, dist: float, r: float, x_lo: float, 
     smaller μ). ``work (2, len(MU_GRID))`` is scratch: the grid's m₂ and determinants are
     computed in one loop the compiler vectorises, then searched."""
     a_var, b_var = variance_lower_bounds(x_lo, x_hi, dz, rc, a)
-    alpha = min(1.0 / a_var if a_var > 0 else math.inf, INFO_CAP)
-    beta = min(1.0 / b_var if b_var > 0 else math.inf, INFO_CAP)
+    alpha = _np_min(1.0 / a_var if a_var > 0 else math.inf, INFO_CAP)
+    beta = _np_min(1.0 / b_var if b_var > 0 else math.inf, INFO_CAP)
     if dist > r:
-        s = min(r / dist, 1.0)
+        s = _np_min(r / dist, 1.0)
         s2 = s * s
     else:
         s2 = 1.0
-    big, small = max(alpha, beta), min(alpha, beta)
+    big, small = _np_max(alpha, beta), _np_min(alpha, beta)
     delta = big - small
     for i in range(_MU.shape[0]):
         m2 = s2 * _ONE_MU[i] / (_MU[i] + s2)
@@ -275,7 +296,7 @@ def disc_hidden(cx: float, cy: float, r: float, s_begin: int, s_end: int, wedge:
         a_c = math.atan2(across, along)
         if not w_lo < a_c < w_hi:  # then a_c -/+ half fails too (half >= 0)
             continue
-        half = math.asin(min(max(r / (dist if dist > 0 else 1.0), 0.0), 1.0))
+        half = math.asin(_np_min(_np_max(r / (dist if dist > 0 else 1.0), 0.0), 1.0))  # np.clip
         if not (a_c - half > w_lo and a_c + half < w_hi):
             continue
         clear = True
@@ -375,7 +396,7 @@ def loiter_impossible(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int,
         mid = 0.5 * (th_lo + th_hi)
         rho = limits[a, 0] * dt / limits[a, 1]
         lx, ly = -math.sin(mid) * rho, math.cos(mid) * rho
-        spread = radii[a, last] + rho * 2.0 * math.sin(min(th_hi - th_lo, _TWO_PI) / 4)
+        spread = radii[a, last] + rho * 2.0 * math.sin(_np_min(th_hi - th_lo, _TWO_PI) / 4)
         reach = rho - tol
         blocked = 0
         for side in range(2):
@@ -420,7 +441,7 @@ def _in_contact(centres: NDArray[np.float64], radii: NDArray[np.float64], a: int
     """Whether UAV a can be within UAV 0's comms radius at step k: the least 3-D distance the two
     discs allow (``dz2`` the squared altitude difference)."""
     dx, dy = centres[a, k, 0] - centres[0, k, 0], centres[a, k, 1] - centres[0, k, 1]
-    apart = max(0.0, math.sqrt(dx * dx + dy * dy) - radii[a, k] - radii[0, k])
+    apart = _np_max(0.0, math.sqrt(dx * dx + dy * dy) - radii[a, k] - radii[0, k])
     return apart * apart + dz2 <= comm_r2
 
 
@@ -548,7 +569,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
         if b == 0:
             changed[:] = 0
         resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
-        lb[b] = max(objective_one(cov, gamma, dt, full, det), 0.0)
+        lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
     return lb, infeasible
 
 
@@ -692,18 +713,6 @@ def split_boxes(store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], ta
         c_hi[2 * i, dim[i]] = mid
         c_lo[2 * i + 1, dim[i]] = mid
     return dim, centre, c_lo, c_hi
-
-
-@inline
-def _np_max(x: float, y: float) -> float:
-    """``numpy.maximum`` of two numbers (a NaN wins)."""
-    return x if (x >= y or x != x) else y
-
-
-@inline
-def _np_min(x: float, y: float) -> float:
-    """``numpy.minimum`` of two numbers (a NaN wins)."""
-    return x if (x <= y or x != x) else y
 
 
 @inline
