@@ -114,7 +114,7 @@ def quality(repeats: int, windows: Sequence[tuple[int, int]] = QUALITY_WINDOWS,
     print(f"machine: {machine()}; {repeats} seeds per row; {planner.starts} starts, "
           f"{planner.max_evaluations:,} evaluations in all\n")
     print("| UAVs | window step | ours: median objective | SciPy: median objective | objective ratio "
-          "(ours/SciPy) | ours: median time | SciPy: median time | time ratio |")
+          "(ours/SciPy) | ours: median time | SciPy: median time | speed-up (SciPy/ours) |")
     print("|---|---|---|---|---|---|---|---|")
     for n, step in windows:
         w = synthetic_window(sc, n, step=step)
@@ -131,7 +131,7 @@ def quality(repeats: int, windows: Sequence[tuple[int, int]] = QUALITY_WINDOWS,
         mo, ms = statistics.median(ours_f), statistics.median(sp_f)
         to, ts = statistics.median(ours_t), statistics.median(sp_t)
         print(f"| {n} | {step} | {mo:.4g} | {ms:.4g} | {mo / ms:.3f} | {to * 1e3:.0f} ms "
-              f"| {ts * 1e3:.0f} ms | {to / ts:.2f} |")
+              f"| {ts * 1e3:.0f} ms | {ts / to:.1f}× |")
 
 
 def main(argv: Sequence[str] | None = None) -> None:
