@@ -23,8 +23,11 @@ def jit(fn: F) -> F:
 
 
 def inline(fn: F) -> F:
-    """Like :func:`jit`, for small helpers that are inlined into the kernels calling them."""
-    return cast(F, numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")(fn))
+    """A helper of the kernels: compiled once as its own function, which LLVM inlines into its
+    callers where that pays. (Numba's own ``inline="always"`` copies the helper's IR into every
+    caller before compiling: with helpers nested four deep that multiplied the first
+    compilation's time several times over, for no measurable speed.)"""
+    return cast(F, numba.njit(cache=True, nogil=True, error_model="numpy")(fn))
 
 
 def entry_point(kernel: Callable[..., Any], *args: Any) -> Callable[..., Any]:
