@@ -166,11 +166,10 @@ class BoxContext:
                 # how much one unit of width widens the sum of the position discs' radii (point 1)
                 w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
                 w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
-        c = np.ascontiguousarray
         return cls(
-            window, c(np.array([u.xy_m for u in uavs], dtype=float)),
+            window, np.array([u.xy_m for u in uavs], dtype=float).reshape(-1, 2),
             np.array([u.heading_rad for u in uavs], dtype=float), alt,
-            c(np.swapaxes(window.predicted_xyz[:, 1:], 0, 1), dtype=float),
+            np.array(np.swapaxes(window.predicted_xyz[:, 1:], 0, 1), dtype=float, order="C"),
             np.array([box_radar_constants(u.radar) for u in uavs]),
             np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m for u in uavs],
                      dtype=float),
@@ -181,7 +180,8 @@ class BoxContext:
             inside, np.where(use_grown, 1e-9, tol), loiter,
             np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
             np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
-            tuple(c(x, dtype=float) for x in (window.track_cov, *window.transition, window.gamma)), w)
+            tuple(np.array(x, dtype=float, order="C") for x in (window.track_cov, *window.transition,
+                                                                window.gamma)), w)
 
     def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
             NDArray[np.float64], NDArray[np.bool_]]:
@@ -196,13 +196,19 @@ class BoxContext:
                                w.determinant == "full")
 
 
+def _arg(x: ArrayLike) -> NDArray[np.float64]:
+    """``x`` as a contiguous, writeable float array: the one kind the kernels are compiled for
+    (a read-only array would be a second compilation)."""
+    a = np.ascontiguousarray(x, dtype=float)
+    return a if a.flags.writeable else a.copy()
+
+
 def position_discs(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Centres ``(N, U, H, 2)`` and radii ``(N, U, H)`` of discs holding the positions at steps
     1..H of every plan in the boxes ``lo, hi (N, U, H, 2)`` (point 1 of the module docstring;
     compiled: :func:`minlp_track.kernels.box.uav_discs`)."""
-    return kbox.disc_table(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float),
-                           ctx.xy0, ctx.heading0, float(ctx.window.dt_s))
+    return kbox.disc_table(_arg(lo), _arg(hi), ctx.xy0, ctx.heading0, float(ctx.window.dt_s))
 
 
 def _variance_lower_bounds(radar: Radar, x_lo: ArrayLike, x_hi: ArrayLike, dz: ArrayLike) -> tuple[
@@ -211,7 +217,7 @@ def _variance_lower_bounds(radar: Radar, x_lo: ArrayLike, x_hi: ArrayLike, dz: A
     ranges in ``[x_lo, x_hi]`` (point 2 of the module docstring; broadcasts; compiled:
     :func:`minlp_track.kernels.box.variance_lower_bounds`)."""
     lo_b, hi_b, dz_b = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (x_lo, x_hi, dz)))
-    flat = [np.ascontiguousarray(x.reshape(-1)) for x in (lo_b, hi_b, dz_b)]
+    flat = [_arg(x.reshape(-1)) for x in (lo_b, hi_b, dz_b)]
     a, b = kbox.variance_table(flat[0], flat[1], flat[2], box_radar_constants(radar)[None])
     return a.reshape(lo_b.shape), b.reshape(lo_b.shape)
 
@@ -225,9 +231,9 @@ def dominating_information(radar: Radar, centre: ArrayLike, radius: ArrayLike, t
     compiled: :func:`minlp_track.kernels.box.information_above`."""
     c, t = np.asarray(centre, dtype=float), np.asarray(target_xy, dtype=float)
     shape = np.broadcast_shapes(c.shape[:-1], t.shape[:-1], np.shape(radius), np.shape(dz))
-    flat_c = np.ascontiguousarray(np.broadcast_to(c, (*shape, 2)).reshape(-1, 2))
-    flat_t = np.ascontiguousarray(np.broadcast_to(t, (*shape, 2)).reshape(-1, 2))
-    flat_r, flat_dz = (np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), shape).reshape(-1))
+    flat_c = _arg(np.broadcast_to(c, (*shape, 2)).reshape(-1, 2))
+    flat_t = _arg(np.broadcast_to(t, (*shape, 2)).reshape(-1, 2))
+    flat_r, flat_dz = (_arg(np.broadcast_to(np.asarray(x, dtype=float), shape).reshape(-1))
                        for x in (radius, dz))
     m, x_lo = kbox.information_table(flat_c, flat_r, flat_t, flat_dz, box_radar_constants(radar)[None])
     return m.reshape(*shape, 2, 2), x_lo.reshape(shape)
@@ -238,7 +244,7 @@ def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.fl
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)``, and which
     boxes provably hold no feasible plan ``(N,)`` (their bound is then meaningless). Points 1–5 of
     the module docstring, compiled (:func:`minlp_track.kernels.box.box_bounds`: one pass per box)."""
-    return ctx.bounds(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float))
+    return ctx.bounds(_arg(lo), _arg(hi))
 
 
 class PseudoCosts:
@@ -268,17 +274,15 @@ class PseudoCosts:
     def choose(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> NDArray[np.int64]:
         """The flat index of the control to split, for each box ``(N, D)``: the first largest
         ``(hi - lo) * weights * rates()`` (compiled: :func:`minlp_track.kernels.box.choose_dims`)."""
-        return kbox.choose_dims(np.ascontiguousarray(lo, dtype=float), np.ascontiguousarray(hi, dtype=float),
-                                self.weights, self.rates())
+        return kbox.choose_dims(_arg(lo), _arg(hi), self.weights, self.rates())
 
     def update(self, dim: NDArray[np.int64], lo: NDArray[np.float64], hi: NDArray[np.float64],
                gain: NDArray[np.float64]) -> None:
         """Record the bound gains ``(N,)`` of splitting boxes ``(N, D)`` at ``dim``: per split
         ``max(gain, 0) / score`` to its dimension's sum, if the score is positive
         (:func:`minlp_track.kernels.box.record_gain`, which the search calls inside its kernel)."""
-        kbox.record_gains(np.asarray(dim, dtype=np.int64), np.ascontiguousarray(lo, dtype=float),
-                          np.ascontiguousarray(hi, dtype=float), np.asarray(gain, dtype=float),
-                          self.weights, self.gain, self.count)
+        kbox.record_gains(np.array(dim, dtype=np.int64), _arg(lo), _arg(hi), _arg(gain), self.weights,
+                          self.gain, self.count)
 
 
 @dataclass(frozen=True, eq=False)
@@ -347,9 +351,8 @@ class _OpenBoxes:
     def push(self, lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64]) -> None:
         """Store boxes ``(N, D)`` with their bounds ``(N,)``."""
         self.reserve(len(lo))
-        c = np.ascontiguousarray
         self.size = kbox.push_boxes(self.keys, self.rows, self.size, self.lo, self.hi, self.n,
-                                    c(lo, dtype=float), c(hi, dtype=float), c(bounds, dtype=float))
+                                    _arg(lo), _arg(hi), _arg(bounds))
         self.n += len(lo)
 
     def take(self, batch: int, cutoff: float) -> tuple[NDArray[np.int64], NDArray[np.float64]]:

@@ -155,8 +155,7 @@ class ShadowSet:
         if radii.shape[1:] != (self.n_discs,) or n_targets != self.n_targets:
             raise ValueError(f"discs {radii.shape[1:]} and {n_targets} targets: the set is for "
                              f"({self.n_discs},) and {self.n_targets}")
-        c = np.ascontiguousarray(centres, dtype=float)
-        r = np.ascontiguousarray(radii, dtype=float)
+        c, r = (np.array(x, dtype=float, order="C") for x in (centres, radii))  # the kind compiled
         v, e, len2, nrm, off = self.triangles
         return kbox.hidden_table(c, r, n_targets, self.start, self.wedge, self.front, v, e, len2, nrm, off)
 
