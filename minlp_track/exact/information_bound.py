@@ -67,7 +67,7 @@ def min_eigenvalue_bound(radar: Radar, rho2: NDArray[np.float64] | float,
     squared ground range ``rho2`` and height difference ``dz`` (see the module docstring). The
     arithmetic is :func:`minlp_track.kernels.box.eigenvalue_floor`, which the compiled box bound
     calls too."""
-    return np.asarray(eigenvalue_floor(np.asarray(rho2, dtype=float), dz, *eigenvalue_constants(radar)))
+    return eigenvalue_floor(np.asarray(rho2, dtype=float), dz, *eigenvalue_constants(radar))
 
 
 def min_ground_range2(window: Window) -> NDArray[np.float64]:
