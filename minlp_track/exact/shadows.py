@@ -66,10 +66,22 @@ class Shadow:
 def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) -> Shadow | None:
     """The :class:`Shadow` of ``footprint`` seen from ``target_xy`` (None if it proves nothing:
     the footprint surrounds t or subtends half a turn or more)."""
-    t = np.asarray(target_xy, dtype=float)
+    return _shadow(np.asarray(target_xy, dtype=float), *_oriented(footprint))
+
+
+def _oriented(footprint: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
+    """A footprint's vertices counter-clockwise (the interior on the left of each edge), each
+    edge's end and its vector: what :func:`shadow_of` needs of it for any target."""
     fp = np.asarray(footprint, dtype=float)
     if polygon_area(fp) < 0:
-        fp = fp[::-1]  # counter-clockwise: the interior on the left of each edge
+        fp = fp[::-1]
+    nxt = np.roll(fp, -1, axis=0)
+    return fp, nxt, nxt - fp
+
+
+def _shadow(t: NDArray[np.float64], fp: NDArray[np.float64], nxt: NDArray[np.float64],
+            edge: NDArray[np.float64]) -> Shadow | None:
+    """:func:`shadow_of` from the footprint's :func:`_oriented` arrays."""
     rel = fp - t
     axis = rel.mean(axis=0)
     if np.linalg.norm(axis) == 0:
@@ -78,12 +90,10 @@ def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) ->
     lo, hi = float(ang.min()), float(ang.max())
     if hi - lo >= math.pi:
         return None
-    front = []
-    for a, b in zip(fp, np.roll(fp, -1, axis=0), strict=True):
-        e = b - a
-        if e[1] * (t[0] - a[0]) - e[0] * (t[1] - a[1]) > 0:  # t strictly outside this edge's line
-            front.append(Building("front", (tuple(b), tuple(a), tuple(t)), 1.0))  # CCW
-    return Shadow(t, axis, lo, hi, tuple(front))
+    outside = edge[:, 1] * (t[0] - fp[:, 0]) - edge[:, 0] * (t[1] - fp[:, 1]) > 0  # t beyond the edge's line
+    front = tuple(Building("front", (tuple(b), tuple(a), tuple(t)), 1.0)  # CCW
+                  for a, b, out in zip(fp, nxt, outside.tolist(), strict=True) if out)
+    return Shadow(t, axis, lo, hi, front)
 
 
 def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
@@ -91,14 +101,14 @@ def window_shadows(window: Window) -> list[list[list[list[Shadow]]]]:
     margin) seen from target j's predicted position at step k+1."""
     out = []
     for u in window.uavs:
-        tall = [inflate_footprint(b.footprint_m, window.los_margin_m) for b in window.buildings
+        tall = [_oriented(inflate_footprint(b.footprint_m, window.los_margin_m)) for b in window.buildings
                 if b.height_m + window.los_margin_m > u.altitude_m]
         per_k = []
         for k in range(window.horizon_steps):
             per_j = []
             for j in range(window.n_targets):
-                t = window.predicted_xyz[j, k + 1, :2]
-                per_j.append([s for s in (shadow_of(t, fp) for fp in tall) if s is not None])
+                t = np.asarray(window.predicted_xyz[j, k + 1, :2], dtype=float)
+                per_j.append([s for s in (_shadow(t, *fp) for fp in tall) if s is not None])
             per_k.append(per_j)
         out.append(per_k)
     return out
