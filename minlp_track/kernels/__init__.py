@@ -11,6 +11,12 @@ package, or in numba's per-user cache where that is not writable; ``NUMBA_CACHE_
 so only the first process on a machine pays it. A compilation that takes more than a second is
 announced once on stderr, so that a command never seems to hang. ``NUMBA_DISABLE_JIT=1`` runs the
 kernels as plain Python (slow; for debugging).
+
+For developers: numba's cache checks only the source file of the kernel it compiled, not the files
+of the helpers compiled into it (``window`` and ``box`` build on ``kalman``, ``geometry`` and
+``dynamics``). After editing a kernel module, delete the cache
+(``find minlp_track -name '*.nbi' -delete``) or set ``NUMBA_CACHE_DIR`` to a new directory, or a
+stale compiled helper may stay in use. A fresh install has no cache and is not affected.
 """
 
 from __future__ import annotations
