@@ -99,10 +99,13 @@ def result_from_evaluation(method: str, window: Window, controls: NDArray[np.flo
 
 class ControlEncoding:
     """Map between the search's free variables z (unconstrained) and full control arrays
-    ``(U, H, 2)``: :math:`c = \\ell + (u-\\ell)(1 + \\sin z)/2` of the controls that are not pinned."""
+    ``(U, H, 2)``: :math:`c = \\ell + (u-\\ell)(1 + \\sin z)/2` of the controls that are not pinned.
+    ``bounds = (lo, hi)``, each ``(U, H, 2)``, narrows the window's control bounds to a box inside
+    them (the branch and bound's local search); controls of zero width are pinned."""
 
-    def __init__(self, window: Window) -> None:
-        lo, hi = window.control_bounds()
+    def __init__(self, window: Window, bounds: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+                 ) -> None:
+        lo, hi = window.control_bounds() if bounds is None else (np.asarray(b, dtype=float) for b in bounds)
         self.lo, self.hi = lo, hi
         self.free = (hi - lo) > 0  # pinned (fixed) controls are not variables
         self.n = int(self.free.sum())

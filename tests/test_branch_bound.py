@@ -23,11 +23,13 @@ from minlp_track.exact.branch_bound import (
 )
 from minlp_track.objective import evaluate
 from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Building, Radar
+from minlp_track.scenario import Building, Radar, load_scenario
 from minlp_track.sensing import expected_ground_covariance
 from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.window import load_window
 
 ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data"
 # Node limits decide these tests' outcomes (the search is deterministic); the time limit is only a
 # safety cap that a working machine never reaches (the runs take well under a second).
 SAFETY_CAP_S = 600.0
@@ -229,3 +231,55 @@ def test_boxes_discarded_near_walls_hold_no_feasible_plan(scenario, loiter):
         plans[:2] = b_lo[i], b_hi[i]
         assert not evaluate(w, plans).feasible.any()
     assert evaluate(w, centres[~infeasible]).feasible.any()
+
+
+def test_cold_start_finds_a_plan_and_the_bound_passes_the_stuck_value():
+    """Issue 12, bug 1. Without a warm start, in a window whose feasible plans are a sliver (the
+    UAV near the area's edge, heading out), both children of early splits were infeasible before
+    any plan was known: the pseudo-costs became ∞, then NaN, the search split controls of zero
+    width, found no plan in 20,000 boxes and stopped its bound at 7.17e-05 below feasible plans
+    of 9.16e-05. Now the bound moves past that and the local search finds the sliver."""
+    w = load_window(DATA / "cold_start_window.json")
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, gap_tol=0.0, max_nodes=20_000)
+    best = _grid_minimum(w)  # 9.1577e-05, grid of 401 x 401
+    assert res.objective is not None and res.objective <= best * (1 + 1e-3)
+    assert 9.1e-05 < res.bound <= best + 1e-15
+
+
+def test_an_infinite_split_gain_is_not_a_pseudo_cost():
+    """Both children infeasible with no incumbent: the gain is ∞ and is not recorded; a finite
+    gain is (the kernel that settles children, called directly)."""
+    from minlp_track.kernels import box as kbox
+
+    weights = np.ones(4)
+    for infeasible, incumbent, recorded in (((True, True), np.inf, 0.0), ((False, True), np.inf, 1.0),
+                                            ((True, True), 2.0, 1.0)):
+        gains, counts = np.zeros(4), np.zeros(4)
+        store_lo, store_hi = np.zeros((8, 4)), np.ones((8, 4))
+        keys, rows = np.empty(8), np.empty(8, dtype=np.int64)
+        c_lo, c_hi = np.zeros((2, 4)), np.ones((2, 4))
+        kbox.settle_children(np.array([1.5, 1.5]), np.array(infeasible), c_lo, c_hi,
+                             np.array([0], dtype=np.int64), np.array([1.0]), np.array([2], dtype=np.int64),
+                             incumbent, weights, gains, counts, store_lo, store_hi, 1, keys, rows, 0)
+        assert np.all(np.isfinite(gains)) and counts[2] == recorded
+
+
+def test_a_uav_starting_inside_a_grown_building_keeps_its_feasible_plans():
+    """Issue 12, bug 2. Arc margin 10 m, no terminal loiter, the UAV 5 m from a wall (inside the
+    building grown by the margin) flying along it towards a target ahead: the screen discarded
+    every box whose discs lay inside the grown building, and certified "optimal" 6 % above a
+    feasible plan. A UAV that starts inside a grown building crosses no face of it by staying."""
+    sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
+    w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
+    w = replace(w, target_names=w.target_names[:1], track_mean=np.array([[140.0, 146.0, -5.0, 0.0]]),
+                track_cov=w.track_cov[:1])
+    uav = replace(w.uavs[0], xy_m=(200.0, 145.0), heading_rad=np.pi)  # wall y = 150, grown to 140
+    w = replace(w, uavs=(uav,), arc_margin_m=10.0, terminal_loiter=False, area_m=None)
+    best = _grid_minimum(w)
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, gap_tol=0.0, max_nodes=3000)
+    assert res.bound <= best * (1 + 1e-12)
+    assert res.objective <= best * (1 + 1e-3)
+    # the plan along the wall stays inside the grown building and is feasible
+    ahead = np.array([[[uav.speed_max_mps, 0.0]]])
+    assert evaluate(w, ahead).feasible[0]
+    assert not box_lower_bounds(BoxContext.of(w), ahead[None] - 1e-3, ahead[None] + 1e-3)[1][0]

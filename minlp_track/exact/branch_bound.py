@@ -55,7 +55,9 @@ Bounding a box
    planning UAV's comms reach (the least 3-D distance the two discs allow); ψ ≤ 1 elsewhere.
 5. *Whether the box holds a feasible plan.* A box is discarded when some step's disc lies deeper
    than the evaluator's tolerance inside a building taller than the UAV, strictly inside a building
-   grown by the arc margin (then a chord of the arc check crosses it), wholly outside the area
+   grown by the arc margin that the UAV starts outside of (then a chord of the arc check crosses
+   its boundary; a UAV that starts inside may stay inside without crossing a face, so for it only
+   the building itself is screened), wholly outside the area
    of operations, when two UAVs' discs are closer than ε₁ everywhere, or when both terminal
    loiter circles reach into one grown building for every final state of the box: no plan in it
    is feasible. (Without the arc and loiter rules, plans that hug a wall — feasible for the
@@ -63,8 +65,9 @@ Bounding a box
 
 As a box shrinks to a point the discs shrink to the positions, the intervals to the values and the
 bound to the objective wherever line of sight is decided, so best-first branching closes the gap.
-The incumbent is the best feasible box centre (each re-checked by the window's evaluator) or the
-warm start. The certified bound at any moment is the least bound over the open boxes (or the
+The incumbent is the best feasible plan among the warm start, the branched boxes' centres and
+short Nelder–Mead descents inside the best boxes (:class:`_LocalSearch`), each re-checked by the
+window's evaluator. The certified bound at any moment is the least bound over the open boxes (or the
 incumbent, if smaller); boxes whose bound is not below the incumbent are pruned.
 
 The computation is compiled (:mod:`minlp_track.kernels.box`): one pass per box over points 1–5
@@ -91,7 +94,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..dynamics import grown_buildings
-from ..geometry import packed_footprints
+from ..geometry import footprint_distances, packed_footprints
 from ..kernels import box as kbox
 from ..kernels.box import INFO_CAP, MU_GRID  # noqa: F401  (the bound's constants, named here too)
 from ..objective import (
@@ -100,6 +103,7 @@ from ..objective import (
     evaluate,
     objective_values,
 )
+from ..planning import ControlEncoding, SearchObjective
 from ..scenario import Radar
 from ..sensing import radar_constants
 from ..window import Window
@@ -137,7 +141,8 @@ class BoxContext:
     footprints: tuple[NDArray[np.float64], ...]  # packed: the buildings grown as the arc check grows
     # them, then the buildings themselves
     inside_mask: NDArray[np.bool_]  # (U, 2 buildings): the footprints a disc may not lie inside (point 5)
-    inside_pad: NDArray[np.float64]  # (U,) how deep it may (1e-9 in grown ones, the tolerance else)
+    inside_pad: NDArray[np.float64]  # (U, 2 buildings): how deep it may (1e-9 in grown ones, the
+    # tolerance in the buildings themselves)
     loiter_mask: NDArray[np.bool_]  # (U, 2 buildings): the grown buildings a loiter circle must clear
     loiter_limits: NDArray[np.float64]  # (U, 2) loiter speed (the least) and turn (the largest)
     area: NDArray[np.float64]  # (2, 2) lo, hi (zeros without an area)
@@ -156,8 +161,15 @@ class BoxContext:
         tall = np.array([[b.height_m - u.altitude_m > tol for b in window.buildings] for u in uavs],
                         dtype=bool).reshape(len(uavs), n_bld)
         use_grown = np.logical_and(grown.any(axis=1), window.arc_substeps > 0)
-        use_tall = ~use_grown & tall.any(axis=1) & (alt > tol)
-        inside = np.concatenate([grown & use_grown[:, None], tall & use_tall[:, None]], axis=1)
+        # a sample inside a grown building proves that a chord of the arc check crosses its
+        # boundary only if the UAV started outside it: a UAV that starts inside may stay inside
+        # without crossing a face (then only the building itself is screened, as a tall one)
+        xy0 = np.array([u.xy_m for u in uavs], dtype=float).reshape(-1, 2)
+        starts_out = footprint_distances(xy0, grown_buildings(window.buildings, margin)) > 1e-9
+        by_grown = grown & use_grown[:, None] & starts_out
+        by_tall = tall & (alt > tol)[:, None] & ~by_grown
+        inside = np.concatenate([by_grown, by_tall], axis=1)
+        pad = np.concatenate([np.full(by_grown.shape, 1e-9), np.full(by_tall.shape, tol)], axis=1)
         loiter = np.concatenate([grown & bool(window.terminal_loiter), np.zeros_like(tall)], axis=1)
         w = np.zeros((window.n_uavs, n_h, 2))
         for a, u in enumerate(uavs):
@@ -177,7 +189,7 @@ class BoxContext:
             np.array([(u.altitude_m - uavs[0].altitude_m) ** 2 for u in uavs], dtype=float),
             ShadowSet.of([per_k for per_u in window_shadows(window) for per_k in per_u]),
             packed_footprints(grown_buildings(window.buildings, margin) + window.buildings),
-            inside, np.where(use_grown, 1e-9, tol), loiter,
+            inside, pad, loiter,
             np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
             np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
             tuple(np.array(x, dtype=float, order="C") for x in (window.track_cov, *window.transition,
@@ -318,6 +330,43 @@ class _Incumbent:
             self.x, self.f = points[better[i]].copy(), float(f_ok[i])
 
 
+class _LocalSearch:
+    """Short Nelder–Mead descents of the planner's penalised objective
+    (:class:`minlp_track.planning.SearchObjective`) inside promising boxes, from the box centre:
+    where feasible plans are a thin sliver of a box (a UAV near the area's edge, heading out),
+    box centres almost never land in it, a descent that trades violation for objective does.
+    Each result goes to the incumbent, re-checked by the evaluator.
+
+    The effort is counted in evaluations, not seconds (so a node-limited run is the same on every
+    machine): a descent of ``30 (n + 1)`` evaluations (n the box's free controls, at most 600)
+    runs on the best box of a batch when the descents so far have spent less than
+    ``share`` evaluations per box bounded (twice that until a feasible plan is known)."""
+
+    def __init__(self, window: Window, share: float = 0.5) -> None:
+        self.window, self.share = window, share
+        self.evaluations = 0
+        self.descents = 0
+
+    def maybe(self, lo: NDArray[np.float64], hi: NDArray[np.float64], boxes_bounded: int,
+              incumbent: _Incumbent) -> None:
+        """Descend in the box ``lo, hi (U, H, 2)`` if the budget allows."""
+        share = self.share if math.isfinite(incumbent.f) else 2 * self.share
+        if self.evaluations > share * boxes_bounded:
+            return
+        enc = ControlEncoding(self.window, (lo, hi))
+        if enc.n == 0:
+            return
+        search = SearchObjective(self.window, enc)
+        n = enc.n
+        simplex = np.zeros((1, n + 1, n))
+        simplex[0, 1:] = 0.5 * np.eye(n)  # z = 0 is the box centre; 0.5 rad moves a control 24 % of its width
+        values = search(simplex.reshape(-1, n)).reshape(1, n + 1)
+        search.descend(simplex, values, min(30 * (n + 1), 600), 1e-6, 1e-9)
+        self.evaluations += search.evaluations
+        self.descents += 1
+        incumbent.consider(enc.decode(search.best_z)[None])
+
+
 class _OpenBoxes:
     """The open boxes, best first: their corners in a store grown by doubling, and a binary heap
     of ``(bound, row)`` in two arrays (:func:`minlp_track.kernels.box.heap_push`: Python's
@@ -400,7 +449,7 @@ def branch_and_bound(
     window: Window, time_limit_s: float = 60.0, gap_tol: float = 1e-2,
     warm_start: NDArray[np.float64] | None = None, max_nodes: int | None = None,
     batch: int = 64, progress: Callable[[float, float, float, int], None] | None = None,
-    max_open: int = 4_000_000,
+    max_open: int = 4_000_000, local_search: bool = True,
 ) -> tuple[MethodResult, BranchBoundTrace]:
     """Best-first branch and bound over the control box (see the module docstring).
 
@@ -421,6 +470,10 @@ def branch_and_bound(
         Boxes branched per step (their children are bounded together).
     progress:
         ``progress(wall_s, incumbent, bound, open)``, called about once a second.
+    local_search:
+        Whether to improve the incumbent by short descents inside the best boxes
+        (:class:`_LocalSearch`); without them the incumbent is the best feasible box centre or
+        the warm start, as before they existed (the reference runs of ``benchmarks.bb_reference``).
 
     Returns
     -------
@@ -451,6 +504,7 @@ def branch_and_bound(
     boxes.push(lo0.ravel()[None], hi0.ravel()[None], lb0[:1] if not inf0[0] else lb0[:0])
     nodes = 0
     costs = PseudoCosts(ctx)
+    local = _LocalSearch(window)
     trace: list[tuple[float, float, float, int]] = []
     limits = (time_limit_s, gap_tol, max_nodes, max_open)
     termination = TerminationCondition.TIME_LIMIT
@@ -474,6 +528,9 @@ def branch_and_bound(
                 continue
             nodes += len(take)
             boxes.pending = float(take_lb.min())  # off the heap but not yet replaced by their children
+            if local_search:
+                local.maybe(boxes.lo[take[0]].reshape(lo0.shape), boxes.hi[take[0]].reshape(lo0.shape),
+                            2 * nodes, incumbent)
             _branch(ctx, boxes, costs, incumbent, take, take_lb)
             boxes.pending = math.inf
     except KeyboardInterrupt:

@@ -342,9 +342,9 @@ def first_bad_step(k_from: int, centres: NDArray[np.float64], radii: NDArray[np.
     """The first step from ``k_from`` on at which one box's discs fail a screen of point 5 that
     depends on that step's discs alone (H if none): a disc wholly outside the area; two UAVs
     closer than ε₁ for every plan (the farthest their discs allow is below ``sep_lim`` = ε₁ −
-    tolerance); a disc deeper than ``pad[a]`` inside one of UAV a's ``mask``'ed packed footprints
-    (the buildings taller than it, pad = the tolerance, or the buildings grown by the arc margin,
-    pad = 1e-9: then a chord of the arc check crosses it).
+    tolerance); a disc deeper than ``pad[a, f]`` inside one of UAV a's ``mask``'ed packed
+    footprints f (the buildings taller than it, pad = the tolerance, or the buildings grown by the
+    arc margin that it starts outside of, pad = 1e-9: then a chord of the arc check crosses it).
 
     The signed distance is negative only inside, where every edge's half-plane value is negative
     (the sign test of :func:`~minlp_track.kernels.geometry.footprint_distance`, the same sums):
@@ -368,7 +368,7 @@ def first_bad_step(k_from: int, centres: NDArray[np.float64], radii: NDArray[np.
                     if cx * nrm[f, q, 0] + cy * nrm[f, q, 1] + off[f, q] >= 0.0:
                         inside = False
                         break
-                if inside and footprint_distance(cx, cy, f, v, e, len2, nrm, off) < -(r + pad[a]):
+                if inside and footprint_distance(cx, cy, f, v, e, len2, nrm, off) < -(r + pad[a, f]):
                     return k
     return n_h
 
@@ -718,9 +718,12 @@ def split_boxes(store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], ta
 @inline
 def record_gain(dim: int, width: float, gain: float, weights: NDArray[np.float64],
                 gains: NDArray[np.float64], counts: NDArray[np.float64]) -> None:
-    """A pseudo-cost observation: a split of ``width`` at ``dim`` gained ``gain`` in bound."""
+    """A pseudo-cost observation: a split of ``width`` at ``dim`` gained ``gain`` in bound. An
+    infinite gain (both children proved infeasible before any plan is known) is not a rate: it
+    is left out, as a NaN one would be (it made every rate ∞, then NaN, and the search split
+    controls of zero width)."""
     score = width * weights[dim]
-    if score > 0:
+    if score > 0 and gain < math.inf:
         gains[dim] += _np_max(gain, 0.0) / score
         counts[dim] += 1.0
 
