@@ -38,9 +38,9 @@ WINDOWS = (*((n, h, NODE_LIMIT) for n in (1, 2, 3) for h in (1, 2, 3, 5)), (1, 5
 def solve(window: Window, warm_start: np.ndarray, node_limit: int, local_search: bool = False
           ) -> tuple[float, float, int]:
     """(bound, incumbent objective, boxes branched) of the node-limited run (without the local
-    search, which the recorded runs predate, unless asked)."""
+    search and the tangent bound, which the recorded runs predate, unless asked)."""
     res, _ = branch_and_bound(window, time_limit_s=1e9, gap_tol=0.0, warm_start=warm_start,
-                              max_nodes=node_limit, local_search=local_search)
+                              max_nodes=node_limit, local_search=local_search, tangent=local_search)
     return float(res.bound), float(res.objective), int(res.nodes)
 
 

@@ -99,7 +99,7 @@ def test_open_boxes_pop_in_the_order_of_pythons_heap():
     for step in range(300):
         bounds = rng.integers(0, 40, rng.integers(0, 9)).astype(float)  # many ties
         lo = rng.random((len(bounds), 4))
-        boxes.push(lo, lo + 1.0, bounds)
+        boxes.push(lo, lo + 1.0, bounds, np.zeros_like(lo))
         for b in bounds:
             heapq.heappush(ref, (float(b), n_rows))
             n_rows += 1

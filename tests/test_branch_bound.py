@@ -199,11 +199,11 @@ def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):
     real = bb.box_lower_bounds
     calls = {"n": 0}
 
-    def flaky(ctx, lo, hi):
+    def flaky(ctx, lo, hi, *rest):
         calls["n"] += 1
         if calls["n"] == 4:
             raise KeyboardInterrupt
-        return real(ctx, lo, hi)
+        return real(ctx, lo, hi, *rest)
 
     monkeypatch.setattr(bb, "box_lower_bounds", flaky)
     res, _ = bb.branch_and_bound(tiny, SAFETY_CAP_S, 0.0, batch=1, max_nodes=10_000)  # stops at call 4
@@ -260,7 +260,8 @@ def test_an_infinite_split_gain_is_not_a_pseudo_cost():
         c_lo, c_hi = np.zeros((2, 4)), np.ones((2, 4))
         kbox.settle_children(np.array([1.5, 1.5]), np.array(infeasible), c_lo, c_hi,
                              np.array([0], dtype=np.int64), np.array([1.0]), np.array([2], dtype=np.int64),
-                             incumbent, weights, gains, counts, store_lo, store_hi, 1, keys, rows, 0)
+                             incumbent, weights, gains, counts, store_lo, store_hi, 1, keys, rows, 0,
+                             np.zeros((2, 4)), np.zeros((8, 4)))
         assert np.all(np.isfinite(gains)) and counts[2] == recorded
 
 

@@ -65,6 +65,46 @@ Bounding a box
 
 As a box shrinks to a point the discs shrink to the positions, the intervals to the values and the
 bound to the objective wherever line of sight is decided, so best-first branching closes the gap.
+This bound's error is first order in the box's width (a disc's radius), so on its own the number
+of boxes grows like :math:`(1/\epsilon)^n` with the n controls.
+
+The tangent bound
+-----------------
+A second bound, whose error is second order where line of sight is decided in the box (the
+larger of the two counts; compiled in :mod:`minlp_track.kernels.tangent`, where each step is
+written out):
+
+6. *Objective (1) is convex in the fused information.* The posterior information obeys
+   :math:`Y^+_k = h(Y^+_{k-1}) + E S_k E^\top` with :math:`h(Y) = (\Phi Y^{-1}\Phi^\top + Q)^{-1}
+   = Q^{-1} - Q^{-1}\Phi(Y + \Phi^\top Q^{-1}\Phi)^{-1}\Phi^\top Q^{-1}` operator concave and
+   increasing (the matrix inverse is operator convex), so each :math:`Y^+_k` is operator concave
+   in :math:`S`; :math:`|\Sigma^+_k| = \exp(-\log\det Y^+_k)`, and the position block's
+   :math:`\exp(-\log\det(Y^+_k/Y^+_{k,vv}))` (a Schur complement, concave too), are convex
+   decreasing functions of concave ones, hence convex. So with :math:`S^\circ` the information of
+   the box's centre plan as if it saw every (UAV, step, target) that point 4 does not rule out,
+   and :math:`W_{jk} = -\partial F/\partial S_{jk}(S^\circ) \succeq 0` (an adjoint recursion of
+   the Kalman equations), every plan u of the box has :math:`F(u) \ge F(S^\circ) -
+   \sum_{jk}\langle W_{jk}, S_{jk}(u) - S^\circ_{jk}\rangle`.
+7. *The weighted information is smooth in the positions.* :math:`\sum_{jk}\langle W_{jk},
+   S_{jk}(u)\rangle \le \sum_{ak} G_{ak}(p_{ak}(u))`, :math:`G_{ak}(p) = \sum_j \langle W_{jk},
+   R^{-1}(t_{jk} - p)\rangle` over the targets kept (ψ ≤ 1). Per (UAV, step), either the Taylor
+   form :math:`G(p) \le G(p_c) + \nabla G(p_c)\cdot(p - p_c) + \tfrac12\Lambda^+|p - p_c|^2`
+   (:math:`\Lambda^+` bounds the Hessian's largest eigenvalue over the disc, by interval
+   arithmetic on its entries), or the dominating matrices of point 3, :math:`G(p) \le \sum_j
+   \langle W_{jk}, \bar M_{ajk}\rangle` — whichever is smaller (for a step whose disc is large,
+   the second).
+8. *Centred form in the controls.* The Taylor steps' linear parts add up to :math:`D(u) =
+   \sum_i V_i\cdot\ell_i(u)` over the exact chords :math:`\ell_i`; :math:`D(u) - D(c) \le
+   \sum_q |\partial_q D(c)|h_q + \tfrac12\sum_{qq'}M_{qq'}h_qh_{q'}` with h the half-widths and M
+   bounds on the chords' second derivatives (sinc and its derivatives bounded globally).
+
+So :math:`F(u) \ge F(S^\circ)` minus the spread of points 7–8. The first-order terms are exact at
+the centre, so where sight is decided the bound's error shrinks with the square of the width
+(measured on the default window, H = 3: 3.9e-6 relative at 0.3 % of the control ranges, against
+5.0e-4 for the first bound). Each control's share of the spread (its first-order term, its part
+of the second-order terms and of the Taylor remainders) is kept with the box, and the search
+splits the control with the largest share — the smear rule of interval branch and bound; a box
+without a tangent bound falls back to the pseudo-costs below.
 The incumbent is the best feasible plan among the warm start, the branched boxes' centres and
 short Nelder–Mead descents inside the best boxes (:class:`_LocalSearch`), each re-checked by the
 window's evaluator. The certified bound at any moment is the least bound over the open boxes (or the
@@ -148,9 +188,10 @@ class BoxContext:
     area: NDArray[np.float64]  # (2, 2) lo, hi (zeros without an area)
     kalman: tuple[NDArray[np.float64], ...]  # (p0 (J, 4, 4), phi, qd, gamma (J, H)) of the recursion
     weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
+    tangent: bool = True  # also the tangent bound ("The tangent bound" in the module docstring)
 
     @classmethod
-    def of(cls, window: Window) -> BoxContext:
+    def of(cls, window: Window, tangent: bool = True) -> BoxContext:
         uavs, n_h, tol, margin = window.uavs, window.horizon_steps, FEASIBILITY_TOL, window.arc_margin_m
         alt = np.array([u.altitude_m for u in uavs], dtype=float)
         n_bld = len(window.buildings)
@@ -193,11 +234,13 @@ class BoxContext:
             np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
             np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
             tuple(np.array(x, dtype=float, order="C") for x in (window.track_cov, *window.transition,
-                                                                window.gamma)), w)
+                                                                window.gamma)), w, tangent)
 
-    def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
-            NDArray[np.float64], NDArray[np.bool_]]:
-        """:func:`minlp_track.kernels.box.box_bounds` on boxes ``(N, U, H, 2)`` (contiguous)."""
+    def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64], cutoff: float = math.inf) -> tuple[
+            NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
+        """:func:`minlp_track.kernels.box.box_bounds` on boxes ``(N, U, H, 2)`` (contiguous): bounds,
+        infeasibility and split scores; the tangent bound is skipped for boxes whose first bound
+        reaches ``cutoff``."""
         w, sh = self.window, self.shadows
         screens = (self.inside_mask, self.inside_pad, self.loiter_mask, self.loiter_limits,
                    w.area_m is not None, self.area, w.separation_min_m - FEASIBILITY_TOL, FEASIBILITY_TOL)
@@ -205,7 +248,20 @@ class BoxContext:
                                self.targets, self.radar, self.range_max, bool(w.comm_limited),
                                self.comm_r2, self.dz_uav2, screens, self.footprints,
                                (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman,
-                               w.determinant == "full")
+                               w.determinant == "full", self.tangent, cutoff)
+
+
+def tangent_terms(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]:
+    """The tangent bound's parts for boxes ``(N, U, H, 2)`` ("The tangent bound" in the module
+    docstring): the reference objective ``(N,)``, the spread ``(N,)`` (the bound is their
+    difference), the weights ``W (N, H, J, 2, 2)`` and which (UAV, step, target) may see
+    ``(N, U, H, J)`` (compiled: :func:`minlp_track.kernels.box.tangent_terms`)."""
+    w, sh = ctx.window, ctx.shadows
+    return kbox.tangent_terms(_arg(lo), _arg(hi), float(w.dt_s), ctx.xy0, ctx.heading0, ctx.altitude,
+                              ctx.targets, ctx.radar, ctx.range_max, bool(w.comm_limited), ctx.comm_r2,
+                              ctx.dz_uav2, (sh.start, sh.wedge, sh.front), sh.triangles, ctx.kalman,
+                              w.determinant == "full")
 
 
 def _arg(x: ArrayLike) -> NDArray[np.float64]:
@@ -251,12 +307,20 @@ def dominating_information(radar: Radar, centre: ArrayLike, radius: ArrayLike, t
     return m.reshape(*shape, 2, 2), x_lo.reshape(shape)
 
 
-def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
-        NDArray[np.float64], NDArray[np.bool_]]:
+def box_lower_bounds(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64],
+                     cutoff: float = math.inf, scores_out: NDArray[np.float64] | None = None) -> tuple[
+                         NDArray[np.float64], NDArray[np.bool_]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)``, and which
     boxes provably hold no feasible plan ``(N,)`` (their bound is then meaningless). Points 1–5 of
-    the module docstring, compiled (:func:`minlp_track.kernels.box.box_bounds`: one pass per box)."""
-    return ctx.bounds(_arg(lo), _arg(hi))
+    the module docstring and, where ``ctx.tangent``, the tangent bound for the boxes whose first
+    bound is below ``cutoff`` (the larger counts); compiled
+    (:func:`minlp_track.kernels.box.box_bounds`: one pass per box). ``scores_out (N, 2 U H)``, if
+    given, receives the tangent bound's per-control shares of each box's spread (zeros where it
+    was not computed), by which the search chooses the control to split."""
+    lb, infeasible, scores = ctx.bounds(_arg(lo), _arg(hi), float(cutoff))
+    if scores_out is not None:
+        scores_out[...] = scores
+    return lb, infeasible
 
 
 class PseudoCosts:
@@ -376,6 +440,7 @@ class _OpenBoxes:
     def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64], capacity: int = 1024) -> None:
         self.lo = np.empty((capacity, lo.size))
         self.hi = np.empty((capacity, lo.size))
+        self.score = np.empty((capacity, lo.size))  # the tangent bound's split scores
         self.keys = np.empty(capacity)
         self.rows = np.empty(capacity, dtype=np.int64)
         self.n = 0  # rows stored
@@ -394,14 +459,16 @@ class _OpenBoxes:
             grow = max(len(self.lo), more)
             self.lo = np.concatenate([self.lo, np.empty_like(self.lo[:grow])])
             self.hi = np.concatenate([self.hi, np.empty_like(self.hi[:grow])])
+            self.score = np.concatenate([self.score, np.empty_like(self.score[:grow])])
             self.keys = np.concatenate([self.keys, np.empty(grow)])
             self.rows = np.concatenate([self.rows, np.empty(grow, dtype=np.int64)])
 
-    def push(self, lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64]) -> None:
-        """Store boxes ``(N, D)`` with their bounds ``(N,)``."""
+    def push(self, lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64],
+             scores: NDArray[np.float64]) -> None:
+        """Store boxes ``(N, D)`` with their bounds ``(N,)`` and split scores ``(N, D)``."""
         self.reserve(len(lo))
         self.size = kbox.push_boxes(self.keys, self.rows, self.size, self.lo, self.hi, self.n,
-                                    _arg(lo), _arg(hi), _arg(bounds))
+                                    _arg(lo), _arg(hi), _arg(bounds), self.score, _arg(scores))
         self.n += len(lo)
 
     def take(self, batch: int, cutoff: float) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
@@ -435,21 +502,24 @@ def _branch(ctx: BoxContext, boxes: _OpenBoxes, costs: PseudoCosts, incumbent: _
     those that may hold a plan better than the incumbent (compiled bookkeeping:
     :func:`minlp_track.kernels.box.split_boxes`, :func:`~minlp_track.kernels.box.settle_children`)."""
     shape = ctx.weights.shape
-    dim, centre, c_lo, c_hi = kbox.split_boxes(boxes.lo, boxes.hi, take, costs.weights, costs.rates())
+    dim, centre, c_lo, c_hi = kbox.split_boxes(boxes.lo, boxes.hi, take, costs.weights, costs.rates(),
+                                               boxes.score)
     incumbent.consider(centre.reshape(-1, *shape))  # each branched box's centre, once
-    lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape))
+    c_score = np.zeros_like(c_lo)
+    lb, infeasible = box_lower_bounds(ctx, c_lo.reshape(-1, *shape), c_hi.reshape(-1, *shape), incumbent.f,
+                                      c_score)
     boxes.reserve(len(c_lo))
     boxes.n, boxes.size = kbox.settle_children(
         np.array(lb, dtype=float), np.asarray(infeasible, dtype=np.bool_), c_lo, c_hi, take, take_lb, dim,
         incumbent.f, costs.weights, costs.gain, costs.count, boxes.lo, boxes.hi, boxes.n, boxes.keys,
-        boxes.rows, boxes.size)
+        boxes.rows, boxes.size, c_score, boxes.score)
 
 
 def branch_and_bound(
     window: Window, time_limit_s: float = 60.0, gap_tol: float = 1e-2,
     warm_start: NDArray[np.float64] | None = None, max_nodes: int | None = None,
     batch: int = 64, progress: Callable[[float, float, float, int], None] | None = None,
-    max_open: int = 4_000_000, local_search: bool = True,
+    max_open: int = 4_000_000, local_search: bool = True, tangent: bool = True,
 ) -> tuple[MethodResult, BranchBoundTrace]:
     """Best-first branch and bound over the control box (see the module docstring).
 
@@ -474,6 +544,10 @@ def branch_and_bound(
         Whether to improve the incumbent by short descents inside the best boxes
         (:class:`_LocalSearch`); without them the incumbent is the best feasible box centre or
         the warm start, as before they existed (the reference runs of ``benchmarks.bb_reference``).
+    tangent:
+        Whether each box's bound is also the tangent bound (second order in the box's width;
+        "The tangent bound" in the module docstring), the larger of the two counting; without it,
+        only the dominating-information bound, as before it existed.
 
     Returns
     -------
@@ -494,14 +568,16 @@ def branch_and_bound(
     """
     t0 = time.perf_counter()
     check_window_numbers(window)
-    ctx = BoxContext.of(window)
+    ctx = BoxContext.of(window, tangent)
     lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
     incumbent = _Incumbent(window, warm_start)
     # a node-limited run stores at most 1 + 2 max_nodes boxes: room for them at once, up to 65,536
     boxes = _OpenBoxes(lo0, hi0, 1024 if max_nodes is None else min(max(1 + 2 * max_nodes, 1), 1 << 16))
     incumbent.consider(((lo0 + hi0) / 2)[None])
-    lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None])
-    boxes.push(lo0.ravel()[None], hi0.ravel()[None], lb0[:1] if not inf0[0] else lb0[:0])
+    score0 = np.zeros((1, lo0.size))
+    lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None], math.inf, score0)
+    keep = slice(0, 0 if inf0[0] else 1)
+    boxes.push(lo0.ravel()[None][keep], hi0.ravel()[None][keep], lb0[keep], score0[keep])
     nodes = 0
     costs = PseudoCosts(ctx)
     local = _LocalSearch(window)

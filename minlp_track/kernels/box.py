@@ -49,6 +49,7 @@ from ._jit import inline, jit
 from .dynamics import sinc
 from .geometry import footprint_distance
 from .kalman import objective_one, propagate_one
+from .tangent import information_spread, tangent_bound, tangent_reference, tangent_scratch
 
 INFO_CAP = 1e12  # m⁻²: the information of one measurement is capped here (module docstring of branch_bound)
 MU_GRID = tuple(float(v) for v in np.geomspace(1e-4, 10.0, 25))  # point 3: the μ tried
@@ -453,13 +454,17 @@ def box_information(k_from: int, centres: NDArray[np.float64], radii: NDArray[np
                     front: NDArray[np.intp], v: NDArray[np.float64], e: NDArray[np.float64],
                     len2: NDArray[np.float64], nrm: NDArray[np.float64], off: NDArray[np.float64],
                     talk: NDArray[np.bool_], work: NDArray[np.float64], info: NDArray[np.float64],
-                    changed: NDArray[np.int64]) -> None:
+                    changed: NDArray[np.int64], vis: NDArray[np.bool_], xr: NDArray[np.float64],
+                    mbar: NDArray[np.float64]) -> None:
     """Rows ``k >= k_from`` of the dominating fused information ``info (H, J, 2, 2)`` of one box's
     discs (points 2–4): the sum over UAVs, in their order, of :func:`information_above` where
     sight is possible — for a neighbour in contact with UAV 0, within radar range, and not
     proved hidden by a shadow of (UAV a, step k) (disc index ``a H + k``; packed front triangles
     ``v, e, len2, nrm, off``). ``changed[j]`` becomes the first step whose row for target j
-    differs from what ``info`` held (H if none)."""
+    differs from what ``info`` held (H if none). ``vis (U, H, J)`` records which (a, k, j) may
+    see (those that contribute), ``xr (U, H, J, 2)`` their squared ground-range intervals and
+    ``mbar (U, H, J, 3)`` their dominating matrices' entries (the tangent bound,
+    :mod:`minlp_track.kernels.tangent`, reads them)."""
     n_u, n_h = radii.shape
     n_j = targets.shape[1]
     changed[:] = n_h
@@ -471,6 +476,7 @@ def box_information(k_from: int, centres: NDArray[np.float64], radii: NDArray[np
             s01 = 0.0
             s11 = 0.0
             for a in range(n_u):
+                vis[a, k, j] = False
                 if not talk[a]:
                     continue
                 cx, cy, r = centres[a, k, 0], centres[a, k, 1], radii[a, k]
@@ -481,7 +487,11 @@ def box_information(k_from: int, centres: NDArray[np.float64], radii: NDArray[np
                 g = (a * n_h + k) * n_j + j
                 if disc_hidden(cx, cy, r, start[g], start[g + 1], wedge, front, v, e, len2, nrm, off):
                     continue
+                vis[a, k, j] = True
+                xr[a, k, j, 0] = x_lo
+                xr[a, k, j, 1] = x_hi
                 m00, m01, m11 = information_above(ox, oy, dist, r, x_lo, x_hi, dz, rc, a, work)
+                mbar[a, k, j, 0], mbar[a, k, j, 1], mbar[a, k, j, 2] = m00, m01, m11
                 s00 += m00
                 s01 += m01
                 s11 += m11
@@ -522,7 +532,8 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
                comm_r2: float, dz_uav2: NDArray[np.float64], screens: tuple[Any, ...],
                footprints: tuple[NDArray[np.float64], ...], shadows: tuple[Any, ...],
                triangles: tuple[NDArray[np.float64], ...], kalman: tuple[NDArray[np.float64], ...],
-               full: bool) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+               full: bool, tangent: bool, cutoff: float) -> tuple[
+                   NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)`` and which
     boxes provably hold no feasible plan ``(N,)``: per box its discs, the screens, the dominating
     information, then the Kalman recursion and objective (1) of the evaluator
@@ -535,7 +546,12 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     control in which they differ have the same discs, screens and information rows, and each
     target's recursion resumes at the first step whose information changed (siblings, next to
     each other, share the steps before their split; a target no disc can see shares them all).
-    The numbers are those of computing every box afresh."""
+    The numbers are those of computing every box afresh.
+
+    With ``tangent``, the bound of each feasible box whose bound is below ``cutoff`` (the
+    incumbent: the others are pruned anyway) is the larger of that and the tangent bound of
+    :mod:`minlp_track.kernels.tangent`, and its per-control shares of the spread go to the third
+    output ``(N, U H 2)`` (zeros where it was not computed)."""
     p0, phi, qd, gamma = kalman
     mask, pad, loiter_mask, limits, has_area, area, sep_lim, tol = screens
     fv, fe, fl, fn, fo = footprints
@@ -555,6 +571,11 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     work = np.empty((2, _MU.shape[0]))
     p = np.empty((4, 4))
     tmp = np.empty((4, 4))
+    vis = np.zeros((n_u, n_h, n_j), dtype=np.bool_)
+    xr = np.zeros((n_u, n_h, n_j, 2))
+    mbar = np.zeros((n_u, n_h, n_j, 3))
+    scratch = tangent_scratch(n_u, n_h, n_j)
+    scores = np.zeros((n_b, n_u, n_h, 2))
     bad = n_h  # the first step at which the previous box failed a screen of point 5 (H: none)
     for b in range(n_b):
         shared = 0 if b == 0 else shared_steps(lo, hi, b, b - 1)
@@ -565,12 +586,61 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
         infeasible[b] = bad < n_h or loiter_impossible(lo, hi, b, centres, radii, th0, dt, limits,
                                                        loiter_mask, fv, fe, fl, fn, fo, tol)
         box_information(shared, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2,
-                        dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work, info, changed)
+                        dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work, info, changed,
+                        vis, xr, mbar)
         if b == 0:
             changed[:] = 0
         resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
         lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
-    return lb, infeasible
+        if tangent and not infeasible[b] and lb[b] < cutoff:
+            second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc, kalman,
+                                   full, scratch, scores[b])
+            if second > lb[b]:  # a NaN never wins
+                lb[b] = second
+    return lb, infeasible, scores.reshape((n_b, n_u * n_h * 2))
+
+
+@jit
+def tangent_terms(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0: NDArray[np.float64],
+                  th0: NDArray[np.float64], alt: NDArray[np.float64], targets: NDArray[np.float64],
+                  rc: NDArray[np.float64], range_max: NDArray[np.float64], comm_limited: bool,
+                  comm_r2: float, dz_uav2: NDArray[np.float64], shadows: tuple[Any, ...],
+                  triangles: tuple[NDArray[np.float64], ...], kalman: tuple[NDArray[np.float64], ...],
+                  full: bool) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
+                                       NDArray[np.bool_]]:
+    """The tangent bound's parts for each box of ``lo, hi (N, U, H, 2)``, for tests and
+    diagnostics (:func:`box_bounds` computes the same in its pass): the reference objective
+    ``(N,)``, the information spread ``(N,)`` (:func:`~minlp_track.kernels.tangent.information_spread`),
+    the weights ``W (N, H, J, 2, 2)`` and the (a, k, j) kept ``(N, U, H, J)``."""
+    start, wedge, front = shadows
+    sv, se, sl, sn, so = triangles
+    n_b, n_u, n_h = lo.shape[0], lo.shape[1], lo.shape[2]
+    n_j = targets.shape[1]
+    centres = np.empty((n_u, n_h, 2))
+    radii = np.empty((n_u, n_h))
+    info = np.zeros((n_h, n_j, 2, 2))
+    changed = np.empty(n_j, dtype=np.int64)
+    talk = np.empty(n_u, dtype=np.bool_)
+    work = np.empty((2, _MU.shape[0]))
+    scratch = tangent_scratch(n_u, n_h, n_j)
+    score = np.empty((n_u, n_h, 2))
+    f_ref = np.empty(n_b)
+    spread = np.empty(n_b)
+    weights = np.empty((n_b, n_h, n_j, 2, 2))
+    vis = np.zeros((n_b, n_u, n_h, n_j), dtype=np.bool_)
+    xr = np.zeros((n_u, n_h, n_j, 2))
+    mbar = np.zeros((n_u, n_h, n_j, 3))
+    for b in range(n_b):
+        box_discs(lo, hi, b, xy0, th0, dt, centres, radii)
+        box_information(0, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2, dz_uav2,
+                        start, wedge, front, sv, se, sl, sn, so, talk, work, info, changed, vis[b], xr,
+                        mbar)
+        f_ref[b] = tangent_reference(lo, hi, b, vis[b], targets, alt, xy0, th0, dt, rc, kalman, full,
+                                     scratch)
+        spread[b] = information_spread(lo, hi, b, centres, radii, vis[b], xr, mbar, targets, alt, th0, dt,
+                                       rc, scratch, score)
+        weights[b] = scratch[7]
+    return f_ref, spread, weights, vis
 
 
 # ---------------------------------------------------------------------------------------------
@@ -652,12 +722,14 @@ def take_boxes(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int, ba
 @jit
 def push_boxes(keys: NDArray[np.float64], rows: NDArray[np.int64], size: int,
                store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], n_rows: int,
-               lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64]) -> int:
-    """Store boxes ``lo, hi (N, D)`` at rows ``n_rows, n_rows + 1, …`` and push their bounds, in
-    order; the heap's new size."""
+               lo: NDArray[np.float64], hi: NDArray[np.float64], bounds: NDArray[np.float64],
+               store_score: NDArray[np.float64], score: NDArray[np.float64]) -> int:
+    """Store boxes ``lo, hi (N, D)`` (with their split scores ``score (N, D)``) at rows ``n_rows,
+    n_rows + 1, …`` and push their bounds, in order; the heap's new size."""
     for i in range(lo.shape[0]):
         store_lo[n_rows + i] = lo[i]
         store_hi[n_rows + i] = hi[i]
+        store_score[n_rows + i] = score[i]
         size = heap_push(keys, rows, size, bounds[i], n_rows + i)
     return size
 
@@ -691,9 +763,12 @@ def choose_dims(lo: NDArray[np.float64], hi: NDArray[np.float64], weights: NDArr
 
 @jit
 def split_boxes(store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], take: NDArray[np.int64],
-                weights: NDArray[np.float64], rates: NDArray[np.float64]) -> tuple[
+                weights: NDArray[np.float64], rates: NDArray[np.float64],
+                store_score: NDArray[np.float64]) -> tuple[
                     NDArray[np.int64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """For each stored box ``take[i]``: the control to split (:func:`_split_dim`), its centre
+    """For each stored box ``take[i]``: the control to split — the largest of its tangent-bound
+    scores ``store_score[take[i]]`` (those of a control of zero width excluded) where one is
+    positive, else :func:`_split_dim` — its centre
     ``(n, D)``, and its two halves at rows ``2i`` (lower) and ``2i + 1`` (upper) of ``(2n, D)``:
     siblings next to each other, for :func:`box_bounds` to share their common steps."""
     n, n_d = take.shape[0], store_lo.shape[1]
@@ -708,7 +783,12 @@ def split_boxes(store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], ta
             centre[i, d] = 0.5 * (lo_d + hi_d)
             c_lo[2 * i, d], c_hi[2 * i, d] = lo_d, hi_d
             c_lo[2 * i + 1, d], c_hi[2 * i + 1, d] = lo_d, hi_d
-        dim[i] = _split_dim(store_lo, store_hi, t, weights, rates)
+        best, best_v = -1, 0.0
+        for d in range(n_d):
+            v = store_score[t, d]
+            if v > best_v and store_hi[t, d] > store_lo[t, d]:
+                best, best_v = d, v
+        dim[i] = best if best >= 0 else _split_dim(store_lo, store_hi, t, weights, rates)
         mid = centre[i, dim[i]]
         c_hi[2 * i, dim[i]] = mid
         c_lo[2 * i + 1, dim[i]] = mid
@@ -743,7 +823,8 @@ def settle_children(lb: NDArray[np.float64], infeasible: NDArray[np.bool_], c_lo
                     dim: NDArray[np.int64], incumbent: float, weights: NDArray[np.float64],
                     gains: NDArray[np.float64], counts: NDArray[np.float64],
                     store_lo: NDArray[np.float64], store_hi: NDArray[np.float64], n_rows: int,
-                    keys: NDArray[np.float64], rows: NDArray[np.int64], size: int) -> tuple[int, int]:
+                    keys: NDArray[np.float64], rows: NDArray[np.int64], size: int,
+                    c_score: NDArray[np.float64], store_score: NDArray[np.float64]) -> tuple[int, int]:
     """After :func:`split_boxes` and :func:`box_bounds`: each child's bound is raised to its
     parent's (a child lies in its parent), each split's gain — the better child's bound (∞ if
     infeasible) capped at the incumbent, minus the parent's — is recorded as a pseudo-cost, and
@@ -765,6 +846,7 @@ def settle_children(lb: NDArray[np.float64], infeasible: NDArray[np.bool_], c_lo
             if not infeasible[c] and lb[c] < incumbent:
                 store_lo[n_rows] = c_lo[c]
                 store_hi[n_rows] = c_hi[c]
+                store_score[n_rows] = c_score[c]
                 size = heap_push(keys, rows, size, lb[c], n_rows)
                 n_rows += 1
     return n_rows, size
