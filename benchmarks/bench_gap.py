@@ -128,7 +128,8 @@ def main(argv: Sequence[str] | None = None) -> list[GapReport]:
     ap.add_argument("--scenario", default=None, metavar="FILE.toml", help="default: the paper's world")
     args = ap.parse_args(argv)
     sc = default_scenario() if args.scenario is None else load_scenario(args.scenario)
-    settings = None if args.scip_nodes is None else {**read_scip_settings(), "limits/nodes": args.scip_nodes}
+    settings = (None if args.scip_nodes is None or not args.scip
+                else {**read_scip_settings(), "limits/nodes": args.scip_nodes})
     limits = [f"time limit {args.time_limit:g} s per method"]
     limits += [] if args.node_limit is None else [f"branch and bound {args.node_limit} boxes"]
     limits += [] if args.scip_nodes is None or not args.scip else [f"SCIP {args.scip_nodes} nodes"]

@@ -347,23 +347,25 @@ def cmd_gap(args: argparse.Namespace) -> int:
         if given:
             raise CliError(f"{', '.join(given)}: set the branch and bound, which --no-branch-bound "
                            "switches off")
-    if args.no_scip and args.scip_settings is not None:
-        raise CliError("--scip-settings: set SCIP, which --no-scip switches off")
+    if args.scip and args.no_scip:
+        raise CliError("--scip, --no-scip: one or the other (SCIP runs only with --scip)")
+    if not args.scip and args.scip_settings is not None:
+        raise CliError("--scip-settings: set SCIP, which runs only with --scip")
     gap_tol = 0.01 if args.gap_tol is None else args.gap_tol
     json_out = _output_path(args.json, "--json") if args.json is not None else None
     try:
         settings = read_scip_settings(_input_file(args.scip_settings, "--scip-settings")
                                       if args.scip_settings is not None else None)
-        if not args.no_scip:
+        if args.scip:
             check_scip_settings(settings, args.scip_settings or "<built-in scip.set>")
     except ValueError as exc:
         raise CliError(str(exc)) from None
     say = _Progress()
     win = _window_from_args(args, say)
     try:
-        report = run_gap(win, args.time_limit, args.seed, scip=not args.no_scip,
+        report = run_gap(win, args.time_limit, args.seed, scip=args.scip,
                          progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
-                         scip_settings=settings, casadi=args.casadi,
+                         scip_settings=settings if args.scip else None, casadi=args.casadi,
                          branch_bound=not args.no_branch_bound, gap_tol=gap_tol,
                          node_limit=args.node_limit)
     except (SolverMissingError, ValueError) as exc:
@@ -596,7 +598,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--node-limit", type=_int_at_least("--node-limit", 1), default=None,
                    help="branch and bound stops after this many boxes: a bound that does not "
                         "depend on the machine's speed (the time limit still applies)")
-    p.add_argument("--no-scip", action="store_true", help="do not run SCIP")
+    p.add_argument("--scip", action="store_true",
+                   help="also SCIP on the tightened MINLP (off by default: on the README's windows "
+                        "it never moved the plan or the bound)")
+    p.add_argument("--no-scip", action="store_true", help="do not run SCIP (the default; kept for scripts)")
     p.add_argument("--no-branch-bound", action="store_true",
                    help="do not run the branch and bound on the controls")
     p.add_argument("--casadi", action="store_true",

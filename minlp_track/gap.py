@@ -156,16 +156,19 @@ def refute_contradicted(rows: tuple[MethodResult, ...]) -> tuple[MethodResult, .
 
 
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
-            planner: NelderMeadPlanner | None = None, scip: bool = True,
+            planner: NelderMeadPlanner | None = None, scip: bool = False,
             progress: Callable[[str], None] | None = None,
             scip_settings: dict[str, Any] | None = None, casadi: bool = False,
             branch_bound: bool = True, gap_tol: float = 1e-2,
             node_limit: int | None = None) -> GapReport:
     """Heuristic, information bound, branch and bound on the controls (optional; stops at
     ``gap_tol``, or after ``node_limit`` boxes: a bound that does not depend on the machine's
-    speed), SCIP (optional) and the CasADi local solves (optional). Each exact method gets
+    speed), SCIP (only with ``scip``: on the README's windows it never moved the plan or the
+    bound) and the CasADi local solves (optional). Each exact method gets
     ``time_limit_s`` and the heuristic's plan as its start."""
     check_window_numbers(window)
+    if scip_settings is not None and not scip:
+        raise ValueError("scip_settings: set SCIP, which runs only with scip=True")
     say = progress or (lambda _: None)
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))

@@ -71,15 +71,16 @@ def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path
     with pytest.raises(SolverMissingError, match="pip install pyscipopt"):
         solve_scip(tiny)
     path = tiny.save(tmp_path / "tiny.json")
-    assert main(["gap", "--window", str(path)]) == 2
+    assert main(["gap", "--window", str(path), "--scip"]) == 2
     assert "pip install pyscipopt" in capsys.readouterr().err
 
 
 @pytest.mark.solver
 @pytest.mark.slow
 def test_gap_report_orders_bound_incumbent_heuristic(tiny):
-    rep = run_gap(tiny, time_limit_s=SAFETY_CAP_S, gap_tol=1e-3, node_limit=5000,
+    rep = run_gap(tiny, time_limit_s=SAFETY_CAP_S, gap_tol=1e-3, node_limit=5000, scip=True,
                   scip_settings=scip_nodes(20))
+    assert any("SCIP" in m.name for m in rep.methods)
     bb = next(m for m in rep.methods if m.name.startswith("branch and bound"))
     assert bb.bound_certified and bb.termination in ("gap limit", "optimal")
     assert rep.best_bound == pytest.approx(max(m.bound for m in rep.methods if m.bound_certified))
