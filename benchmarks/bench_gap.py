@@ -2,7 +2,7 @@
 
 Run: ``python -m benchmarks.bench_gap [--time-limit S] [--node-limit N] [--horizons 1,2,3,5]
 [--uavs 1,2,3] [--scip [--scip-nodes N]] [--long-horizon 5 --long-time-limit 300]
-[--scenario FILE.toml]``
+[--scenario FILE.toml] [--sample SEEDS [--steps 10,20,30]] [--no-fine]``
 
 Windows: with one UAV, UAV 1's window at step 5 of a closed-loop run of the default scenario
 (or ``--scenario``; seed 0); with N > 1, the window of all first N UAVs at their file starts
@@ -126,6 +126,8 @@ def main(argv: Sequence[str] | None = None) -> list[GapReport]:
     ap.add_argument("--long-horizon", type=int, default=None)
     ap.add_argument("--long-time-limit", type=float, default=300.0)
     ap.add_argument("--scenario", default=None, metavar="FILE.toml", help="default: the paper's world")
+    ap.add_argument("--no-fine", action="store_true",
+                    help="skip the run to 0.1 %% (its column repeats the run to 1 %%)")
     args = ap.parse_args(argv)
     sc = default_scenario() if args.scenario is None else load_scenario(args.scenario)
     settings = (None if args.scip_nodes is None or not args.scip
@@ -145,12 +147,14 @@ def main(argv: Sequence[str] | None = None) -> list[GapReport]:
         for h in _ints(args.horizons):
             if args.sample is None:
                 reports.append(row(sc, n, h, args.step, args.time_limit, args.scip, out,
-                                   node_limit=args.node_limit, scip_settings=settings))
+                                   fine=not args.no_fine, node_limit=args.node_limit,
+                                   scip_settings=settings))
                 continue
             for seed in _ints(args.sample):
                 for step in _ints(args.steps):
                     reports.append(row(sc, n, h, step, args.time_limit, args.scip, out, seed=seed,
-                                       node_limit=args.node_limit, scip_settings=settings))
+                                       fine=not args.no_fine, node_limit=args.node_limit,
+                                       scip_settings=settings))
     if args.long_horizon is not None:
         reports.append(row(sc, 1, args.long_horizon, args.step, args.long_time_limit, False, out,
                            pad=args.scip, fine=False, node_limit=args.node_limit))

@@ -112,9 +112,11 @@ def test_gap_benchmark_with_scip(capsys, monkeypatch):
 
 @pytest.mark.slow
 def test_scaling_benchmark(capsys, monkeypatch):
-    rows, found = run_bench("bench_scaling", ["--controls", "2,4", "--time-limit", "600"], capsys, monkeypatch)
+    rows, found = run_bench("bench_scaling", ["--controls", "2,4", "--time-limit", "600"], capsys,
+                            monkeypatch)
     (table,) = found
     assert [r[0] for r in table[1:]] == ["2", "4"]
     for _, before, after in rows:  # both certify these small windows; no bound above the other's plan
-        assert str(before.termination) in ("gap limit", "optimal") and str(after.termination) in ("gap limit", "optimal")
+        for r in (before, after):
+            assert str(r.termination) in ("gap limit", "optimal")
         assert before.bound <= after.objective * (1 + 1e-12) and after.bound <= before.objective * (1 + 1e-12)

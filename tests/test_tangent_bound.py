@@ -57,7 +57,8 @@ def test_hessian_eigenvalue_bound_holds_over_the_disc_and_is_tight_for_small_dis
                 dz = -100.0 * rng.uniform(0.2, 1.5)
                 y0, y1 = max(0.0, dist - r) ** 2, (dist + r) ** 2
                 bound = ktan.largest_eigenvalue_bound(*ktan.hessian_entries(
-                    c[0] - r, c[0] + r, c[1] - r, c[1] + r, y0, y1, dz * dz, w[0, 0], w[0, 1], w[1, 1], RC, 0))
+                    c[0] - r, c[0] + r, c[1] - r, c[1] + r, y0, y1, dz * dz, w[0, 0], w[0, 1], w[1, 1],
+                    RC, 0))
 
                 def grad(p: np.ndarray, w=w, dz=dz) -> np.ndarray:
                     return np.array(ktan.weighted_information(p[0], p[1], dz, w[0, 0], w[0, 1], w[1, 1],
@@ -118,7 +119,8 @@ def _windows():
 def windows():
     out = []
     for w in _windows():
-        out.append((w, NelderMeadPlanner(starts=4, max_evaluations=600).plan(w, np.random.default_rng(0)).controls))
+        plan = NelderMeadPlanner(starts=4, max_evaluations=600).plan(w, np.random.default_rng(0))
+        out.append((w, plan.controls))
     return out
 
 
@@ -187,7 +189,7 @@ def _weighted_sum(w, plans, weights, vis) -> np.ndarray:
                            plans[..., 0], plans[..., 1], w.dt_s)
     targets = np.swapaxes(w.predicted_xyz[:, 1:], 0, 1)  # (H, J, 3)
     out = np.zeros(len(plans))
-    for a, k, j in zip(*np.nonzero(vis)):
+    for a, k, j in zip(*np.nonzero(vis), strict=True):
         d = targets[k, j, :2] - xy[:, a, k + 1]
         rxx, rxy, ryy = covariance_entries(d[:, 0], d[:, 1], targets[k, j, 2] - w.uavs[a].altitude_m,
                                            *RC[0, :4])

@@ -363,7 +363,8 @@ class PseudoCosts:
 
 @dataclass(frozen=True, eq=False)
 class BranchBoundTrace:
-    """The run's history: ``(wall_s, incumbent, bound, open boxes)`` rows, one per report."""
+    """The run's history: ``(wall_s, incumbent, bound, open boxes)`` rows, one per report (wall
+    time on the search's clock)."""
 
     rows: tuple[tuple[float, float, float, int], ...]
 
@@ -529,8 +530,11 @@ def branch_and_bound(
         The planning window.
     time_limit_s, gap_tol, max_nodes, max_open:
         Limits: stops when the gap (incumbent − bound)/``|incumbent|`` is at most ``gap_tol`` (gap
-        limit; a proof of optimality when every box is pruned: optimal), at ``time_limit_s``
-        (time limit), after ``max_nodes`` branched boxes (node limit: a bound that does not
+        limit; a proof of optimality when every box is pruned: optimal), after ``time_limit_s``
+        of search (time limit; the search's clock starts after the set-up and the root box's
+        bound, so that the one-time compilation of the box bound's kernels on a fresh machine —
+        tens of seconds, announced on stderr — does not eat into it; the result's ``wall_s``
+        includes everything), after ``max_nodes`` branched boxes (node limit: a bound that does not
         depend on the machine's speed), with ``max_open`` boxes open (memory limit: about 300
         bytes a box, 1.2 GB at the default), or on Ctrl-C (interrupted); whatever it had is
         returned.
@@ -566,7 +570,7 @@ def branch_and_bound(
     >>> str(res.termination) in ("optimal", "gap limit", "node limit")
     True
     """
-    t0 = time.perf_counter()
+    t_start = time.perf_counter()
     check_window_numbers(window)
     ctx = BoxContext.of(window, tangent)
     lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
@@ -585,6 +589,7 @@ def branch_and_bound(
     limits = (time_limit_s, gap_tol, max_nodes, max_open)
     termination = TerminationCondition.TIME_LIMIT
     last_report = -math.inf
+    t0 = time.perf_counter()  # the search's clock: after the set-up and the root's bound (module docstring)
     try:
         while True:
             wall = time.perf_counter() - t0
@@ -614,7 +619,8 @@ def branch_and_bound(
     wall = time.perf_counter() - t0
     bound = min(boxes.least(), incumbent.f)
     trace.append((wall, incumbent.f, bound, len(boxes)))
-    result = _result(window, termination, incumbent, bound, wall, nodes, len(boxes), gap_tol)
+    result = _result(window, termination, incumbent, bound, time.perf_counter() - t_start, nodes, len(boxes),
+                     gap_tol)
     return result, BranchBoundTrace(tuple(trace))
 
 

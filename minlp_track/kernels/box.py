@@ -593,7 +593,8 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
         resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
         lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
         if tangent and not infeasible[b] and lb[b] < cutoff:
-            second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc, kalman,
+            second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc,
+                                   kalman,
                                    full, scratch, scores[b])
             if second > lb[b]:  # a NaN never wins
                 lb[b] = second

@@ -314,26 +314,75 @@ def weighted_information(dx: float, dy: float, dz: float, w00: float, w01: float
 
 
 @inline
-def _cholesky_solve4(a: NDArray[np.float64], b: NDArray[np.float64], l: NDArray[np.float64]) -> None:
-    """``b ← a⁻¹ b`` in place for a symmetric positive definite 4×4 ``a`` (Cholesky factor in
-    ``l``)."""
+def _cholesky_solve4(a: NDArray[np.float64], b: NDArray[np.float64], chol: NDArray[np.float64]) -> None:
+    """``b ← a⁻¹ b`` in place for a symmetric positive definite 4×4 ``a`` (its Cholesky factor goes
+    to ``chol``)."""
     for r in range(4):
         for c in range(r + 1):
             t = a[r, c]
             for m in range(c):
-                t -= l[r, m] * l[c, m]
-            l[r, c] = math.sqrt(t) if r == c else t / l[c, c]
+                t -= chol[r, m] * chol[c, m]
+            chol[r, c] = math.sqrt(t) if r == c else t / chol[c, c]
     for col in range(b.shape[1]):
         for r in range(4):  # forward: L y = b
             t = b[r, col]
             for m in range(r):
-                t -= l[r, m] * b[m, col]
-            b[r, col] = t / l[r, r]
+                t -= chol[r, m] * b[m, col]
+            b[r, col] = t / chol[r, r]
         for r in range(3, -1, -1):  # back: L^T x = y
             t = b[r, col]
             for m in range(r + 1, 4):
-                t -= l[m, r] * b[m, col]
-            b[r, col] = t / l[r, r]
+                t -= chol[m, r] * b[m, col]
+            b[r, col] = t / chol[r, r]
+
+
+@inline
+def _mul4(a: NDArray[np.float64], b: NDArray[np.float64], out: NDArray[np.float64],
+          a_transposed: bool) -> None:
+    """``out ← a b`` (or ``aᵀ b``) for 4×4 arrays."""
+    for r in range(4):
+        for c in range(4):
+            t = 0.0
+            for m in range(4):
+                t += (a[m, r] if a_transposed else a[r, m]) * b[m, c]
+            out[r, c] = t
+
+
+@inline
+def _carry_back(g: NDArray[np.float64], s: NDArray[np.float64], phi: NDArray[np.float64],
+                qd: NDArray[np.float64], scratch: NDArray[np.float64]) -> None:
+    r"""``g ← Kᵀ g K`` with :math:`K = (\Phi s\Phi^\top + Q)^{-1}\Phi s`: the gradient in the next
+    step's prior information carried back to this step's posterior ``s``."""
+    prior, kk, chol, tmp = scratch[1], scratch[2], scratch[3], scratch[4]
+    _mul4(phi, s, kk, False)
+    for r in range(4):
+        for c in range(4):
+            t = qd[r, c]
+            for m in range(4):
+                t += kk[r, m] * phi[c, m]
+            prior[r, c] = t
+    _cholesky_solve4(prior, kk, chol)
+    _mul4(g, kk, tmp, False)
+    _mul4(kk, tmp, g, True)
+
+
+@inline
+def _add_direct(g: NDArray[np.float64], s: NDArray[np.float64], scale: float, full: bool) -> None:
+    r"""``g += D`` with :math:`D = \partial(\text{scale}\,|\Sigma|)/\partial Y` at the posterior
+    ``s``: :math:`-\text{scale}\,|s|\,s` (full state) or :math:`-\text{scale}\,|P|\,sEP^{-1}E^\top s`
+    (position block P)."""
+    if full:
+        d = scale * det4(s)
+        for r in range(4):
+            for c in range(4):
+                g[r, c] -= d * s[r, c]
+        return
+    pdet = s[0, 0] * s[1, 1] - s[0, 1] * s[1, 0]
+    i00, i01, i11 = s[1, 1] / pdet, -s[0, 1] / pdet, s[0, 0] / pdet
+    for r in range(4):
+        for c in range(4):
+            g[r, c] -= scale * pdet * (s[r, 0] * (i00 * s[0, c] + i01 * s[1, c])
+                                       + s[r, 1] * (i01 * s[0, c] + i11 * s[1, c]))
 
 
 @inline
@@ -343,55 +392,16 @@ def adjoint_weights(phi: NDArray[np.float64], qd: NDArray[np.float64], cov: NDAr
     r"""``w (H, J, 2, 2)`` ← :math:`W_{jk} = -\partial F/\partial S_{jk}` at the posterior
     covariances ``cov (H, J, 4, 4)`` of an information sequence (``scratch (5, 4, 4)``). With
     :math:`\bar G_k = \partial F/\partial Y^+_k`: :math:`\bar G_k = D_k + K_k^\top \bar G_{k+1}
-    K_k`, :math:`K_k = (\Sigma^-_{k+1})^{-1}\Phi\Sigma^+_k`, :math:`D_k = -\Delta t\gamma_{jk}
-    |\Sigma^+_k|\Sigma^+_k` (full state) or :math:`-\Delta t\gamma_{jk}|P_k|\Sigma^+_kEP_k^{-1}
-    E^\top\Sigma^+_k` (position block P); :math:`W_{jk} = -E^\top\bar G_k E`."""
+    K_k`, :math:`K_k = (\Sigma^-_{k+1})^{-1}\Phi\Sigma^+_k` (:func:`_carry_back`), :math:`D_k`
+    the derivative of step k's own term (:func:`_add_direct`); :math:`W_{jk} = -E^\top\bar G_k E`."""
     n_h, n_j = cov.shape[0], cov.shape[1]
-    g, prior, kk, l, tmp = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
+    g = scratch[0]
     for j in range(n_j):
+        g[:, :] = 0.0
         for k in range(n_h - 1, -1, -1):
-            s = cov[k, j]
-            scale = dt * gamma[j, k]
-            if k < n_h - 1:  # g <- K^T g K with K = prior^-1 (phi s), prior = phi s phi^T + Q
-                for r in range(4):
-                    for c in range(4):
-                        t = 0.0
-                        for m in range(4):
-                            t += phi[r, m] * s[m, c]
-                        kk[r, c] = t
-                for r in range(4):
-                    for c in range(4):
-                        t = qd[r, c]
-                        for m in range(4):
-                            t += kk[r, m] * phi[c, m]
-                        prior[r, c] = t
-                _cholesky_solve4(prior, kk, l)
-                for r in range(4):
-                    for c in range(4):
-                        t = 0.0
-                        for m in range(4):
-                            t += g[r, m] * kk[m, c]
-                        tmp[r, c] = t
-                for r in range(4):
-                    for c in range(4):
-                        t = 0.0
-                        for m in range(4):
-                            t += kk[m, r] * tmp[m, c]
-                        g[r, c] = t
-            else:
-                g[:, :] = 0.0
-            if full:
-                d = scale * det4(s)
-                for r in range(4):
-                    for c in range(4):
-                        g[r, c] -= d * s[r, c]
-            else:
-                pdet = s[0, 0] * s[1, 1] - s[0, 1] * s[1, 0]
-                i00, i01, i11 = s[1, 1] / pdet, -s[0, 1] / pdet, s[0, 0] / pdet
-                for r in range(4):
-                    for c in range(4):
-                        g[r, c] -= scale * pdet * (s[r, 0] * (i00 * s[0, c] + i01 * s[1, c])
-                                                   + s[r, 1] * (i01 * s[0, c] + i11 * s[1, c]))
+            if k < n_h - 1:
+                _carry_back(g, cov[k, j], phi, qd, scratch)
+            _add_direct(g, cov[k, j], dt * gamma[j, k], full)
             w[k, j, 0, 0] = -g[0, 0]
             w[k, j, 0, 1] = -0.5 * (g[0, 1] + g[1, 0])
             w[k, j, 1, 0] = w[k, j, 0, 1]
