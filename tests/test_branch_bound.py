@@ -25,7 +25,7 @@ from minlp_track.objective import evaluate
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.scenario import Building, Radar, load_scenario
 from minlp_track.sensing import expected_ground_covariance
-from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.simulation import LoopOptions, synthetic_window, window_at
 from minlp_track.window import load_window
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -284,3 +284,26 @@ def test_a_uav_starting_inside_a_grown_building_keeps_its_feasible_plans():
     ahead = np.array([[[uav.speed_max_mps, 0.0]]])
     assert evaluate(w, ahead).feasible[0]
     assert not box_lower_bounds(BoxContext.of(w), ahead[None] - 1e-3, ahead[None] + 1e-3)[1][0]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed, step, horizon", [(101, 12, 1), (202, 25, 1), (303, 8, 2), (404, 18, 2)])
+def test_node_limited_bounds_on_new_seeds_never_exceed_a_dense_grid(scenario, seed, step, horizon):
+    """Issue 12: windows of random-start runs from seeds no other test uses, the branch and bound
+    (tangent bound, local search, smear branching) node-limited and cold-started, against the best
+    feasible plan of a dense grid over every control (401² for 2 controls, 21⁴ for 4): the bound
+    is never above it, and the incumbent is a feasible plan (so never below the bound)."""
+    w = window_at(scenario, 1, step, seed, options=LoopOptions(horizon_steps=horizon), random_starts=True)
+    lo, hi = w.control_bounds()
+    n = 401 if horizon == 1 else 21
+    axes = [np.linspace(lo.ravel()[q], hi.ravel()[q], n) for q in range(lo.size)]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, *lo.shape)
+    best = np.inf
+    for part in np.array_split(grid, 8):
+        ev = evaluate(w, part)
+        best = min(best, float(np.where(ev.feasible, ev.objective, np.inf).min()))
+    res, _ = branch_and_bound(w, SAFETY_CAP_S, gap_tol=0.0, max_nodes=4000)
+    assert res.bound_certified and np.isfinite(best)  # the grid holds feasible plans: a real check
+    assert res.bound <= best * (1 + 1e-12)
+    assert res.objective is not None and res.bound <= res.objective * (1 + 1e-12)
+    assert evaluate(w, res.controls[None]).feasible[0]
