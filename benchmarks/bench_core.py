@@ -19,6 +19,7 @@ To compare with the numpy implementation: ``git worktree add /tmp/numpy-core 417
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import os
 import statistics
@@ -71,11 +72,15 @@ def measure(repeats: int, nodes: int) -> dict[str, Any]:
         out[f"planner, {n}-UAV window (ms)"] = 1e3 * statistics.median(times)
     w5 = window_at(sc, 1, 5, 0, options=LoopOptions(horizon_steps=5))
     warm = planner.plan(w5, np.random.default_rng(0)).controls
-    branch_and_bound(w5, 1e9, 0.0, warm, max_nodes=200)
+    # the same search in both trees: the first bound alone, no local search (issue 12 added both
+    # later; a tree without them takes no such options)
+    same = {k: False for k in ("tangent", "local_search")
+            if k in inspect.signature(branch_and_bound).parameters}
+    branch_and_bound(w5, 1e9, 0.0, warm, max_nodes=200, **same)
     rates, bound = [], None
     for _ in range(max(1, repeats // 2)):
         t0 = time.perf_counter()
-        res, _ = branch_and_bound(w5, 1e9, 0.0, warm, max_nodes=nodes)
+        res, _ = branch_and_bound(w5, 1e9, 0.0, warm, max_nodes=nodes, **same)
         rates.append(res.nodes / (time.perf_counter() - t0))
         bound = res.bound
     out[f"branch and bound, default H = 5 window (boxes/s, {nodes} boxes)"] = statistics.median(rates)

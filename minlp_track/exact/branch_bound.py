@@ -105,6 +105,7 @@ the centre, so where sight is decided the bound's error shrinks with the square 
 of the second-order terms and of the Taylor remainders) is kept with the box, and the search
 splits the control with the largest share — the smear rule of interval branch and bound; a box
 without a tangent bound falls back to the pseudo-costs below.
+
 The incumbent is the best feasible plan among the warm start, the branched boxes' centres and
 short Nelder–Mead descents inside the best boxes (:class:`_LocalSearch`), each re-checked by the
 window's evaluator. The certified bound at any moment is the least bound over the open boxes (or the

@@ -251,32 +251,26 @@ def hessian_entries(dx0: float, dx1: float, dy0: float, dy1: float, y0: float, y
     i0, i1 = _scaled(4.0 * tr, ddb0, ddb1)
     t0, t1 = _mul(ddph0, ddph1, q0, q1)
     dd0, dd1 = i0 - 4.0 * t1, i1 - 4.0 * t0
-    entries = []
-    for r in range(3):
-        if r == 0:
-            m0, m1 = xx0, xx1
-            s0, s1 = _mul(dx0, dx1, ux0, ux1)
-            s0, s1 = 2.0 * s0, 2.0 * s1
-            wr = w00
-            e0, e1 = iso0, iso1
-        elif r == 1:
-            m0, m1 = xy0, xy1
-            p0, p1 = _mul(dx0, dx1, uy0, uy1)
-            r0, r1 = _mul(dy0, dy1, ux0, ux1)
-            s0, s1 = p0 + r0, p1 + r1
-            wr = w01
-            e0, e1 = 0.0, 0.0
-        else:
-            m0, m1 = yy0, yy1
-            s0, s1 = _mul(dy0, dy1, uy0, uy1)
-            s0, s1 = 2.0 * s0, 2.0 * s1
-            wr = w11
-            e0, e1 = iso0, iso1
-        t0, t1 = _mul(dd0, dd1, m0, m1)
-        v0, v1 = _mul(dph0, dph1, s0, s1)
-        z0, z1 = _scaled(-2.0 * wr, ph0, ph1)
-        entries.append((e0 + t0 - 4.0 * v1 + z0, e1 + t1 - 4.0 * v0 + z1))
-    return entries[0][0], entries[0][1], entries[1][0], entries[1][1], entries[2][0], entries[2][1]
+    # rows (0,0), (0,1), (1,1): iso * I + dd * (d d^T) - 4 phi' (d (Wd)^T + (Wd) d^T) - 2 phi W
+    s0, s1 = _mul(dx0, dx1, ux0, ux1)
+    h00 = _entry(iso0, iso1, dd0, dd1, xx0, xx1, 2.0 * s0, 2.0 * s1, dph0, dph1, ph0, ph1, w00)
+    p0, p1 = _mul(dx0, dx1, uy0, uy1)
+    r0, r1 = _mul(dy0, dy1, ux0, ux1)
+    h01 = _entry(0.0, 0.0, dd0, dd1, xy0, xy1, p0 + r0, p1 + r1, dph0, dph1, ph0, ph1, w01)
+    s0, s1 = _mul(dy0, dy1, uy0, uy1)
+    h11 = _entry(iso0, iso1, dd0, dd1, yy0, yy1, 2.0 * s0, 2.0 * s1, dph0, dph1, ph0, ph1, w11)
+    return h00[0], h00[1], h01[0], h01[1], h11[0], h11[1]
+
+
+@inline
+def _entry(e0: float, e1: float, dd0: float, dd1: float, m0: float, m1: float, s0: float, s1: float,
+           dph0: float, dph1: float, ph0: float, ph1: float, wr: float) -> tuple[float, float]:
+    """One Hessian entry's interval: ``e + dd m - 4 phi' s - 2 phi w`` (intervals e, dd, m, s, phi',
+    phi; w a number)."""
+    t0, t1 = _mul(dd0, dd1, m0, m1)
+    v0, v1 = _mul(dph0, dph1, s0, s1)
+    z0, z1 = _scaled(-2.0 * wr, ph0, ph1)
+    return e0 + t0 - 4.0 * v1 + z0, e1 + t1 - 4.0 * v0 + z1
 
 
 @inline
