@@ -1,7 +1,8 @@
 r"""Compiled box bound of the branch and bound: position discs, variance bounds, dominating
 information, the shadow test, the feasibility screens and the Kalman recursion of the bound, one
-pass per box without temporaries, the loop over boxes inside the kernel; and the search's
-bookkeeping (the open boxes' heap, child construction, pseudo-costs). The maths — why each piece
+pass per box without temporaries, the loop over boxes inside the kernel, with the tangent bound
+of :mod:`minlp_track.kernels.tangent` in the same pass; and the search's bookkeeping (the open
+boxes' heap, child construction, split scores, pseudo-costs). The maths — why each piece
 bounds every plan of a box — is in :mod:`minlp_track.exact.branch_bound` (points 1–5 of its
 docstring), :mod:`minlp_track.exact.shadows` (the shadow test) and
 :mod:`minlp_track.exact.information_bound` (the eigenvalue bound :math:`\ell`); those modules
@@ -594,8 +595,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
         lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
         if tangent and not infeasible[b] and lb[b] < cutoff:
             second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc,
-                                   kalman,
-                                   full, scratch, scores[b])
+                                   kalman, full, scratch, scores[b])
             if second > lb[b]:  # a NaN never wins
                 lb[b] = second
     return lb, infeasible, scores.reshape((n_b, n_u * n_h * 2))
