@@ -410,6 +410,7 @@ class _LocalSearch:
 
     def __init__(self, window: Window, share: float = 0.5) -> None:
         self.window, self.share = window, share
+        self.cap: float | None = None  # the penalty's cap, the window's: taken from the first descent
         self.evaluations = 0
         self.descents = 0
 
@@ -422,7 +423,8 @@ class _LocalSearch:
         enc = ControlEncoding(self.window, (lo, hi))
         if enc.n == 0:
             return
-        search = SearchObjective(self.window, enc)
+        search = SearchObjective(self.window, enc, self.cap)
+        self.cap = search.cap
         n = enc.n
         simplex = np.zeros((1, n + 1, n))
         simplex[0, 1:] = 0.5 * np.eye(n)  # z = 0 is the box centre; 0.5 rad moves a control 24 % of its width

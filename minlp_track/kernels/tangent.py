@@ -52,6 +52,7 @@ from ..sensing import RHO2_FLOOR_M2, covariance_entries
 from ._jit import inline, jit
 from .dynamics import rollout_row, sinc
 from .kalman import det4, objective_one, propagate_one
+from .window import add_information
 
 # sup |d/dδ sinc(δ/2)| = sup|sinc'|/2 (sup|sinc'| = 0.4362 at 2.08), sup|d²/dδ² sinc(δ/2)| = 1/12
 _SINC1 = 0.2182
@@ -75,11 +76,6 @@ def _mul(a0: float, a1: float, b0: float, b1: float) -> tuple[float, float]:
 def _div_pos(a0: float, a1: float, b0: float, b1: float) -> tuple[float, float]:
     """a / b for an interval b > 0."""
     return _mul(a0, a1, 1.0 / b1, 1.0 / b0)
-
-
-@inline
-def _abs_max(a0: float, a1: float) -> float:
-    return max(abs(a0), abs(a1))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -504,14 +500,8 @@ def reference_information(centre: NDArray[np.float64], xy0: NDArray[np.float64],
             for j in range(n_j):
                 if not vis[a, k, j]:
                     continue
-                rxx, rxy, ryy = covariance_entries(targets[k, j, 0] - px, targets[k, j, 1] - py,
-                                                   targets[k, j, 2] - alt[a], rc[a, 0], rc[a, 1],
-                                                   rc[a, 2], rc[a, 3])
-                det = rxx * ryy - rxy * rxy
-                info[k, j, 0, 0] += ryy / det
-                info[k, j, 0, 1] -= rxy / det
-                info[k, j, 1, 0] -= rxy / det
-                info[k, j, 1, 1] += rxx / det
+                add_information(info, k, j, targets[k, j, 0] - px, targets[k, j, 1] - py,
+                                targets[k, j, 2] - alt[a], rc, a)
 
 
 @inline
@@ -525,7 +515,7 @@ def tangent_reference(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int, 
     and the weights :math:`W` (:func:`adjoint_weights`), into ``scratch``
     (:func:`tangent_scratch`); returns the reference objective :math:`F(S^\circ)`."""
     p0, phi, qd, gamma = kalman
-    centre, half, xy, th, info, cov, det, w, _, p, tmp, adj = scratch
+    centre, half, xy, th, info, cov, det, w, _, p, tmp, adj, _ = scratch
     n_u, n_h = vis.shape[0], vis.shape[1]
     for a in range(n_u):
         for i in range(n_h):
@@ -568,7 +558,7 @@ def information_spread(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int,
     :math:`\max_u \sum_{(a,k,j) \in V} g_{jk}(t_{jk} - p_{ak}(u)) - \sum_{(a,k,j) \in V}
     g_{jk}(t_{jk} - p_{ak}(c))` over the box, per step of each UAV by the Taylor form or by the
     dominating matrices, whichever is closer; ``score (U, H, 2)`` receives each control's share."""
-    centre, half, xy, _, _, _, _, w, vsum, _, _, _ = scratch
+    centre, half, xy, _, _, _, _, w, vsum, _, _, _, chords = scratch
     n_u, n_h, n_j = vis.shape
     rest = 0.0
     score[:] = 0.0
@@ -584,6 +574,7 @@ def information_spread(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int,
             abs_max = max(abs(d_lo), abs(d_hi))
             abs_min = 0.0 if (d_lo <= 0 and d_hi >= 0) else min(abs(d_lo), abs(d_hi))
             l_c = centre[a, k, 0] * dt * sinc(0.5 * centre[a, k, 1])
+            chords[k] = l_c
             l_lo = lo[b, a, k, 0] * dt * sinc(0.5 * abs_max)
             l_hi = hi[b, a, k, 0] * dt * sinc(0.5 * abs_min)
             dev += max(l_hi - l_c, l_c - l_lo) + l_c * turn
@@ -633,10 +624,9 @@ def information_spread(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int,
             if c > 0.0:
                 along = 0.0  # sum of the centre's chord lengths after step m, up to step k
                 for m in range(k, -1, -1):
-                    l_m = centre[a, m, 0] * dt * sinc(0.5 * centre[a, m, 1])
                     score[a, m, 0] += c * half[a, m, 0] * dt
-                    score[a, m, 1] += c * half[a, m, 1] * (along + 0.5 * l_m)
-                    along += l_m
+                    score[a, m, 1] += c * half[a, m, 1] * (along + 0.5 * chords[m])
+                    along += chords[m]
         for k in range(n_h - 2, -1, -1):  # V_i = sum_{k >= i} v_k
             vsum[k, 0] += vsum[k + 1, 0]
             vsum[k, 1] += vsum[k + 1, 1]
@@ -651,4 +641,4 @@ def tangent_scratch(n_u: int, n_h: int, n_j: int) -> tuple[NDArray[np.float64], 
     return (np.empty((n_u, n_h, 2)), np.empty((n_u, n_h, 2)), np.empty((n_u, n_h + 1, 2)),
             np.empty((n_u, n_h + 1)), np.empty((n_h, n_j, 2, 2)), np.empty((n_h, n_j, 4, 4)),
             np.empty((n_h, n_j)), np.empty((n_h, n_j, 2, 2)), np.empty((n_h, 2)), np.empty((4, 4)),
-            np.empty((4, 4)), np.empty((5, 4, 4)))
+            np.empty((4, 4)), np.empty((5, 4, 4)), np.empty(n_h))

@@ -49,13 +49,22 @@ def sight_information(xy: NDArray[np.float64], alt: NDArray[np.float64], targets
                                           segment)
                 psi[u, k, j] = ok
                 if ok:
-                    rxx, rxy, ryy = covariance_entries(dx, dy, dz, radar[u, 0], radar[u, 1], radar[u, 2],
-                                             radar[u, 3])
-                    det = rxx * ryy - rxy * rxy
-                    info[k, j, 0, 0] += ryy / det
-                    info[k, j, 0, 1] -= rxy / det
-                    info[k, j, 1, 0] -= rxy / det
-                    info[k, j, 1, 1] += rxx / det
+                    add_information(info, k, j, dx, dy, dz, radar, u)
+
+
+@inline
+def add_information(info: NDArray[np.float64], k: int, j: int, dx: float, dy: float, dz: float,
+                    radar: NDArray[np.float64], u: int) -> None:
+    """``info[k, j] += R⁻¹``: the information of UAV u's measurement of a target at offset ``(dx,
+    dy, dz)`` (target minus UAV), R the converted covariance of
+    :func:`minlp_track.sensing.covariance_entries` with the constants ``radar[u, :4]``
+    (:func:`minlp_track.sensing.radar_constants`)."""
+    rxx, rxy, ryy = covariance_entries(dx, dy, dz, radar[u, 0], radar[u, 1], radar[u, 2], radar[u, 3])
+    det = rxx * ryy - rxy * rxy
+    info[k, j, 0, 0] += ryy / det
+    info[k, j, 0, 1] -= rxy / det
+    info[k, j, 1, 0] -= rxy / det
+    info[k, j, 1, 1] += rxx / det
 
 
 class EvalData(NamedTuple):
