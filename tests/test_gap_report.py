@@ -80,3 +80,18 @@ def test_a_window_whose_numbers_overflow_is_refused_before_any_work(tiny):
     with np.errstate(all="ignore"):
         ev = evaluate(broken, (lo + hi) / 2)
     assert not np.isfinite(ev.objective[0]) and not ev.feasible[0]  # a NaN plan is no plan
+
+
+def test_scip_settings_without_scip_are_refused_not_ignored(tiny, monkeypatch):
+    """SCIP runs only on request; its settings without the request are an error, raised before
+    the heuristic or any other method starts."""
+    import pytest
+
+    import minlp_track.gap as gap
+
+    def no_work(*args, **kwargs):
+        raise AssertionError("work started before the options were checked")
+
+    monkeypatch.setattr(gap, "NelderMeadPlanner", no_work)
+    with pytest.raises(ValueError, match="scip_settings: set SCIP, which runs only with scip=True"):
+        gap.run_gap(tiny, scip_settings={"limits/gap": 0.01})
