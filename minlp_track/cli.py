@@ -8,18 +8,22 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from . import __version__
 from .errors import ScenarioError
+from .planning import PLANNER_NAMES
 from .scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, Scenario, default_scenario, load_scenario
 from .status import SolutionStatus
 from .window import Window, WindowFileError
 
 #: The exact planner's time limit per plan when --exact-time-limit is not given (s).
 EXACT_TIME_LIMIT_S = 10.0
+#: The census's branch-and-bound budget per window when neither limit is given (boxes).
+CENSUS_NODE_LIMIT = 20_000
+#: What ``--planner`` accepts.
+PLANNER_CHOICES = PLANNER_NAMES
 
 
 class CliError(Exception):
@@ -255,7 +259,7 @@ def _seed() -> Callable[[str], int]:
 def cmd_simulate(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from .planning import NelderMeadPlanner
+    from .planning import make_planner
     from .simulation import LoopOptions, check_contact_margin, simulate
 
     _distinct_paths({"--scenario": args.scenario},
@@ -270,11 +274,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     steps = args.steps if args.steps is not None else sc.time.run_steps
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
-    planner: Any = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
-    if args.planner != "heuristic":
-        from .exact.planner import ExactPlanner
-
-        planner = ExactPlanner(args.planner, exact_time_limit_s, heuristic=planner)
+    planner = make_planner(args.planner, args.starts, args.evaluations, exact_time_limit_s)
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
@@ -510,17 +510,107 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _horizons(text: str) -> tuple[int, ...]:
+    """``5`` or ``3,5`` → horizons (argparse type), each in 1..HORIZON_STEPS_MAX."""
+    parse = _horizon()
+    out = tuple(dict.fromkeys(parse(part) for part in text.split(",")))
+    return out
+
+
+def _planner_list(text: str) -> tuple[str, ...]:
+    """``heuristic,scip`` → planner names (argparse type)."""
+    out = tuple(dict.fromkeys(p.strip() for p in text.split(",")))
+    bad = [p for p in out if p not in PLANNER_NAMES]
+    if bad or not out:
+        raise argparse.ArgumentTypeError(f"--compare {text!r}: planners are {', '.join(PLANNER_NAMES)}")
+    return out
+
+
+def cmd_census(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from .census import CensusSpec, census_table, run_census, windows_dir
+    from .scenario import default_scenario_text
+
+    _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
+    if args.scenario is not None:
+        sc = load_scenario(args.scenario)
+        text = Path(args.scenario).read_text(encoding="utf-8")
+    else:
+        text, sc = default_scenario_text(), default_scenario()
+    out = _output_path(args.out, "--out", (".nc",))
+    if max(args.uavs) > len(sc.uavs):
+        raise CliError(f"--uavs {max(args.uavs)}: the scenario defines only {len(sc.uavs)} UAVs")
+    steps = args.steps if args.steps is not None else sc.time.run_steps
+    if args.every > steps:
+        raise CliError(f"--every {args.every}: must be <= --steps {steps} (no window would be taken "
+                       "after step 0 otherwise)")
+    node_limit = args.node_limit if args.time_limit is None else None
+    if args.time_limit is None and node_limit is None:
+        node_limit = CENSUS_NODE_LIMIT
+    try:
+        spec = CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),
+                          args.seed, node_limit, args.time_limit, args.gap_tol, args.planner,
+                          tuple(p for p in (args.compare or ()) if p != args.planner) if args.compare else (),
+                          args.starts, args.evaluations, args.save_above)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    if args.compare and args.planner in args.compare:
+        raise CliError(f"--compare {','.join(args.compare)}: names the flown --planner {args.planner}")
+    total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
+    bar = tqdm(total=total, desc="census windows", unit="window")
+
+    def progress(done: int, total: int) -> None:
+        bar.n = done
+        bar.refresh()
+
+    interrupted = False
+    try:
+        ds = run_census(sc, text, spec, out, args.workers, args.scheduler, progress)
+    except KeyboardInterrupt:
+        interrupted = True
+    except (ValueError, RuntimeError, OSError) as exc:
+        raise CliError(str(exc)) from None
+    finally:
+        bar.close()
+    if interrupted:
+        print(f"minlp-track: interrupted; the finished windows are in {out} (run the same command "
+              "to resume)", file=sys.stderr)
+        return 130
+    print(census_table(ds))
+    errors = ds["error"].values.astype(str)
+    for at in zip(*np.nonzero(errors != ""), strict=True):
+        reason = errors[at].strip().splitlines()[0] if errors[at].strip() else "unknown error"
+        h, c, r, k, o = (int(v) for v in at)
+        print(f"window failed (H = {spec.horizons[h]}, {spec.uav_counts[c]} UAV(s), run {r}, step "
+              f"{spec.sampled_steps[k]}, UAV {o + 1}): {reason}", file=sys.stderr)
+    saved = windows_dir(out)
+    n_saved = len(list(saved.glob("*.json"))) if saved.is_dir() else 0
+    print(f"wrote {out}" + (f"; {n_saved} window(s) with a certified gap above "
+                            f"{100 * spec.save_above:g} % in {saved}/" if n_saved else ""))
+    return 1 if (errors != "").any() else 0
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
+    from .census import is_census_file
     from .experiment import check_results_file
     from .plots import save_experiment_figures
 
     src = _input_file(args.results, "results")
-    try:
-        check_results_file(src)
-    except ValueError as exc:
-        raise CliError(str(exc)) from None
+    census = is_census_file(src)
+    if not census:
+        try:
+            check_results_file(src)
+        except ValueError as exc:
+            raise CliError(f"{exc} (nor a census file)") from None
     out = _make_output_dir(_output_dir(args.out, "--out"), "--out")
-    for path in save_experiment_figures(src, out):
+    if census:
+        from .census_plots import save_census_figures
+
+        paths = save_census_figures(src, out)
+    else:
+        paths = save_experiment_figures(src, out)
+    for path in paths:
         print(f"wrote {path}")
     return 0
 
@@ -561,7 +651,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget per plan")
-    p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic",
+    p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic",
                    help="scip / bnb: SCIP or the branch and bound on the controls (to a 1 %% gap), "
                         "warm-started with the heuristic, the better plan flown")
     p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
@@ -628,7 +718,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=_steps("--steps", 1), help="steps per run (default: scenario)")
     p.add_argument("--seed", type=_seed(), default=0, help="root seed (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
-    p.add_argument("--planner", choices=("heuristic", "scip", "bnb"), default="heuristic")
+    p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic")
     p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
@@ -643,7 +733,44 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="results.nc", help="results file (resumed if it exists)")
     p.set_defaults(func=cmd_experiment)
 
-    p = sub.add_parser("plot", help="figures of an experiment's results (the paper's Figs. 2-9)")
+    p = sub.add_parser("census", help="certify the windows the closed loop plans: the heuristic's "
+                                      "optimality gap over the whole experiment")
+    p.add_argument("--uavs", type=_uav_counts, default=(1, 2, 3, 4, 5), help="UAV counts, e.g. 1-5 (default)")
+    p.add_argument("--runs", type=_int_at_least("--runs", 1, 10_000), default=10,
+                   help="runs per UAV count (default 10)")
+    p.add_argument("--steps", type=_steps("--steps", 1), help="steps per run (default: scenario)")
+    p.add_argument("--every", type=_int_at_least("--every", 1), default=10,
+                   help="certify every UAV's window at steps 0, K, 2K, ... (default 10)")
+    p.add_argument("--horizon", type=_horizons, help="horizon H, or several: 3,5 (default: scenario)")
+    p.add_argument("--seed", type=_seed(), default=0, help="root seed: the experiment's runs (default 0)")
+    p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
+    budget = p.add_mutually_exclusive_group()
+    budget.add_argument("--node-limit", type=_int_at_least("--node-limit", 1), default=None,
+                        help=f"boxes per window for the branch and bound (default {CENSUS_NODE_LIMIT:,}; "
+                             "reproducible on every machine)")
+    budget.add_argument("--time-limit", type=_positive_seconds("--time-limit"), default=None,
+                        help="seconds per window for the branch and bound instead (not reproducible)")
+    p.add_argument("--gap-tol", type=_fraction("--gap-tol"), default=0.01,
+                   help="the branch and bound stops at this certified gap (default 0.01)")
+    p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic", help="the planner flown")
+    p.add_argument("--compare", type=_planner_list, default=None,
+                   help="planners also run on the same windows, e.g. heuristic (comma-separated)")
+    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
+                   help="Nelder-Mead starts per plan")
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
+                   help="evaluation budget per plan")
+    p.add_argument("--save-above", type=_checked_number("--save-above", lambda v: v >= 0, "must be >= 0"),
+                   default=0.05, help="save windows whose certified gap exceeds this (default 0.05) "
+                                      "as JSON in <out>.windows/")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_int_at_least("--workers", 1),
+                       help="local Dask cluster of N worker processes")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://host:port")
+    p.add_argument("--out", required=True, metavar="census.nc", help="census file (resumed if it exists)")
+    p.set_defaults(func=cmd_census)
+
+    p = sub.add_parser("plot", help="figures of an experiment's results (the paper's Figs. 2-9) "
+                                    "or of a census")
     p.add_argument("results", metavar="results.nc")
     p.add_argument("--out", required=True, metavar="DIR", help="directory for the figures")
     p.set_defaults(func=cmd_plot)

@@ -36,7 +36,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .dist import dask_client
 from .fileio import atomic_path, remove_stale_temporaries
+from .planning import PLANNER_NAMES, make_planner
 from .scenario import Scenario, scenario_from_dict
 from .status import SolutionStatus
 
@@ -65,8 +67,8 @@ class ExperimentSpec:
             raise ValueError(f"runs = {self.runs!r}: must be >= 1")
         if self.steps < 1:
             raise ValueError(f"steps = {self.steps!r}: must be >= 1")
-        if self.planner not in ("heuristic", "scip", "bnb"):
-            raise ValueError(f"planner = {self.planner!r}: must be 'heuristic', 'scip' or 'bnb'")
+        if self.planner not in PLANNER_NAMES:
+            raise ValueError(f"planner = {self.planner!r}: must be one of {', '.join(PLANNER_NAMES)}")
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
@@ -78,11 +80,17 @@ def spec_from_json(text: str) -> ExperimentSpec:
     return ExperimentSpec(**data)
 
 
-def run_seeds(spec: ExperimentSpec) -> NDArray[np.uint32]:
-    """``(cases, runs)``: each run's seed, from ``SeedSequence(spec.seed).spawn`` in a fixed order."""
-    children = np.random.SeedSequence(spec.seed).spawn(len(spec.uav_counts) * spec.runs)
+def spawn_run_seeds(seed: int, cases: int, runs: int) -> NDArray[np.uint32]:
+    """``(cases, runs)``: each run's seed, from ``SeedSequence(seed).spawn`` in a fixed order (the
+    experiment's and the census's: the same root seed and UAV counts give the same runs)."""
+    children = np.random.SeedSequence(seed).spawn(cases * runs)
     seeds = np.array([c.generate_state(1, dtype=np.uint32)[0] for c in children], dtype=np.uint32)
-    return seeds.reshape(len(spec.uav_counts), spec.runs)
+    return seeds.reshape(cases, runs)
+
+
+def run_seeds(spec: ExperimentSpec) -> NDArray[np.uint32]:
+    """``(cases, runs)``: each run's seed (:func:`spawn_run_seeds` of the spec's root seed)."""
+    return spawn_run_seeds(spec.seed, len(spec.uav_counts), spec.runs)
 
 
 def paper_metric(det_uav: NDArray[np.float64], large_det: float) -> NDArray[np.float64]:
@@ -112,16 +120,11 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
     """One closed-loop run of the experiment, as plain arrays (picklable: runs on Dask workers)."""
     import tomllib
 
-    from .planning import NelderMeadPlanner
     from .simulation import LoopOptions, simulate
 
     spec = spec_from_json(spec_json)
     scenario = scenario_from_dict(tomllib.loads(scenario_toml), "<experiment scenario>")
-    planner: Any = NelderMeadPlanner(starts=spec.starts, max_evaluations=spec.evaluations)
-    if spec.planner != "heuristic":
-        from .exact.planner import ExactPlanner
-
-        planner = ExactPlanner(spec.planner, spec.exact_time_limit_s, heuristic=planner)
+    planner = make_planner(spec.planner, spec.starts, spec.evaluations, spec.exact_time_limit_s)
     run = simulate(scenario, n_uavs, spec.steps, seed, planner, LoopOptions(horizon_steps=spec.horizon_steps),
                    random_starts=True)
     metric = paper_metric(run.det_uav, spec.large_det_m4)
@@ -309,28 +312,11 @@ def run_experiment(
     return ds
 
 
-#: How long to wait for an existing Dask scheduler to answer (s).
-SCHEDULER_TIMEOUT_S = 10.0
-
-
 def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler: str | None,
                  record: Callable[[int, int, dict[str, Any] | None, str], None]) -> None:
-    try:
-        from dask.distributed import Client, LocalCluster, as_completed
-    except ImportError:
-        raise RuntimeError("Dask is not installed: pip install 'minlp-track[dist]'") from None
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(n_workers=workers or 1, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None)
-        client = Client(cluster)
-    else:
-        try:
-            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
-        except (OSError, TimeoutError) as exc:
-            raise RuntimeError(f"--scheduler {scheduler}: no Dask scheduler answered within "
-                               f"{SCHEDULER_TIMEOUT_S:g} s ({exc})") from None
-    try:
+    from dask.distributed import as_completed
+
+    with dask_client(workers, scheduler) as client:
         # the runs with most UAVs first (Dask runs higher priorities first): the longest jobs do
         # not end up as the sweep's tail on one worker while the others idle
         futures = {client.submit(run_one, *a[2:], pure=False, priority=int(a[4])): (a[0], a[1])
@@ -341,7 +327,3 @@ def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler
                 record(c, r, fut.result(), "")
             except Exception as exc:
                 record(c, r, None, f"{type(exc).__name__}: {exc}")
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()

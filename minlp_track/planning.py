@@ -280,3 +280,22 @@ class SearchObjective:
             simplex, values, int(budget), int(self.evaluations), float(xatol), float(fatol),
             *self._problem, best_z, best_f))
         self.best_f, self.best_z = float(best_f[0]), best_z
+
+
+#: The planners the closed loop can fly, by the name ``--planner`` gives: the paper's heuristic,
+#: and the exact methods behind it (SCIP, the branch and bound), each warm-started with it.
+PLANNER_NAMES = ("heuristic", "scip", "bnb")
+
+
+def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
+                 exact_time_limit_s: float = 10.0) -> Planner:
+    """The planner called ``name`` (:data:`PLANNER_NAMES`) with the heuristic's ``starts`` and
+    ``evaluations`` (per plan) and, for an exact method, its time limit per plan."""
+    if name not in PLANNER_NAMES:
+        raise ValueError(f"planner = {name!r}: must be one of {', '.join(PLANNER_NAMES)}")
+    heuristic = NelderMeadPlanner(starts=starts, max_evaluations=evaluations)
+    if name == "heuristic":
+        return heuristic
+    from .exact.planner import ExactPlanner  # the exact layer sits above this module
+
+    return ExactPlanner(name, exact_time_limit_s, heuristic=heuristic)
