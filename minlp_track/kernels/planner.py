@@ -202,26 +202,26 @@ def nelder_mead_lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget:
     xr = np.empty((n_s, n))
     fr = np.empty(n_s)
     trial = np.empty(n)
+    reflected = np.zeros(n_s, dtype=np.bool_)
     while evaluations < budget:
         for q in range(n_s):
             _sort_simplex(x[q], f[q])
             active[q] = active[q] and not _converged(x[q], f[q], xatol, fatol)
         if not active.any():
             break
-        for q in range(n_s):
-            if active[q]:
+        for q in range(n_s):  # every evaluation within the budget: the last round may be partial
+            reflected[q] = active[q] and evaluations < budget
+            if reflected[q]:
                 _toward(x[q], coef[0], xr[q])
                 fr[q] = _scored(xr[q], p, best_z, best_f)
                 evaluations += 1
-        may_evaluate = evaluations < budget
         for q in range(n_s):
             shrink[q] = False
-            if active[q]:
-                shrink[q], spent = _second(x[q], f[q], xr[q], fr[q], trial, coef, may_evaluate, p,
+            if reflected[q]:
+                shrink[q], spent = _second(x[q], f[q], xr[q], fr[q], trial, coef, evaluations < budget, p,
                                            best_z, best_f)
                 evaluations += spent
-        if evaluations < budget:
-            for q in range(n_s):
-                if active[q] and shrink[q]:
-                    evaluations += _shrink(x[q], f[q], sig, p, best_z, best_f)
+        for q in range(n_s):
+            if reflected[q] and shrink[q] and evaluations + n <= budget:
+                evaluations += _shrink(x[q], f[q], sig, p, best_z, best_f)
     return evaluations
