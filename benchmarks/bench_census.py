@@ -68,7 +68,8 @@ def main(argv: Sequence[str] | None = None) -> list[tuple[str, float, int]]:
                 reference = got
             else:
                 for name, v in got.items():
-                    same = (v == reference[name]) | (v.dtype.kind == "f" and np.isnan(v) & np.isnan(reference[name]))
+                    ref = reference[name]
+                    same = (v == ref) | ((np.isnan(v) & np.isnan(ref)) if v.dtype.kind == "f" else False)
                     assert np.all(same), f"{label}: {name} differs from the serial run's"
             rows.append((label, wall, n))
     one = next((w for label, w, _ in rows if label == "Dask, 1 worker"), None)

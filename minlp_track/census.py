@@ -68,7 +68,9 @@ class CensusSpec:
 
     ``node_limit`` (boxes per window; reproducible) or ``time_limit_s`` (s per window) bounds the
     branch and bound — exactly one of them. ``planner`` flies the loop; ``compare`` are planned on
-    the same windows. ``save_above``: windows whose certified gap exceeds it are saved as JSON.
+    the same windows (each a name of :data:`~minlp_track.planning.PLANNER_NAMES`, with ``starts``
+    and ``evaluations``, and ``exact_time_limit_s`` per plan for an exact one). ``save_above``:
+    windows whose certified gap exceeds it are saved as JSON.
     """
 
     uav_counts: tuple[int, ...]
@@ -85,6 +87,7 @@ class CensusSpec:
     starts: int = 8
     evaluations: int = 1200
     save_above: float = 0.05
+    exact_time_limit_s: float = 10.0
 
     def __post_init__(self) -> None:
         checks = [
@@ -111,6 +114,8 @@ class CensusSpec:
             (self.evaluations >= 1, "evaluations", self.evaluations, "must be >= 1"),
             (math.isfinite(self.save_above) and self.save_above >= 0, "save_above", self.save_above,
              "must be a finite number >= 0"),
+            (math.isfinite(self.exact_time_limit_s) and self.exact_time_limit_s > 0, "exact_time_limit_s",
+             self.exact_time_limit_s, "must be a finite number of seconds > 0"),
         ]
         for ok, name, value, rule in checks:
             if not ok:
@@ -147,7 +152,7 @@ def _plan_record(res: PlanResult) -> dict[str, Any]:
 
 
 def _planner(spec: CensusSpec, name: str) -> Any:
-    return make_planner(name, spec.starts, spec.evaluations)
+    return make_planner(name, spec.starts, spec.evaluations, spec.exact_time_limit_s)
 
 
 def census_run(scenario_toml: str, spec_json: str, horizon: int, n_uavs: int, seed: int
@@ -502,9 +507,10 @@ def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, sp
 
     text = spec.to_json()
     with dask_client(workers, scheduler) as client:
-        # runs first (they hand out the windows), the larger windows before the smaller
+        # a window as soon as there is one (Dask runs higher priorities first), so that the file
+        # fills and the progress moves from the first run on; then the runs, those of most UAVs first
         pending: dict[Any, Any] = {
-            client.submit(census_run, scenario_toml, text, horizon, n, seed, pure=False, priority=100 + n):
+            client.submit(census_run, scenario_toml, text, horizon, n, seed, pure=False, priority=n):
                 ("run", (horizon, n, seed, keys)) for horizon, n, seed, keys in runs}
         queue = as_completed(list(pending))
         for fut in queue:
@@ -521,7 +527,7 @@ def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, sp
                     if key is None:
                         continue
                     task = client.submit(census_window, item["window"], text, seed, item["plan"], pure=False,
-                                         priority=len(item["window"]["uavs"]))
+                                         priority=1000 + len(item["window"]["uavs"]))
                     pending[task] = ("window", (key, item))
                     queue.add(task)
             else:

@@ -8,12 +8,13 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from . import __version__
 from .errors import ScenarioError
-from .planning import PLANNER_NAMES
+from .planning import EXACT_PLANNERS, PLANNER_NAMES
 from .scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, Scenario, default_scenario, load_scenario
 from .status import SolutionStatus
 from .window import Window, WindowFileError
@@ -83,7 +84,7 @@ def _make_output_dir(out: Path, option: str) -> Path:
 
 def _exact_time_limit(args: argparse.Namespace) -> float:
     """``--exact-time-limit``, refused where no exact planner runs (it would be ignored)."""
-    if args.planner == "heuristic" and args.exact_time_limit is not None:
+    if args.planner not in EXACT_PLANNERS and args.exact_time_limit is not None:
         raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
     return EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
 
@@ -526,57 +527,34 @@ def _planner_list(text: str) -> tuple[str, ...]:
     return out
 
 
-def cmd_census(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
+def _census_spec(args: argparse.Namespace, sc: Scenario) -> Any:
+    """The census's spec from its options, checked (a CliError naming the option otherwise)."""
+    from .census import CensusSpec
 
-    from .census import CensusSpec, census_table, run_census, windows_dir
-    from .scenario import default_scenario_text
-
-    _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
-    if args.scenario is not None:
-        sc = load_scenario(args.scenario)
-        text = Path(args.scenario).read_text(encoding="utf-8")
-    else:
-        text, sc = default_scenario_text(), default_scenario()
-    out = _output_path(args.out, "--out", (".nc",))
     if max(args.uavs) > len(sc.uavs):
         raise CliError(f"--uavs {max(args.uavs)}: the scenario defines only {len(sc.uavs)} UAVs")
     steps = args.steps if args.steps is not None else sc.time.run_steps
     if args.every > steps:
         raise CliError(f"--every {args.every}: must be <= --steps {steps} (no window would be taken "
                        "after step 0 otherwise)")
-    node_limit = args.node_limit if args.time_limit is None else None
-    if args.time_limit is None and node_limit is None:
-        node_limit = CENSUS_NODE_LIMIT
-    try:
-        spec = CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),
-                          args.seed, node_limit, args.time_limit, args.gap_tol, args.planner,
-                          tuple(p for p in (args.compare or ()) if p != args.planner) if args.compare else (),
-                          args.starts, args.evaluations, args.save_above)
-    except ValueError as exc:
-        raise CliError(str(exc)) from None
     if args.compare and args.planner in args.compare:
         raise CliError(f"--compare {','.join(args.compare)}: names the flown --planner {args.planner}")
-    total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
-    bar = tqdm(total=total, desc="census windows", unit="window")
-
-    def progress(done: int, total: int) -> None:
-        bar.n = done
-        bar.refresh()
-
-    interrupted = False
+    if not {args.planner, *(args.compare or ())} & set(EXACT_PLANNERS) and args.exact_time_limit is not None:
+        raise CliError("--exact-time-limit: applies only when --planner or --compare names scip or bnb")
+    limit = EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
+    node_limit = CENSUS_NODE_LIMIT if args.time_limit is None and args.node_limit is None else args.node_limit
     try:
-        ds = run_census(sc, text, spec, out, args.workers, args.scheduler, progress)
-    except KeyboardInterrupt:
-        interrupted = True
-    except (ValueError, RuntimeError, OSError) as exc:
+        return CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),
+                          args.seed, node_limit, args.time_limit, args.gap_tol, args.planner,
+                          tuple(args.compare or ()), args.starts, args.evaluations, args.save_above, limit)
+    except ValueError as exc:
         raise CliError(str(exc)) from None
-    finally:
-        bar.close()
-    if interrupted:
-        print(f"minlp-track: interrupted; the finished windows are in {out} (run the same command "
-              "to resume)", file=sys.stderr)
-        return 130
+
+
+def _report_census(ds: Any, spec: Any, out: Path) -> int:
+    """Print the census's table, its failed windows (stderr) and where the files are."""
+    from .census import census_table, windows_dir
+
     print(census_table(ds))
     errors = ds["error"].values.astype(str)
     for at in zip(*np.nonzero(errors != ""), strict=True):
@@ -589,6 +567,41 @@ def cmd_census(args: argparse.Namespace) -> int:
     print(f"wrote {out}" + (f"; {n_saved} window(s) with a certified gap above "
                             f"{100 * spec.save_above:g} % in {saved}/" if n_saved else ""))
     return 1 if (errors != "").any() else 0
+
+
+def cmd_census(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from .census import run_census
+    from .scenario import default_scenario_text
+
+    _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
+    if args.scenario is not None:
+        sc = load_scenario(args.scenario)
+        text = Path(args.scenario).read_text(encoding="utf-8")
+    else:
+        text, sc = default_scenario_text(), default_scenario()
+    out = _output_path(args.out, "--out", (".nc",))
+    spec = _census_spec(args, sc)
+    total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
+    bar = tqdm(total=total, desc="census windows", unit="window")
+
+    def progress(done: int, total: int) -> None:
+        bar.n = done
+        bar.refresh()
+
+    try:
+        ds = run_census(sc, text, spec, out, args.workers, args.scheduler, progress)
+    except KeyboardInterrupt:
+        bar.close()
+        print(f"minlp-track: interrupted; the finished windows are in {out} (the same command "
+              "resumes)", file=sys.stderr)
+        return 130
+    except (ValueError, RuntimeError, OSError) as exc:
+        raise CliError(str(exc)) from None
+    finally:
+        bar.close()
+    return _report_census(ds, spec, out)
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
@@ -759,6 +772,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Nelder-Mead starts per plan")
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget per plan")
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
+                   help="s per plan of a planner scip / bnb (default 10 s)")
     p.add_argument("--save-above", type=_checked_number("--save-above", lambda v: v >= 0, "must be >= 0"),
                    default=0.05, help="save windows whose certified gap exceeds this (default 0.05) "
                                       "as JSON in <out>.windows/")

@@ -452,7 +452,8 @@ class AimedPlanner:
 #: The planners the closed loop can fly, by the name ``--planner`` gives: the paper's heuristic,
 #: the aimed planner (:class:`AimedPlanner`), and the exact methods (SCIP, the branch and bound),
 #: each warm-started with the heuristic.
-PLANNER_NAMES = ("heuristic", "aimed", "scip", "bnb")
+EXACT_PLANNERS = ("scip", "bnb")
+PLANNER_NAMES = ("heuristic", "aimed", *EXACT_PLANNERS)
 
 
 def make_planner(name: str, starts: int = 8, evaluations: int = 1200,

@@ -27,8 +27,10 @@ DATA = Path(__file__).resolve().parent / "data"
 
 
 @settings(max_examples=12, deadline=None)
-@given(budget=st.integers(1, 400), n_uavs=st.integers(1, 3), aimed=st.booleans(), seed=st.integers(0, 9))
-def test_no_planner_spends_more_than_its_evaluation_budget(scenario, make_window, budget, n_uavs, aimed, seed):
+@given(budget=st.integers(1, 400), n_uavs=st.integers(1, 3), aimed=st.booleans(),
+       seed=st.integers(0, 9))
+def test_no_planner_spends_more_than_its_evaluation_budget(scenario, make_window, budget, n_uavs, aimed,
+                                                          seed):
     """The lock-step Nelder-Mead once overshot its budget by up to one round (1,206 of 1,200)."""
     w = make_window(scenario, n_uavs, horizon=3)
     planner = (AimedPlanner if aimed else NelderMeadPlanner)(starts=4, max_evaluations=budget)

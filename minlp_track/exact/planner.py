@@ -9,13 +9,13 @@ from typing import Any
 
 import numpy as np
 
-from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
+from ..planning import EXACT_PLANNERS, NelderMeadPlanner, PlanResult, result_from_evaluation
 from ..window import Window
 from .branch_bound import branch_and_bound
 from .results import MethodResult, TerminationCondition
 from .scip import solve_scip
 
-EXACT_METHODS = ("scip", "bnb")
+EXACT_METHODS = EXACT_PLANNERS
 _LABELS = {"scip": "SCIP", "bnb": "branch and bound"}
 
 
