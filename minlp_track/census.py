@@ -28,10 +28,11 @@ A NetCDF file (xarray, NetCDF 3) with dimensions ``horizon × uavs × run × ste
 windows (``owner`` the planning UAV, slots beyond a run's UAVs unused), ``planner`` for the
 per-planner numbers and ``slot × h × control`` for plans. It is written as windows finish (at most
 every :data:`SAVE_EVERY_S` seconds, and at the end or on Ctrl-C), and an existing file with the
-same spec and scenario is resumed: finished windows are not recomputed. A window (or a whole run)
-that fails is recorded with its error and the census goes on. Each window is also kept as the JSON
-of :meth:`~minlp_track.window.Window.to_dict`, and every window whose certified gap (of the flown
-planner) exceeds ``save_above`` is written beside the file, in ``<name>.windows/``, so that
+same spec and scenario is resumed: finished windows are not recomputed, failed ones are tried
+again. A window (or a whole run) that fails is recorded with its error and the census goes on.
+Each window is also kept as the JSON of :meth:`~minlp_track.window.Window.to_dict`, and every
+window whose certified gap (of the flown planner) exceeds ``save_above`` is written beside the
+file, in ``<name>.windows/``, so that
 ``minlp-track gap --window FILE`` re-solves it.
 """
 
@@ -447,7 +448,7 @@ def run_census(
     """
     path = Path(out)
     ds = _prepare(scenario, scenario_toml, spec, path)
-    done = ds["done"].values.astype(bool) | (ds["error"].values.astype(str) != "")
+    done = ds["done"].values.astype(bool)  # a window that failed is tried again, as experiment's runs are
     runs = []
     for h, horizon in enumerate(spec.horizons):
         for c, n in enumerate(spec.uav_counts):

@@ -146,9 +146,11 @@ def test_a_failing_window_is_recorded_and_the_census_goes_on(tmp_path, monkeypat
     errors = ds["error"].values.astype(str)
     assert (errors != "").sum() == 1 and "FloatingPointError: injected" in errors[errors != ""][0]
     assert int(ds["done"].values.sum()) == 3
-    # resuming retries nothing: the failure is recorded, not forgotten
-    monkeypatch.setattr(census_mod, "census_window", lambda *a: pytest.fail("retried"))
-    run_census(default_scenario(), default_scenario_text(), spec, tmp_path / "f.nc")
+    # resuming tries the failed window again (and only it)
+    monkeypatch.setattr(census_mod, "census_window", real)
+    calls.clear()
+    again = run_census(default_scenario(), default_scenario_text(), spec, tmp_path / "f.nc")
+    assert int(again["done"].values.sum()) == 4 and (again["error"].values.astype(str) == "").all()
 
 
 def test_spec_names_the_bad_field():
