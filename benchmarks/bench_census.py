@@ -49,7 +49,8 @@ def main(argv: Sequence[str] | None = None) -> list[tuple[str, float, int]]:
                       (args.horizon,), node_limit=args.node_limit)
     sc, text = default_scenario(), default_scenario_text()
     configs: list[tuple[str, int | None]] = [("in this process", None)]
-    configs += [(f"Dask, {w} worker{'s' if w > 1 else ''}", int(w)) for w in args.workers.split(",")]
+    counts = [int(w) for w in args.workers.split(",")]
+    configs += [(f"Dask, {w} worker{'s' if w > 1 else ''}", w) for w in counts]
     print(f"## Census throughput (UAVs {args.uavs}, {args.runs} runs, {args.steps} steps, every "
           f"{args.every}, H = {args.horizon}, node limit {args.node_limit:,})\n\nmachine: {machine()}\n")
     print("| where | windows | wall | windows per minute | against 1 worker |")

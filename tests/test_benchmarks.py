@@ -120,3 +120,40 @@ def test_scaling_benchmark(capsys, monkeypatch):
         for r in (before, after):
             assert str(r.termination) in ("gap limit", "optimal")
         assert before.bound <= after.objective * (1 + 1e-12) and after.bound <= before.objective * (1 + 1e-12)
+
+
+@pytest.mark.slow
+def test_census_benchmark(capsys, monkeypatch):
+    # one Dask cluster besides the serial run (each costs seconds to start); the benchmark itself
+    # asserts that every configuration computes the serial run's numbers
+    rows, found = run_bench("bench_census", ["--uavs", "1", "--runs", "1", "--steps", "2", "--every", "1",
+                                             "--horizon", "1", "--node-limit", "50", "--workers", "2"],
+                            capsys, monkeypatch)
+    (table,) = found
+    assert [r[0] for r in table[1:]] == ["in this process", "Dask, 2 workers"]
+    assert [n for _, _, n in rows] == [2, 2]
+
+
+@pytest.mark.slow
+def test_closed_loop_benchmark(capsys, monkeypatch):
+    out, found = run_bench("bench_closed_loop", ["--uavs", "1-2", "--runs", "1", "--steps", "3",
+                                                 "--processes", "1"], capsys, monkeypatch)
+    (table,) = found
+    assert [(r[0], r[1]) for r in table[1:]] == [("1", "heuristic"), ("1", "aimed"), ("2", "heuristic"),
+                                                  ("2", "aimed")]
+    assert table[1][6] == "1.00×"  # the baseline against itself
+    assert all(len(v) == 1 for v in out.values())
+
+
+def test_census_findings(tmp_path, capsys, monkeypatch):
+    from minlp_track import default_scenario
+    from minlp_track.census import CensusSpec, run_census
+    from minlp_track.scenario import default_scenario_text
+
+    spec = CensusSpec((1,), 1, 4, 2, (1,), seed=1, node_limit=100, compare=("aimed",))
+    run_census(default_scenario(), default_scenario_text(), spec, tmp_path / "c.nc")
+    classes, found = run_bench("census_findings", [str(tmp_path / "c.nc"), "--planner", "aimed"], capsys,
+                               monkeypatch)
+    (table,) = found
+    assert sum(len(v) for v in classes.values()) == 2
+    assert sum(int(r[1]) for r in table[1:]) == 2
