@@ -22,36 +22,46 @@ GAP_FLOOR = 1e-5
 WORST_WINDOWS = 4
 
 
-def _gaps(ds: Any, h: int, p: int) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
-    """Finished windows of horizon index ``h``: certified gap of planner ``p`` (inf without a
-    plan), UAVs in the window, controls."""
+def _gaps(ds: Any, h: int, p: int, name: str = "gap") -> tuple[NDArray[np.float64], NDArray[np.int64],
+                                                                  NDArray[np.int64]]:
+    """Finished windows of horizon index ``h``: planner ``p``'s certified gap (or ``name``, e.g.
+    its proved excess; inf without a plan), UAVs in the window, controls."""
     done = ds["done"].values[h].astype(bool)
-    g = ds["gap"].values[h, ..., p][done]
+    g = ds[name].values[h, ..., p][done]
     return (np.where(np.isfinite(g), g, np.inf), ds["window_uavs"].values[h][done].astype(np.int64),
             ds["controls"].values[h][done].astype(np.int64))
+
+
+#: The distribution figure's rows: variable, axis label, what it bounds.
+_ROWS = (("gap", "certified gap (objective − bound) / objective",
+          "upper bound on the distance to the optimum"),
+         ("excess", "proved excess (objective − best plan found) / objective",
+          "lower bound on the distance to the optimum"))
 
 
 def _ecdf_figure(ds: Any) -> Any:
     plt = _agg()
     horizons = ds["horizon"].values
-    fig, axes = plt.subplots(1, len(horizons), figsize=(5.2 * len(horizons), 4.0), squeeze=False)
-    for h, horizon in enumerate(horizons):
-        ax = axes[0, h]
-        for p, planner in enumerate(ds["planner"].values):
-            gap, n_uav, _ = _gaps(ds, h, p)
-            for n in sorted(set(n_uav.tolist())):
-                g = np.sort(np.maximum(gap[n_uav == n], GAP_FLOOR))
-                share = np.arange(1, len(g) + 1) / len(g)
-                ax.step(g, share, where="post", color=f"C{n - 1}", ls="-" if p == 0 else "--",
-                        label=f"{_plural(n)} in window ({len(g)}), {planner}")
-        for level in (0.01, 0.05, 0.10):
-            ax.axvline(level, color="0.7", lw=0.8, zorder=0)
-        ax.set_xscale("log")
-        ax.set_ylim(0, 1.02)
-        ax.set_xlabel("certified gap (objective − bound) / objective")
-        ax.set_ylabel("share of windows with at most this gap")
-        ax.set_title(f"H = {int(horizon)}: certified gaps of the closed loop's windows")
-        ax.legend(fontsize=7, loc="lower right")
+    fig, axes = plt.subplots(2, len(horizons), figsize=(5.4 * len(horizons), 8.0), squeeze=False)
+    for row, (name, label, meaning) in enumerate(_ROWS):
+        for h, horizon in enumerate(horizons):
+            ax = axes[row, h]
+            for p, planner in enumerate(ds["planner"].values):
+                gap, n_uav, _ = _gaps(ds, h, p, name)
+                for n in sorted(set(n_uav.tolist())):
+                    g = np.sort(np.maximum(gap[n_uav == n], GAP_FLOOR))
+                    share = np.arange(1, len(g) + 1) / len(g)
+                    ax.step(np.concatenate([[GAP_FLOOR], g]), np.concatenate([[0.0], share]), where="post",
+                            color=f"C{n - 1}", ls="-" if p == 0 else "--",
+                            label=f"{_plural(n)} in window ({len(g)}), {planner}")
+            for level in (0.01, 0.05, 0.10):
+                ax.axvline(level, color="0.7", lw=0.8, zorder=0)
+            ax.set_xscale("log")
+            ax.set_ylim(0, 1.02)
+            ax.set_xlabel(f"{label}\n({meaning}; {GAP_FLOOR:g} or less drawn at {GAP_FLOOR:g})", fontsize=8)
+            ax.set_ylabel("share of windows with at most this")
+            ax.set_title(f"H = {int(horizon)}: {label.split(' (')[0]}, the loop's windows", fontsize=9)
+            ax.legend(fontsize=6, loc="lower right")
     return fig
 
 
