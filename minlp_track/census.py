@@ -188,12 +188,10 @@ def census_run(scenario_toml: str, spec_json: str, horizon: int, n_uavs: int, se
 def census_window(window_dict: dict[str, Any], spec_json: str, seed: int, flown: dict[str, Any]
                   ) -> dict[str, Any]:
     """Certify one window: the compared planners on it (the loop's keyed stream), then the branch
-    and bound warm-started with the best plan; returns the window's record."""
+    and bound warm-started with the best plan; returns the window's record (:func:`_record`)."""
     from .exact import branch_and_bound
-    from .exact.results import bound_contradicts, relative_gap
-    from .gap import reducible_gap
-    from .objective import no_information_objective
     from .simulation import STREAM_PLAN
+    from .status import TerminationCondition
     from .window import window_from_dict
 
     spec = census_spec_from_json(spec_json)
@@ -207,25 +205,42 @@ def census_window(window_dict: dict[str, Any], spec_json: str, seed: int, flown:
     warm = np.array(min(feasible, key=lambda p: p["objective"])["controls"]) if feasible else None
     limit = math.inf if spec.time_limit_s is None else spec.time_limit_s
     bb, _ = branch_and_bound(window, limit, spec.gap_tol, warm, max_nodes=spec.node_limit)
+    if bb.termination is TerminationCondition.INTERRUPTED:  # Ctrl-C ends the census, not the window
+        raise KeyboardInterrupt
+    return _record(window, plans, bb)
+
+
+def _record(window: Any, plans: list[dict[str, Any]], bb: Any) -> dict[str, Any]:
+    """A certified window's record: the plans, the branch and bound's answer ``bb`` and, per plan,
+    certified gap, proved excess and share of the reducible objective left (module docstring)."""
+    from .exact.results import bound_contradicts, relative_gap
+    from .gap import reducible_gap
+    from .objective import no_information_objective
+
     f0 = no_information_objective(window)
     bound = -math.inf if bb.bound is None else float(bb.bound)
+    feasible = [p for p in plans if p["feasible"]]
     for p in feasible:
         if bound_contradicts(bound, p["objective"]):
             raise RuntimeError(f"certificate refuted: bound {bound:.9g} above the evaluator-accepted plan's "
                                f"objective {p['objective']:.9g}")
-    gaps = [relative_gap(p["objective"], bound) if p["feasible"] else math.nan for p in plans]
     known = [p["objective"] for p in feasible] + ([] if bb.objective is None else [float(bb.objective)])
     best = min(known, default=math.nan)
-    excess = [relative_gap(p["objective"], best) if p["feasible"] else math.nan for p in plans]
-    left = [reducible_gap(p["objective"], bound, f0) if p["feasible"] else math.nan for p in plans]
+
+    def per_plan(value: Callable[[float], float | None]) -> list[float]:
+        out = [value(p["objective"]) if p["feasible"] else math.nan for p in plans]
+        return [math.nan if v is None else float(v) for v in out]
+
+    lo, hi = window.control_bounds()
     return {"plans": plans, "bnb_objective": math.nan if bb.objective is None else float(bb.objective),
             "bound": bound, "termination": str(bb.termination), "nodes": int(bb.nodes or 0),
             "bnb_wall_s": float(bb.wall_s),
             "bnb_controls": None if bb.controls is None else np.asarray(bb.controls, dtype=float).tolist(),
-            "gap": [math.nan if g is None else float(g) for g in gaps], "reducible_left": left,
-            "excess": [math.nan if e is None else float(e) for e in excess],
+            "gap": per_plan(lambda f: relative_gap(f, bound)),
+            "excess": per_plan(lambda f: relative_gap(f, best)),
+            "reducible_left": per_plan(lambda f: reducible_gap(f, bound, f0)),
             "no_information": float(f0), "window_uavs": window.n_uavs, "window_targets": window.n_targets,
-            "controls": int(np.count_nonzero(np.subtract(*window.control_bounds()[::-1]) > 0))}
+            "controls": int(np.count_nonzero(hi > lo))}
 
 
 # ---------------------------------------------------------------------------------------------

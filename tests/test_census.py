@@ -258,3 +258,30 @@ def test_a_scheduler_that_does_not_answer_is_a_clear_error(tmp_path, capsys, mon
                  "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "c.nc")])
     assert code == 2
     assert "--scheduler tcp://127.0.0.1:9: no Dask scheduler answered" in capsys.readouterr().err
+
+
+def test_ctrl_c_keeps_the_finished_windows_and_the_same_command_resumes(tmp_path, monkeypatch):
+    import minlp_track.exact as exact
+    from minlp_track import default_scenario
+    from minlp_track.exact import results
+
+    real_bb = exact.branch_and_bound
+    calls = []
+
+    def interrupted_second(window, *args, **kwargs):  # the B&B returns "interrupted" on Ctrl-C
+        calls.append(1)
+        res, trace = real_bb(window, *args, **kwargs)
+        if len(calls) == 2:
+            res = replace(res, termination=results.TerminationCondition.INTERRUPTED)
+        return res, trace
+
+    monkeypatch.setattr(exact, "branch_and_bound", interrupted_second)
+    out = tmp_path / "i.nc"
+    with pytest.raises(KeyboardInterrupt):
+        run_census(default_scenario(), default_scenario_text(), TINY, out)
+    saved = open_census(out)
+    assert int(saved["done"].values.sum()) == 1  # the first window, not the interrupted one
+    assert (saved["termination"].values.astype(str) != "interrupted").all()
+    monkeypatch.setattr(exact, "branch_and_bound", real_bb)
+    again = run_census(default_scenario(), default_scenario_text(), TINY, out)
+    assert int(again["done"].values.sum()) == 6
