@@ -91,6 +91,19 @@ def test_simulate_writes_json_plot_and_animation(tmp_path: Path, capsys):
     assert (tmp_path / "r.json").read_text() == first
 
 
+def test_the_aimed_planner_flies_simulate_and_experiment(tmp_path: Path, capsys):
+    import json
+
+    args = ["simulate", "--uavs", "2", "--steps", "2", "--seed", "4", "--evaluations", "200", "--quiet",
+            "--planner", "aimed", "--json", str(tmp_path / "a.json")]
+    assert main(args) == 0
+    assert "aimed" in json.loads((tmp_path / "a.json").read_text())["settings"]["planner"]
+    assert main(["experiment", "--uavs", "1", "--runs", "1", "--steps", "2", "--planner", "aimed",
+                 "--evaluations", "100", "--out", str(tmp_path / "e.nc")]) == 0
+    assert main(["simulate", "--planner", "aimed", "--exact-time-limit", "3", "--steps", "1"]) == 2
+    assert "--exact-time-limit: applies only with --planner scip or bnb" in capsys.readouterr().err
+
+
 def test_simulate_refuses_bad_arguments(capsys):
     assert main(["simulate", "--uavs", "9", "--steps", "1"]) == 2
     assert "--uavs 9: the scenario defines only 5 UAVs" in capsys.readouterr().err
