@@ -354,9 +354,10 @@ class AimedPlanner:
     2·U·H dimensions stops short. The objective is flat while a target stays out of sight, so a
     random start rarely finds the way to it. Hence:
 
-    1. *Starts.* The heuristic's warm start and loiter starts, its random starts, and
-       :func:`pursuit_plans` of every (UAV, target) at full and at half speed, all evaluated once;
-       the warm and loiter starts and the best of the others make the ``starts`` descents.
+    1. *Starts.* The heuristic's warm start and two loiter starts; the best ``aimed_starts`` of
+       the candidates :func:`pursuit_plans` (every UAV after every target, at the
+       ``speed_shares``) and :func:`steady_turn_plans`, each evaluated once (at most a quarter of
+       the joint budget); the heuristic's random starts for the rest of the ``starts``.
     2. *Joint descent.* The heuristic's lock-step Nelder–Mead from those starts, with
        ``1 - polish_share`` of the evaluation budget (the evaluations of step 1 included).
     3. *Polish per UAV.* For each UAV in turn (the owner first), a Nelder–Mead descent in its own
