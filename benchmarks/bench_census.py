@@ -17,6 +17,7 @@ import argparse
 import tempfile
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -58,7 +59,8 @@ def main(argv: Sequence[str] | None = None) -> list[tuple[str, float, int]]:
     rows: list[tuple[str, float, int]] = []
     reference = None
     with tempfile.TemporaryDirectory() as tmp:
-        run_census(sc, text, spec, Path(tmp) / "warm.nc")  # compile (or load) every kernel first
+        # compile (or load) every kernel first, on a one-step census of the same windows' kind
+        run_census(sc, text, replace(spec, runs=1, steps=1, every=1), Path(tmp) / "warm.nc")
         for k, (label, workers) in enumerate(configs):
             t0 = time.perf_counter()
             ds = run_census(sc, text, spec, Path(tmp) / f"c{k}.nc", workers=workers)

@@ -85,10 +85,11 @@ def _controls_figure(ds: Any) -> Any:
     return fig
 
 
-def worst_windows(ds: Any, count: int = WORST_WINDOWS) -> list[tuple[int, ...]]:
-    """Indices ``(h, uavs, run, step, owner)`` of the finished windows with the largest certified
-    gap of the flown planner, worst first."""
-    gap = np.where(ds["done"].values.astype(bool), ds["gap"].values[..., 0], -np.inf)
+def worst_windows(ds: Any, count: int = WORST_WINDOWS, by: str = "excess") -> list[tuple[int, ...]]:
+    """Indices ``(h, uavs, run, step, owner)`` of the finished windows where the flown planner is
+    worst by ``by`` — its proved excess (default: the plans proved poorest) or its certified gap
+    (the windows whose bound stays most open) — worst first."""
+    gap = np.where(ds["done"].values.astype(bool), ds[by].values[..., 0], -np.inf)
     gap = np.where(np.isnan(gap), -np.inf, gap)
     order = np.argsort(-gap, axis=None, kind="stable")[:count]
     return [tuple(int(i) for i in np.unravel_index(k, gap.shape)) for k in order
@@ -116,14 +117,18 @@ def _window_panel(ax: Any, scenario: Any, ds: Any, at: tuple[int, ...]) -> None:
     _draw_buildings(scenario, ax, None)
     n_u, n_h = window.n_uavs, window.horizon_steps
     plan = ds["plan_controls"].values[(*at, 0)][:n_u, :n_h]
-    best = ds["bnb_controls"].values[at][:n_u, :n_h]
+    names = [*(str(v) for v in ds["planner"].values), "branch and bound"]
+    values = np.where(ds["feasible"].values[at] == 1, ds["objective"].values[at], np.inf)
+    values = np.append(values, ds["bnb_objective"].values[at])
+    k = int(np.nanargmin(values))
+    best = (ds["plan_controls"].values[(*at, k)] if k < len(names) - 1 else ds["bnb_controls"].values[at])
     targets = window.predicted_xyz
     for j, name in enumerate(window.target_names):
         ax.plot(targets[j, :, 0], targets[j, :, 1], "-", color="0.2", lw=1.0, zorder=4)
         ax.text(targets[j, -1, 0] + 6, targets[j, -1, 1] + 6, name, fontsize=7, zorder=4)
-    _draw_plan(ax, window, plan, "C3", f"{ds['planner'].values[0]} plan")
-    if np.all(np.isfinite(best)):
-        _draw_plan(ax, window, best, "C2", "branch-and-bound plan")
+    _draw_plan(ax, window, plan, "C3", f"{names[0]} plan")
+    if k > 0 and np.all(np.isfinite(best[:n_u, :n_h])):
+        _draw_plan(ax, window, best[:n_u, :n_h], "C2", f"best plan found ({names[k]})")
     xy = np.array([u.xy_m for u in window.uavs])
     ax.plot(xy[:, 0], xy[:, 1], "k^", ms=6, zorder=7)
     span = np.concatenate([xy, targets.reshape(-1, 3)[:, :2]])
@@ -132,10 +137,10 @@ def _window_panel(ax: Any, scenario: Any, ds: Any, at: tuple[int, ...]) -> None:
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")
     h, c, r, s, o = at
-    gap = float(ds["gap"].values[(*at, 0)])
+    gap, excess = float(ds["gap"].values[(*at, 0)]), float(ds["excess"].values[(*at, 0)])
     ax.set_title(f"H = {int(ds['horizon'].values[h])}, run {r} of {int(ds['uavs'].values[c])} UAV(s), "
-                 f"step {int(ds['step'].values[s])}, UAV {o + 1}: {n_u} in window, gap "
-                 f"{100 * gap:.1f} %", fontsize=8)
+                 f"step {int(ds['step'].values[s])}, UAV {o + 1}: {n_u} in window;\n{names[0]} proved "
+                 f"{100 * excess:.1f} % above the best plan, certified gap {100 * gap:.1f} %", fontsize=8)
     ax.legend(fontsize=6, loc="best")
 
 
@@ -154,7 +159,8 @@ def _worst_figure(ds: Any) -> Any | None:
         _window_panel(ax, scenario, ds, at)
     for ax in axes.ravel()[len(worst):]:
         ax.set_visible(False)
-    fig.suptitle("The worst windows: plans (lines), the sight lines they get (dotted), predicted targets")
+    fig.suptitle(f"Where {ds['planner'].values[0]} is proved poorest: plans (lines), the sight lines they "
+                 "get (dotted), predicted targets")
     return fig
 
 
