@@ -31,7 +31,7 @@ def fly(planner: str, n_uavs: int, seed: int, steps: int) -> dict[str, Any]:
     """One run: the paper's metric ``(J, K+1)`` and the planning wall times."""
     from minlp_track import default_scenario
     from minlp_track.experiment import LARGE_DET_M4, paper_metric
-    from minlp_track.planning import make_planner
+    from minlp_track.planners import make_planner
     from minlp_track.simulation import simulate
 
     run = simulate(default_scenario(), n_uavs, steps, seed, make_planner(planner), random_starts=True)

@@ -54,7 +54,8 @@ from numpy.typing import NDArray
 from .dist import dask_client
 from .experiment import spawn_run_seeds
 from .fileio import atomic_path, remove_stale_temporaries
-from .planning import PLANNER_NAMES, PlanResult, make_planner
+from .planners import PLANNER_NAMES, make_planner
+from .planning import PlanResult
 from .scenario import Scenario, scenario_from_dict
 
 #: Attributes every census file carries.

@@ -14,7 +14,8 @@ import numpy as np
 
 from . import __version__
 from .errors import ScenarioError
-from .planning import EXACT_PLANNERS, PLANNER_NAMES
+from .planners import PLANNER_NAMES
+from .planning import EXACT_PLANNERS
 from .scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, Scenario, default_scenario, load_scenario
 from .status import SolutionStatus
 from .window import Window, WindowFileError
@@ -260,7 +261,7 @@ def _seed() -> Callable[[str], int]:
 def cmd_simulate(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from .planning import make_planner
+    from .planners import make_planner
     from .simulation import LoopOptions, check_contact_margin, simulate
 
     _distinct_paths({"--scenario": args.scenario},

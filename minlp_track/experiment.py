@@ -38,7 +38,7 @@ from numpy.typing import NDArray
 
 from .dist import dask_client
 from .fileio import atomic_path, remove_stale_temporaries
-from .planning import PLANNER_NAMES, make_planner
+from .planners import PLANNER_NAMES, make_planner
 from .scenario import Scenario, scenario_from_dict
 from .status import SolutionStatus
 

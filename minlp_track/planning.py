@@ -450,24 +450,5 @@ class AimedPlanner:
         return best, spent
 
 
-#: The planners the closed loop can fly, by the name ``--planner`` gives: the paper's heuristic,
-#: the aimed planner (:class:`AimedPlanner`), and the exact methods (SCIP, the branch and bound),
-#: each warm-started with the heuristic.
+#: The exact methods that can fly the closed loop (:class:`minlp_track.exact.ExactPlanner`).
 EXACT_PLANNERS = ("scip", "bnb")
-PLANNER_NAMES = ("heuristic", "aimed", *EXACT_PLANNERS)
-
-
-def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
-                 exact_time_limit_s: float = 10.0) -> Planner:
-    """The planner called ``name`` (:data:`PLANNER_NAMES`) with the heuristic's ``starts`` and
-    ``evaluations`` (per plan) and, for an exact method, its time limit per plan."""
-    if name not in PLANNER_NAMES:
-        raise ValueError(f"planner = {name!r}: must be one of {', '.join(PLANNER_NAMES)}")
-    heuristic = NelderMeadPlanner(starts=starts, max_evaluations=evaluations)
-    if name == "heuristic":
-        return heuristic
-    if name == "aimed":
-        return AimedPlanner(starts=starts, max_evaluations=evaluations)
-    from .exact.planner import ExactPlanner  # the exact layer sits above this module
-
-    return ExactPlanner(name, exact_time_limit_s, heuristic=heuristic)

@@ -14,10 +14,10 @@ from hypothesis import strategies as st
 
 from minlp_track.dynamics import rollout_arrays
 from minlp_track.objective import evaluate
+from minlp_track.planners import make_planner
 from minlp_track.planning import (
     AimedPlanner,
     NelderMeadPlanner,
-    make_planner,
     pursuit_plans,
     steady_turn_plans,
 )
