@@ -248,6 +248,34 @@ def _record(window: Any, plans: list[dict[str, Any]], bb: Any) -> dict[str, Any]
 # The file
 
 
+#: What each variable of a census file holds (also its ``description`` attribute in the file).
+VARIABLES = {
+    "done": "1 when the window is certified",
+    "error": "why the window (or its run) failed; empty otherwise",
+    "window_uavs": "UAVs in the window (the owner and its neighbours)",
+    "window_targets": "targets in the owner's fused picture",
+    "controls": "free controls of the window (speeds and heading changes not pinned)",
+    "no_information": "objective (1) of the window if no UAV measured anything",
+    "objective": "objective (1) of the planner's plan, by the window's evaluator",
+    "feasible": "1 when the evaluator accepts the planner's plan",
+    "plan_wall_s": "the planner's wall time for the window (s)",
+    "evaluations": "objective evaluations the planner spent",
+    "gap": "certified gap (objective - bound) / objective: an upper bound on the distance to the optimum",
+    "reducible_left": "(objective - bound) / (no_information - bound)",
+    "excess": "(objective - best plan any method found) / objective: a lower bound on the distance "
+              "to the optimum",
+    "plan_controls": "the planner's plan: speed (m/s) and heading change (rad) per window UAV and step",
+    "bnb_objective": "objective of the branch and bound's incumbent",
+    "bound": "the branch and bound's certified lower bound",
+    "termination": "why the branch and bound stopped",
+    "nodes": "boxes the branch and bound branched",
+    "bnb_wall_s": "the branch and bound's wall time, set-up included (s)",
+    "bnb_controls": "the branch and bound's incumbent plan",
+    "window_json": "the window as minlp-track window JSON (minlp_track.window.window_from_dict)",
+    "run_seed": "the run's seed",
+}
+
+
 def _empty_dataset(scenario: Scenario, scenario_toml: str, spec: CensusSpec) -> Any:
     import xarray as xr
 
@@ -302,6 +330,8 @@ def _empty_dataset(scenario: Scenario, scenario_toml: str, spec: CensusSpec) -> 
                            "objective of every plan found for the window (the true gap lies in "
                            "[excess, gap])"},
     )
+    for name, text in VARIABLES.items():
+        ds[name].attrs["description"] = text
     ds["run_seed"].attrs["note"] = "uint32 seed of each run, stored as float64 (NetCDF3 has no uint32)"
     ds["owner"].attrs["note"] = "index of the planning UAV in the run; slots >= the run's UAVs are unused"
     ds["slot"].attrs["note"] = "the window's UAVs, the owner first (the window's order)"

@@ -285,3 +285,9 @@ def test_ctrl_c_keeps_the_finished_windows_and_the_same_command_resumes(tmp_path
     monkeypatch.setattr(exact, "branch_and_bound", real_bb)
     again = run_census(default_scenario(), default_scenario_text(), TINY, out)
     assert int(again["done"].values.sum()) == 6
+
+
+def test_every_variable_of_the_file_says_what_it_holds(tiny_census):
+    ds = open_census(tiny_census)
+    assert set(ds.data_vars) == set(census_mod.VARIABLES)
+    assert all(ds[name].attrs.get("description") for name in ds.data_vars)
