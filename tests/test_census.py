@@ -291,3 +291,20 @@ def test_every_variable_of_the_file_says_what_it_holds(tiny_census):
     ds = open_census(tiny_census)
     assert set(ds.data_vars) == set(census_mod.VARIABLES)
     assert all(ds[name].attrs.get("description") for name in ds.data_vars)
+
+
+def test_several_horizons_a_time_limit_and_a_compared_planner(tmp_path, capsys):
+    out = tmp_path / "h.nc"
+    code = main(["census", "--uavs", "2", "--runs", "1", "--steps", "2", "--every", "1", "--horizon", "1,2",
+                 "--time-limit", "0.5", "--planner", "aimed", "--compare", "heuristic",
+                 "--evaluations", "200", "--out", str(out)])
+    assert code == 0
+    ds = open_census(out)
+    assert list(ds["horizon"].values) == [1, 2] and list(ds["planner"].values) == ["aimed", "heuristic"]
+    assert int(ds["done"].values.sum()) == 2 * 2 * 2  # horizons x steps x UAVs
+    stops = set(ds["termination"].values[ds["done"].values.astype(bool)])
+    assert stops <= {"optimal", "gap limit", "time limit"}
+    assert (ds["evaluations"].values[ds["done"].values.astype(bool)] <= 200).all()
+    table = capsys.readouterr().out
+    assert "| 1 | aimed | all | 4 |" in table and "| 2 | heuristic | all | 4 |" in table
+    assert main(["plot", str(out), "--out", str(tmp_path / "fig")]) == 0
