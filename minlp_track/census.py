@@ -593,8 +593,9 @@ def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, sp
 
 #: The gap thresholds of the summary table.
 GAP_LEVELS = (0.01, 0.05, 0.10)
-#: A plan counts as proved worse when another method found a plan this much better.
-EXCESS_LEVEL = 0.01
+#: The summary's thresholds of proved excess: a plan counts as proved worse by a level when
+#: another method found a plan at least that much better.
+EXCESS_LEVELS = (0.01, 0.05, 0.10, 0.50)
 
 
 @dataclass(frozen=True)
@@ -612,7 +613,7 @@ class CensusRow:
     within: tuple[float, ...]
     median_gap: float
     worst_gap: float
-    proved_worse: float
+    proved_worse: tuple[float, ...]
     worst_excess: float
     median_plan_ms: float
 
@@ -638,7 +639,8 @@ def census_summary(ds: Any) -> list[CensusRow]:
                     int(horizon), str(planner), n, int(sel.sum()), int(g.size - fin.size), within,
                     float(np.median(fin)) if fin.size else math.nan,
                     float(fin.max()) if fin.size else math.nan,
-                    float(np.mean(np.isfinite(e) & (e > EXCESS_LEVEL))) if e.size else math.nan,
+                    tuple(float(np.mean(~np.isfinite(e) | (e > lvl))) if e.size else math.nan
+                          for lvl in EXCESS_LEVELS),
                     float(fe.max()) if fe.size else math.nan,
                     float(np.median(t) * 1e3) if t.size else math.nan))
     return rows
@@ -651,9 +653,10 @@ def _pct(v: float) -> str:
 def census_table(ds: Any) -> str:
     """The summary as a Markdown table (the README's form)."""
     levels = " | ".join(f"≤ {100 * lvl:g} %" for lvl in GAP_LEVELS)
-    lines = [f"| H | planner | UAVs in window | windows | {levels} | median gap | worst gap | "
-             f"proved > {100 * EXCESS_LEVEL:g} % worse | worst proved | median plan time |",
-             "|---|---|---|---|" + "---|" * len(GAP_LEVELS) + "---|---|---|---|---|"]
+    worse = " | ".join(f"proved > {100 * lvl:g} % worse" for lvl in EXCESS_LEVELS)
+    lines = [f"| H | planner | UAVs in window | windows | certified {levels} | median gap | worst gap | "
+             f"{worse} | worst proved | median plan time |",
+             "|---|---|---|---|" + "---|" * (len(GAP_LEVELS) + len(EXCESS_LEVELS)) + "---|---|---|---|"]
     for r in census_summary(ds):
         if not r.windows:
             continue
@@ -661,8 +664,8 @@ def census_table(ds: Any) -> str:
         extra = f" ({r.no_plan} without a plan)" if r.no_plan else ""
         t = "-" if not math.isfinite(r.median_plan_ms) else f"{r.median_plan_ms:.0f} ms"
         lines.append(f"| {r.horizon} | {r.planner} | {r.window_uavs or 'all'} | {r.windows}{extra} | "
-                     f"{shares} | {_pct(r.median_gap)} | {_pct(r.worst_gap)} | {_pct(r.proved_worse)} | "
-                     f"{_pct(r.worst_excess)} | {t} |")
+                     f"{shares} | {_pct(r.median_gap)} | {_pct(r.worst_gap)} | "
+                     f"{' | '.join(_pct(v) for v in r.proved_worse)} | {_pct(r.worst_excess)} | {t} |")
     failed = int((ds["error"].values.astype(str) != "").sum())
     done = int(ds["done"].values.sum())
     lines.append("")

@@ -108,7 +108,7 @@ def test_the_summary_counts_shares_of_windows(tiny_census):
     assert total.worst_gap == pytest.approx(gaps.max())
     assert sum(r.windows for r in rows if r.window_uavs) == total.windows
     table = census_table(ds)
-    assert "| 2 | heuristic | all | 6 |" in table
+    assert "| 2 | heuristic | all | 6 |" in table and "proved > 50 % worse" in table
 
 
 def test_resuming_computes_nothing_again_and_another_spec_is_refused(tiny_census, tmp_path, monkeypatch):
