@@ -12,9 +12,11 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import io
+import math
 import re
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -60,22 +62,9 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
             model.write(str(tmp / f"{name}.{suffix}"), format=fmt,
                         io_options={"symbolic_solver_labels": True})
     window.save(window_file)
-    plan = NelderMeadPlanner().plan(window, np.random.default_rng(seed))
-    bound = information_bound(window)
-    # the exported model leaves out the window's closed-loop additions (arcs between samples, area,
-    # terminal loiter), so its dual bound must come from the same relaxation
-    as_exported = replace(window, area_m=None, terminal_loiter=False, arc_substeps=0)
-    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, plan.controls if plan.feasible else None)
-    primal, primal_source = (plan.objective, f"minlp-track nelder-mead (seed {seed}), re-checked") \
-        if plan.feasible else (None, "")
-    if bb.objective is not None and (primal is None or bb.objective < primal):
-        primal, primal_source = bb.objective, ("minlp-track branch and bound incumbent, re-checked "
-                                               "(without the closed-loop additions)")
-    dual, dual_source = bound.bound, "minlp-track information bound (certified)"
-    if bb.bound is not None and bb.bound > dual:
-        dual = bb.bound
-        dual_source = (f"minlp-track branch and bound on the controls (certified; {bb.termination} "
-                       f"after {bb.wall_s:.0f} s)")
+    found = _best_known(window, seed, time_limit_s, gap_tol)
+    primal, primal_source, point = found.primal, found.primal_source, found.point
+    dual, dual_source, dual_meta, bb = found.dual, found.dual_source, found.dual_meta, found.bb
     free = [v for v in model.component_data_objects(pyo.Var) if not v.fixed]
     row = {
         "instance": name, "sense": "min", "uavs": str(window.n_uavs), "targets": str(window.n_targets),
@@ -92,8 +81,18 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
         with table.open(newline="", encoding="utf-8") as fh:
             rows = list(csv.DictReader(fh))
     old = next((r for r in rows if r.get("instance") == name), None)
+    new_meta = _metadata(window, name, row, point, dual_meta)
+    meta = new_meta
     if old is not None and same_instance:
+        old_meta = _read_json(out / f"{name}{META_SUFFIX}")
+        if not (out / f"{name}{PLAN_SUFFIX}").is_file():
+            old = {**old, "primal": ""}  # a primal without its point cannot be re-checked: not kept
         row = merge_rows(old, row)
+        meta = _merge_metadata(old_meta, new_meta, row, old.get("date", ""))
+    if row["primal"] == new_meta["primal"]["value"] and primal is not None:
+        _write_json(out / f"{name}{PLAN_SUFFIX}", {"instance": name, "objective": primal, **point,
+                                                   "evaluated_on": RELAXATION})
+    _write_json(out / f"{name}{META_SUFFIX}", meta)
     rows = [r for r in rows if r.get("instance") != name]
     rows.append(row)
     rows.sort(key=lambda r: r["instance"])
@@ -103,9 +102,146 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     writer.writerows(rows)
     with atomic_path(table) as tmp:
         tmp.write_text(buf.getvalue(), encoding="utf-8")
+    with atomic_path(out / SOLU) as tmp:
+        tmp.write_text(solu_text(rows), encoding="utf-8")
     if bb.termination is TerminationCondition.INTERRUPTED:  # the row holds a valid bound; stop here
         raise KeyboardInterrupt
     return row
+
+
+@dataclass(frozen=True)
+class _Found:
+    """What one export found for its instance: the best primal (value, source, point) and the best
+    certified dual (value, source, solver record), and the branch and bound's row."""
+
+    primal: float | None
+    primal_source: str
+    point: dict[str, Any]
+    dual: float
+    dual_source: str
+    dual_meta: dict[str, Any]
+    bb: Any
+
+
+def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float) -> _Found:
+    """The heuristic, the information bound and the branch and bound on the exported relaxation."""
+    planner = NelderMeadPlanner()
+    plan = planner.plan(window, np.random.default_rng(seed))
+    bound = information_bound(window)
+    as_exported = exported_relaxation(window)
+    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, plan.controls if plan.feasible else None)
+    primal, primal_source = (plan.objective, f"minlp-track nelder-mead (seed {seed}), re-checked") \
+        if plan.feasible else (None, "")
+    point = {"controls": plan.controls.tolist(), "solver": "minlp-track nelder-mead",
+             "settings": f"{planner.starts} starts, {planner.max_evaluations} evaluations, seed {seed}",
+             "time_s": round(plan.wall_s, 3)}
+    if bb.objective is not None and bb.controls is not None and (primal is None or bb.objective < primal):
+        primal, primal_source = bb.objective, ("minlp-track branch and bound incumbent, re-checked "
+                                               "(without the closed-loop additions)")
+        point = {"controls": np.asarray(bb.controls).tolist(), "solver": "minlp-track branch and bound",
+                 "settings": f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}",
+                 "time_s": round(bb.wall_s, 3)}
+    dual, dual_source = bound.bound, "minlp-track information bound (certified)"
+    dual_meta = {"solver": "minlp-track information bound", "settings": "", "time_s": round(bound.wall_s, 3)}
+    if bb.bound is not None and bb.bound > dual:
+        dual = bb.bound
+        dual_source = (f"minlp-track branch and bound on the controls (certified; {bb.termination} "
+                       f"after {bb.wall_s:.0f} s)")
+        dual_meta = {"solver": "minlp-track branch and bound on the controls",
+                     "settings": f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}; "
+                                 f"{bb.nodes} boxes, {bb.termination}", "time_s": round(bb.wall_s, 3)}
+    return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb)
+
+
+#: Beside each instance: the primal point (controls) and the instance's metadata.
+PLAN_SUFFIX, META_SUFFIX = ".plan.json", ".meta.json"
+#: The MINLPLib-style summary of the library's table.
+SOLU = "instances.solu"
+#: ``=opt=`` when the certified gap (primal − dual) / |primal| is at most this (the export's default
+#: gap tolerance of the branch and bound).
+OPT_GAP = 1e-4
+#: What the primal points are evaluated on: the exported model (module docstring).
+RELAXATION = ("the window without its closed-loop additions: arc_substeps 0, area_m None, "
+              "terminal_loiter false (minlp_track.export.exported_relaxation)")
+
+
+def exported_relaxation(window: Window) -> Window:
+    """The window the exported model is: without the closed-loop additions (arcs between samples,
+    area, terminal loiter), which the literal MINLP (1)–(30) does not have. Its dual bounds and
+    primal points belong to this window."""
+    return replace(window, area_m=None, terminal_loiter=False, arc_substeps=0)
+
+
+def solu_text(rows: list[dict[str, str]]) -> str:
+    """The table as a MINLPLib ``.solu`` file: ``=opt=`` (certified within :data:`OPT_GAP`),
+    else ``=best=`` (best known primal) and ``=bestdual=`` (best known certified dual), and
+    ``=inf=`` for an instance proved infeasible (a dual of ``inf``)."""
+    lines = []
+    for r in sorted(rows, key=lambda r: r["instance"]):
+        name, primal, dual = r["instance"], _value(r.get("primal")), _value(r.get("dual"))
+        if dual is not None and math.isinf(dual) and dual > 0:
+            lines.append(f"=inf=      {name}")
+        elif primal is not None and dual is not None and (primal - dual) <= OPT_GAP * abs(primal):
+            lines.append(f"=opt=      {name:<40} {r['primal']}")
+        else:
+            if primal is not None:
+                lines.append(f"=best=     {name:<40} {r['primal']}")
+            if dual is not None:
+                lines.append(f"=bestdual= {name:<40} {r['dual']}")
+    return "\n".join(lines) + "\n"
+
+
+def _metadata(window: Window, name: str, row: dict[str, str], point: dict[str, Any],
+              dual: dict[str, Any]) -> dict[str, Any]:
+    """An instance's metadata, MINLPLib style: where it comes from, what it is, and who gave
+    each bound with which settings and time."""
+    return {
+        "instance": name,
+        "source": f"minlp-track export: planning window of {window.meta.get('owner', 'UAV 1')} at step "
+                  f"{window.step} of a closed-loop run, scenario {window.meta.get('scenario', '-')}",
+        "application": "cooperative UAV tracking of ground targets among buildings: one receding-horizon "
+                       "planning window (the paper's MINLP (1)-(30))",
+        "problem_type": "nonconvex MINLP (binary line-of-sight and building-face indicators; "
+                        "determinants of Kalman covariances in the objective)",
+        "size": {k: int(row[k]) for k in ("uavs", "targets", "horizon_steps", "binaries", "variables",
+                                          "constraints")},
+        "date": row["date"],
+        "primal": {"value": row["primal"], "source": row["primal_source"], "date": row["date"],
+                   **{k: point[k] for k in ("solver", "settings", "time_s")}},
+        "dual": {"value": row["dual"], "source": row["dual_source"], "date": row["date"], **dual},
+        "evaluated_on": RELAXATION,
+    }
+
+
+def _merge_metadata(old: dict[str, Any] | None, new: dict[str, Any], row: dict[str, str],
+                    old_date: str) -> dict[str, Any]:
+    """``new`` with each bound's record taken from ``old`` where the merged row kept the old bound
+    (from the old table row, dated ``old_date``, when there is no older metadata)."""
+    out = dict(new)
+    for side in ("primal", "dual"):
+        kept_old = row[side] != new[side]["value"]
+        if old is not None and kept_old and old.get(side, {}).get("value") == row[side]:
+            out[side] = old[side]
+        elif kept_old:  # kept from a table row without metadata
+            out[side] = {"value": row[side], "source": row[f"{side}_source"], "date": old_date}
+    return out
+
+
+def _read_json(path: Path) -> dict[str, Any] | None:
+    import json
+
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def _write_json(path: Path, data: dict[str, Any]) -> None:
+    import json
+
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
 
 
 _NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")
