@@ -4,7 +4,9 @@ So that any MINLP solver (BARON, Couenne, SCIP, Octeract, …) can be run on exa
 problems: each instance is the literal model of :mod:`minlp_track.exact.formulations.pyomo_literal`,
 written by Pyomo with symbolic names (equation numbers in the constraint names), beside the
 window's JSON. ``bounds.csv`` lists, MINLPLib-style, the best known primal value (a plan
-re-checked by the evaluator) and the best known certified dual bound, each with its source.
+re-checked by the evaluator) and the best known certified dual bound, each with its source;
+``instances.solu`` sums it up in MINLPLib's form, and beside each instance its primal point and
+its metadata (who gave each bound, with which settings, in what time) are kept.
 """
 
 from __future__ import annotations
@@ -36,8 +38,9 @@ COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", 
 
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
                   time_limit_s: float = 60.0, gap_tol: float = 1e-4) -> dict[str, str]:
-    """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms`` and
-    ``name.window.json`` into ``out_dir`` and update its ``bounds.csv`` row. Returns the table row.
+    """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms``, ``name.window.json``,
+    the primal point ``name.plan.json`` and the metadata ``name.meta.json`` into ``out_dir``, and
+    update its ``bounds.csv`` row and ``instances.solu`` (:func:`solu_text`). Returns the table row.
 
     A better known bound is never replaced by a worse one: when the table already has a row for
     the same instance (the same window, compared through its JSON), the row keeps the lower
