@@ -160,7 +160,7 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float) 
 PLAN_SUFFIX, META_SUFFIX = ".plan.json", ".meta.json"
 #: The MINLPLib-style summary of the library's table.
 SOLU = "instances.solu"
-#: ``=opt=`` when the certified gap (primal − dual) / |primal| is at most this (the export's default
+#: ``=opt=`` when the certified gap ``(primal - dual) / abs(primal)`` is at most this (the export's default
 #: gap tolerance of the branch and bound).
 OPT_GAP = 1e-4
 #: What the primal points are evaluated on: the exported model (module docstring).
