@@ -406,7 +406,7 @@ class _Recorder:
     total: int
     last_save: float = -math.inf
 
-    def window(self, key: Key, flown: dict[str, Any], window_dict: dict[str, Any],
+    def window(self, key: Key, window_dict: dict[str, Any],
                res: dict[str, Any] | None, err: str) -> None:
         ds, at = self.ds, key
         ds["window_json"].values[at] = json.dumps(window_dict, separators=(",", ":"))
@@ -545,7 +545,7 @@ def _serial(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, spe
                 res = census_window(item["window"], text, seed, item["plan"])
             except Exception as exc:
                 err = _failure(exc)
-            rec.window(key, item["plan"], item["window"], res, err)
+            rec.window(key, item["window"], res, err)
 
 
 def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, spec: CensusSpec,
@@ -584,7 +584,7 @@ def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, sp
                     res = fut.result()
                 except Exception as exc:
                     err = f"{type(exc).__name__}: {exc}"
-                rec.window(key, item["plan"], item["window"], res, err)
+                rec.window(key, item["window"], res, err)
 
 
 # ---------------------------------------------------------------------------------------------
