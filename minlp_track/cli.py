@@ -36,6 +36,15 @@ def _scenario(path: str | None) -> Scenario:
     return default_scenario() if path is None else load_scenario(path)
 
 
+def _scenario_with_text(path: str | None) -> tuple[Scenario, str]:
+    """The scenario and its TOML text (the sweeps store the text in their files to resume)."""
+    from .scenario import default_scenario_text
+
+    if path is None:
+        return default_scenario(), default_scenario_text()
+    return load_scenario(path), Path(path).read_text(encoding="utf-8")
+
+
 def _output_path(value: str, option: str, suffixes: tuple[str, ...] = ()) -> Path:
     """An output file checked before any work starts: its folder exists and is writable, it is
     not a folder, and its extension is one of ``suffixes`` (any, if empty)."""
@@ -475,15 +484,9 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from .experiment import ExperimentSpec, run_experiment
-    from .scenario import default_scenario_text
-
     _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
     exact_time_limit_s = _exact_time_limit(args)
-    if args.scenario is not None:
-        sc = load_scenario(args.scenario)
-        text = Path(args.scenario).read_text(encoding="utf-8")
-    else:
-        text, sc = default_scenario_text(), default_scenario()
+    sc, text = _scenario_with_text(args.scenario)
     out = _output_path(args.out, "--out", (".nc",))
     try:
         steps = args.steps if args.steps is not None else sc.time.run_steps
@@ -574,14 +577,8 @@ def cmd_census(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from .census import run_census
-    from .scenario import default_scenario_text
-
     _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
-    if args.scenario is not None:
-        sc = load_scenario(args.scenario)
-        text = Path(args.scenario).read_text(encoding="utf-8")
-    else:
-        text, sc = default_scenario_text(), default_scenario()
+    sc, text = _scenario_with_text(args.scenario)
     out = _output_path(args.out, "--out", (".nc",))
     spec = _census_spec(args, sc)
     total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
@@ -639,6 +636,25 @@ def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
     p.add_argument("--window", metavar="FILE.json", help=f"{verb} this saved window instead")
 
 
+def _planner_budget_arguments(p: argparse.ArgumentParser) -> None:
+    """What every planner flown or compared gets: the heuristic's starts and evaluations per plan,
+    and an exact planner's time limit per plan (``simulate``, ``experiment``, ``census``)."""
+    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
+                   help="Nelder-Mead starts per plan")
+    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
+                   help="evaluation budget per plan")
+    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
+                   help=f"time limit per plan of a planner scip / bnb (default {EXACT_TIME_LIMIT_S:g} s)")
+
+
+def _dask_arguments(p: argparse.ArgumentParser) -> None:
+    """Where a sweep's tasks run (:mod:`minlp_track.dist`): ``--workers`` or ``--scheduler``."""
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_int_at_least("--workers", 1),
+                       help="local Dask cluster of N worker processes")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://host:port")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="minlp-track",
@@ -661,15 +677,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--horizon", type=_horizon(),
                    help="planning horizon H (default: scenario)")
     p.add_argument("--random-starts", action="store_true", help="random UAV starts from the seed")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
-                   help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
-                   help="evaluation budget per plan")
     p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic",
-                   help="scip / bnb: SCIP or the branch and bound on the controls (to a 1 %% gap), "
-                        "warm-started with the heuristic, the better plan flown")
-    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
-                   help="time limit per plan of --planner scip / bnb (default 10 s)")
+                   help="aimed: the aimed planner; scip / bnb: SCIP or the branch and bound on the "
+                        "controls (to a 1 %% gap), warm-started with the heuristic, the better plan flown")
+    _planner_budget_arguments(p)
     p.add_argument("--plot", metavar="FILE.png", help="paths and min |Sigma| per target")
     p.add_argument("--animate", metavar="FILE.gif", help="animation of the run")
     p.add_argument("--json", metavar="FILE", help="the run's numbers as JSON")
@@ -733,17 +744,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_seed(), default=0, help="root seed (default 0)")
     p.add_argument("--scenario", metavar="PATH", help="scenario TOML (default: built-in Fig. 2)")
     p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
-                   help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
-                   help="evaluation budget per plan")
-    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
-                   help="s per plan (--planner scip / bnb)")
+    _planner_budget_arguments(p)
     p.add_argument("--horizon", type=_horizon(), help="horizon H (default: scenario)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=_int_at_least("--workers", 1),
-                       help="local Dask cluster of N workers")
-    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
+    _dask_arguments(p)
     p.add_argument("--out", required=True, metavar="results.nc", help="results file (resumed if it exists)")
     p.set_defaults(func=cmd_experiment)
 
@@ -769,19 +772,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic", help="the planner flown")
     p.add_argument("--compare", type=_planner_list, default=None,
                    help="planners also run on the same windows, e.g. heuristic (comma-separated)")
-    p.add_argument("--starts", type=_int_at_least("--starts", 1, 10_000), default=8,
-                   help="Nelder-Mead starts per plan")
-    p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
-                   help="evaluation budget per plan")
-    p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
-                   help="s per plan of a planner scip / bnb (default 10 s)")
+    _planner_budget_arguments(p)
     p.add_argument("--save-above", type=_checked_number("--save-above", lambda v: v >= 0, "must be >= 0"),
                    default=0.05, help="save windows whose certified gap exceeds this (default 0.05) "
                                       "as JSON in <out>.windows/")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=_int_at_least("--workers", 1),
-                       help="local Dask cluster of N worker processes")
-    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://host:port")
+    _dask_arguments(p)
     p.add_argument("--out", required=True, metavar="census.nc", help="census file (resumed if it exists)")
     p.set_defaults(func=cmd_census)
 
