@@ -16,7 +16,8 @@ UAV has detected j the value is NaN (not part of an average).
 
 Other metrics, per run and step, over the targets some UAV holds (the UAV with the smallest
 determinant for each target): position RMSE (m), mean position NEES (2 degrees of freedom), and
-OSPA (c = 100 m, p = 2) between each UAV's picture and the truth, averaged over the UAVs.
+OSPA and GOSPA (α = 2; c = 100 m, p = 2; :mod:`minlp_track.metrics`) between each UAV's picture
+and the truth, averaged over the UAVs.
 
 Seeds: one ``SeedSequence(seed)`` spawns one child per (UAVs, run) in a fixed order; a run's seed
 is drawn from its child and stored in the file, so any run can be repeated alone.
@@ -38,6 +39,7 @@ from numpy.typing import NDArray
 
 from .dist import dask_client
 from .fileio import atomic_path, remove_stale_temporaries
+from .metrics import gospa, ospa
 from .planners import PLANNER_NAMES, make_planner
 from .scenario import Scenario, scenario_from_dict
 from .status import SolutionStatus
@@ -102,20 +104,6 @@ def paper_metric(det_uav: NDArray[np.float64], large_det: float) -> NDArray[np.f
     return np.where(np.isinf(out), np.nan, out)
 
 
-def _ospa(est: NDArray[np.float64], truth: NDArray[np.float64], c: float = 100.0, p: float = 2.0) -> float:
-    from scipy.optimize import linear_sum_assignment
-
-    m, n = len(est), len(truth)
-    if m == 0 and n == 0:
-        return 0.0
-    if m == 0 or n == 0:
-        return c
-    d = np.minimum(np.linalg.norm(est[:, None] - truth[None], axis=-1), c) ** p
-    rows, cols = linear_sum_assignment(d)
-    total = d[rows, cols].sum() + c**p * abs(m - n)
-    return float((total / max(m, n)) ** (1.0 / p))
-
-
 def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[str, Any]:
     """One closed-loop run of the experiment, as plain arrays (picklable: runs on Dask workers)."""
     import tomllib
@@ -130,7 +118,8 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
     metric = paper_metric(run.det_uav, spec.large_det_m4)
     n_j, n_k = metric.shape
     best = np.where(np.isnan(run.det_uav), np.inf, run.det_uav).argmin(axis=0)  # (J, K+1)
-    rmse, nees, ospa = np.full(n_k, np.nan), np.full(n_k, np.nan), np.zeros(n_k)
+    rmse, nees = np.full(n_k, np.nan), np.full(n_k, np.nan)
+    ospa_m, gospa_m = np.zeros(n_k), np.zeros(n_k)
     for k in range(n_k):
         errs, ne = [], []
         for j in range(n_j):
@@ -142,17 +131,18 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
             ne.append(float(e @ np.linalg.solve(run.track_cov_xy[u, j, k], e)))
         if errs:
             rmse[k], nees[k] = math.sqrt(np.mean(errs)), float(np.mean(ne))
-        per_uav = []
+        per_uav, per_uav_g = [], []
         for u in range(n_uavs):
             have = ~np.isnan(run.track_xy_m[u, :, k, 0])
-            per_uav.append(_ospa(run.track_xy_m[u, have, k], run.target_xy_m[:, k]))
-        ospa[k] = float(np.mean(per_uav))
+            per_uav.append(ospa(run.track_xy_m[u, have, k], run.target_xy_m[:, k]))
+            per_uav_g.append(gospa(run.track_xy_m[u, have, k], run.target_xy_m[:, k]))
+        ospa_m[k], gospa_m[k] = float(np.mean(per_uav)), float(np.mean(per_uav_g))
     held: NDArray[np.bool_] = np.asarray(np.any(~np.isnan(run.det_uav), axis=0))  # (J, K+1)
     pick = np.clip(best, 0, n_uavs - 1)  # the smallest-determinant UAV per (target, step)
     jj, kk = np.meshgrid(np.arange(n_j), np.arange(n_k), indexing="ij")
     best_xy = np.where(held[..., None], run.track_xy_m[pick, jj, kk], np.nan)
     best_cov = np.where(held[..., None, None], run.track_cov_xy[pick, jj, kk], np.nan)
-    return {"min_det": metric, "rmse_m": rmse, "nees": nees, "ospa_m": ospa,
+    return {"min_det": metric, "rmse_m": rmse, "nees": nees, "ospa_m": ospa_m, "gospa_m": gospa_m,
             "measured": run.measured.astype(np.int8), "best_track_xy_m": best_xy,
             "best_track_cov_m2": best_cov,
             "uav_xy_m": run.uav_xy_m, "target_xy_m": run.target_xy_m,
@@ -184,6 +174,7 @@ def _empty_dataset(scenario: Scenario, scenario_toml: str, spec: ExperimentSpec)
             "rmse_m": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
             "nees": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
             "ospa_m": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
+            "gospa_m": (("uavs", "run", "step"), np.full((cases, runs, n_k), nan)),
             "uav_xy_m": (("uavs", "run", "uav", "step", "xy"), np.full((cases, runs, n_slot, n_k, 2), nan)),
             "measured": (("uavs", "run", "uav", "target", "step"),
                          np.zeros((cases, runs, n_slot, n_j, n_k), dtype=np.int8)),
@@ -236,7 +227,14 @@ def _open_results(path: Path) -> Any:
     if missing:
         raise ValueError(f"{path}: a NetCDF file, but not one of minlp-track experiment (no "
                          f"{', '.join(missing)} attribute)")
+    if "gospa_m" not in ds and "ospa_m" in ds:  # written before GOSPA was recorded: its runs lack it
+        ds["gospa_m"] = xr_like_nan(ds["ospa_m"])
     return ds
+
+
+def xr_like_nan(template: Any) -> Any:
+    """A NaN-filled variable of ``template``'s dims and shape."""
+    return template.copy(data=np.full(template.shape, np.nan))
 
 
 def check_results_file(path: str | Path) -> None:
@@ -283,7 +281,7 @@ def run_experiment(
         else:
             n = spec.uav_counts[c]
             ds["min_det"].values[c, r] = res["min_det"]
-            for name in ("rmse_m", "nees", "ospa_m"):
+            for name in ("rmse_m", "nees", "ospa_m", "gospa_m"):
                 ds[name].values[c, r] = res[name]
             ds["uav_xy_m"].values[c, r, :n] = res["uav_xy_m"]
             ds["measured"].values[c, r, :n] = res["measured"]

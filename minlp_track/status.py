@@ -13,7 +13,8 @@ Two enumerations keep *why a method stopped* apart from *what came back*, as Pyo
 
 Both are :class:`enum.StrEnum`, so tables and JSON keep their words. What a backend says is
 mapped by one table per backend (:data:`SCIP_TERMINATION`, :data:`IPOPT_TERMINATION`,
-:data:`BONMIN_TERMINATION`); a word a table lacks maps to ``unknown`` (:func:`termination_from`)
+:data:`BONMIN_TERMINATION`,
+:data:`MAINGO_TERMINATION`); a word a table lacks maps to ``unknown`` (:func:`termination_from`)
 and the drivers keep the backend's own word in their message. Our own methods (the branch and
 bound, the heuristic, the information bound) emit the enumerations directly;
 :data:`BACKEND_TERMINATIONS` lists what each backend can report.
@@ -111,11 +112,20 @@ BONMIN_TERMINATION: Mapping[str, TerminationCondition] = {
     "USER_INTERRUPT": T.INTERRUPTED, "MINLP_ERROR": T.ERROR, "CONTINUOUS_UNBOUNDED": T.ERROR,
 }
 
+#: MAiNGO's return codes (``maingopy.RETCODE`` names) → termination. ``FEASIBLE_POINT`` and
+#: ``NO_FEASIBLE_POINT_FOUND`` say only that optimality was not proved; which limit stopped it is
+#: read off the run (:func:`minlp_track.exact.maingo.solve_maingo`), so they are not in the table.
+MAINGO_TERMINATION: Mapping[str, TerminationCondition] = {
+    "GLOBALLY_OPTIMAL": T.OPTIMAL, "INFEASIBLE": T.INFEASIBLE,
+}
+
 #: What each backend can report (ours emit the enumeration directly).
 BACKEND_TERMINATIONS: Mapping[str, frozenset[TerminationCondition]] = {
     "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "ipopt": frozenset(IPOPT_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "bonmin": frozenset(BONMIN_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
+    "maingo": frozenset(MAINGO_TERMINATION.values()) | {T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
+                                                        T.ERROR, T.UNKNOWN},
     "branch and bound": frozenset({T.OPTIMAL, T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
                                    T.MEMORY_LIMIT, T.INTERRUPTED, T.INFEASIBLE}),
     "heuristic": frozenset({T.EVALUATION_LIMIT}),

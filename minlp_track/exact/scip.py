@@ -76,11 +76,13 @@ def _add_warm_start(solver: Any, model: Any) -> None:
 
 def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
                warm_start: NDArray[np.float64] | None = None, tight: bool = True,
-               heartbeat: Callable[[float], None] | None = None) -> MethodResult:
+               heartbeat: Callable[[float], None] | None = None,
+               covariance: str = "inverse") -> MethodResult:
     """Solve the window's MINLP (1)–(30) globally with SCIP (through Pyomo).
 
     ``tight`` uses the tightened formulation (same optimum, see
-    :func:`minlp_track.exact.formulations.pyomo_literal.tighten`), otherwise the literal one.
+    :func:`minlp_track.exact.formulations.pyomo_literal.tighten`), otherwise the literal one;
+    ``covariance`` chooses the update's form (``FormulationOptions.covariance``).
     ``warm_start`` (controls ``(U, H, 2)``, e.g. the heuristic's plan) is completed to a full
     solution and handed to SCIP before it starts. ``settings`` are SCIP parameters (default:
     :func:`~minlp_track.exact.options.read_scip_settings`, i.e. the packaged ``scip.set``).
@@ -100,28 +102,32 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
         check_scip_settings(settings)
 
     def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(_name(tight), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None,
-                            False, wall_s, None, "SCIP", f"killed after {hard_s:.1f} s: building the model "
-                            f"and solving it did not stop at the time limit of {time_limit_s:g} s")
+        return MethodResult(_name(tight, covariance), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE,
+                            None, None, False, wall_s, None, "SCIP",
+                            f"killed after {hard_s:.1f} s: building the model and solving it did not "
+                            f"stop at the time limit of {time_limit_s:g} s")
 
     return run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
-                       tight, heartbeat=heartbeat)
+                       tight, covariance, heartbeat=heartbeat)
 
 
-def _name(tight: bool) -> str:
-    return "SCIP (tightened MINLP)" if tight else "SCIP (literal MINLP)"
+def _name(tight: bool, covariance: str = "inverse") -> str:
+    form = "tightened MINLP" if tight else "literal MINLP"
+    return f"SCIP ({form})" if covariance == "inverse" else f"SCIP ({form}, {covariance} update)"
 
 
 def _solve_scip_here(window: Window, time_limit_s: float, settings: dict[str, Any] | None,
-                     warm_start: NDArray[np.float64] | None, tight: bool) -> MethodResult:
+                     warm_start: NDArray[np.float64] | None, tight: bool,
+                     covariance: str = "inverse") -> MethodResult:
     """:func:`solve_scip` in this process (no hard limit)."""
     from .formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
     solver = _scip_solver()
     t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode, tight=tight)
+    opt = FormulationOptions(los=window.los_mode, tight=tight,
+                             covariance=covariance)  # type: ignore[arg-type]
     model = build_model(window, opt)
-    name = _name(tight)
+    name = _name(tight, covariance)
     if warm_start is not None:
         assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
         _add_warm_start(solver, model)

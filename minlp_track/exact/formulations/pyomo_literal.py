@@ -69,6 +69,17 @@ class FormulationOptions:
     los: Literal["segment", "line"] = "segment"
     heading: Literal["unwrapped", "literal"] = "unwrapped"
     tight: bool = False  # add the valid tightenings of tighten() (same optimum)
+    #: ``"inverse"``: the update as bilinear inverse equations (Σ⁻Y⁻ = I, Σ⁺Y⁺ = I; the literal
+    #: form, no division); ``"explicit"``: Σ⁺ as an explicit rational expression of Σ⁻ and the fused
+    #: information through one 2 × 2 division per target and step (:func:`_explicit_update`).
+    covariance: Literal["inverse", "explicit"] = "inverse"
+
+    def __post_init__(self) -> None:
+        for name, allowed in (("los", ("segment", "line")), ("heading", ("unwrapped", "literal")),
+                              ("covariance", ("inverse", "explicit"))):
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"FormulationOptions.{name}: {getattr(self, name)!r}, expected one of "
+                                 f"{', '.join(allowed)}")
 
 
 def _reachable_boxes(window: Window) -> np.ndarray:
@@ -112,7 +123,10 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     _line_of_sight_15_25(m, window, opt, boxes)
     _comms(m, window, boxes)
     _selection_10(m, window, boxes)
-    _covariance_block(m, window)
+    if opt.covariance == "explicit":
+        _explicit_covariance_block(m, window)
+    else:
+        _covariance_block(m, window)
     _objective_1(m, window)
     m.no_information_objective = no_information_objective(window)
     if opt.tight:
@@ -396,6 +410,81 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     _prediction_13(m, window)
     _measurement_lift(m, window)
     _update_10_14(m, window)
+
+
+def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""Σ⁺ per target and sample as variables ``Sp`` (bounded and symmetric as in the inverse form)
+    with the measurement information lifted as there (:func:`_measurement_lift`), and the update
+    written out (``c10_14_explicit``): no Σ⁻ or Y variables, one division per target and step.
+
+    With :math:`P = H\Sigma^-H^\top` (the position block of the prior) and :math:`F` the fused
+    information (10), the information-form update :math:`\Sigma^+ = (Y^- + H^\top F H)^{-1}`
+    equals (push-through identity, valid for every :math:`F \succeq 0`, :math:`F = 0` included)
+
+    .. math:: \Sigma^+ = \Sigma^- - \Sigma^- H^\top K H \Sigma^-, \qquad
+              K = (I + F P)^{-1} F,
+
+    a 2 × 2 inverse whose determinant :math:`\det(I + FP) = 1 + \operatorname{tr}(FP) +
+    \det F \det P \ge 1` never vanishes; it is the variable ``K_den`` (bounded below by 1, above
+    through the bounds of :math:`F` and :math:`P`), so a relaxation never divides by a range
+    containing zero. ``Sm_expr`` (Σ⁻, linear in the previous Σ⁺) and
+    ``K_expr`` are named expressions, so a solver that reads the model as a DAG (MAiNGO) shares
+    them."""
+    phi, qd = window.transition
+    _, post_max = _no_information_covariances(window)
+    idx = pyo.RangeSet(0, 3)
+    m.A = idx
+    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(post_max))
+    m.c13_symmetry = pyo.ConstraintList()
+    for j in m.J:
+        for k in m.T1:
+            for r in range(4):
+                for c in range(r + 1, 4):
+                    m.c13_symmetry.add(m.Sp[j, k, r, c] == m.Sp[j, k, c, r])
+
+    def prior(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
+        if k == 1:
+            base = np.asarray(window.track_cov[j])
+            return float((phi @ base @ phi.T + qd)[r, c])
+        return sum(float(phi[r, a] * phi[c, b]) * mdl.Sp[j, k - 1, a, b]
+                   for a in range(4) for b in range(4) if phi[r, a] * phi[c, b] != 0.0) + float(qd[r, c])
+
+    m.Sm_expr = pyo.Expression(m.J, m.T1, idx, idx, rule=prior)
+    _measurement_lift(m, window)
+    two = pyo.RangeSet(0, 1)
+    prior_max, _ = _no_information_covariances(window)
+
+    def shift(mdl: Any, j: int, k: int) -> list[list[Any]]:  # I + F P
+        f = _fused_information(mdl, window, j, k)
+        p = [[mdl.Sm_expr[j, k, a, b] for b in range(2)] for a in range(2)]
+        return [[(1.0 if a == b else 0.0) + f[a][0] * p[0][b] + f[a][1] * p[1][b] for b in range(2)]
+                for a in range(2)]
+
+    def det_bounds(_: Any, j: int, k: int) -> tuple[float, float]:
+        # det(I + FP) = 1 + tr(FP) + det F det P, with det F <= f00 f11 and det P <= p00 p11
+        fmax = [sum(max(abs(b) for b in m.W[a, k, j, i].bounds) for a in m.U) for i in range(3)]
+        pmax = prior_max[k - 1, j]
+        trace = fmax[0] * pmax[0, 0] + 2 * fmax[1] * abs(pmax[0, 1]) + fmax[2] * pmax[1, 1]
+        return 1.0, float(1.0 + trace + fmax[0] * fmax[2] * pmax[0, 0] * pmax[1, 1])
+
+    # the denominator as a variable bounded below by 1: a relaxation cannot let it reach zero
+    m.K_den = pyo.Var(m.J, m.T1, bounds=det_bounds)
+    m.K_den_expr = pyo.Expression(m.J, m.T1, rule=lambda mdl, j, k: (
+        lambda mm: mm[0][0] * mm[1][1] - mm[0][1] * mm[1][0])(shift(mdl, j, k)))
+    m.c10_14_denominator = pyo.Constraint(m.J, m.T1, rule=lambda mdl, j, k:
+                                          mdl.K_den[j, k] == mdl.K_den_expr[j, k])
+
+    def gain(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
+        f = _fused_information(mdl, window, j, k)
+        mm = shift(mdl, j, k)
+        adj = [[mm[1][1], -mm[0][1]], [-mm[1][0], mm[0][0]]]
+        return (adj[r][0] * f[0][c] + adj[r][1] * f[1][c]) / mdl.K_den[j, k]
+
+    m.K_expr = pyo.Expression(m.J, m.T1, two, two, rule=gain)
+    m.c10_14_explicit = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: (
+        pyo.Constraint.Skip if c < r else mdl.Sp[j, k, r, c] == mdl.Sm_expr[j, k, r, c] - sum(
+            mdl.Sm_expr[j, k, r, a] * mdl.K_expr[j, k, a, b] * mdl.Sm_expr[j, k, b, c]
+            for a in range(2) for b in range(2))))
 
 
 def _no_information_covariances(window: Window) -> tuple[np.ndarray, np.ndarray]:
@@ -687,8 +776,9 @@ def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) ->
             ym = np.linalg.inv(prior)
             for r in range(4):
                 for cc in range(4):
-                    _set(m.Sm[j, k, r, cc], prior[r, cc])
-                    _set(m.Ym[j, k, r, cc], ym[r, cc])
+                    if hasattr(m, "Sm"):  # the inverse form (the explicit one has expressions)
+                        _set(m.Sm[j, k, r, cc], prior[r, cc])
+                        _set(m.Ym[j, k, r, cc], ym[r, cc])
                     _set(m.Sp[j, k, r, cc], cov[k - 1, j, r, cc])
             prev = cov[k - 1, j]
     if hasattr(m, "D"):
@@ -696,6 +786,10 @@ def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) ->
             for k in m.T1:
                 c = cov[k - 1, j]
                 _set(m.D[j, k], c[0, 0] * c[1, 1] - c[0, 1] ** 2)
+    if hasattr(m, "K_den"):
+        for j in m.J:
+            for k in m.T1:
+                _set(m.K_den[j, k], pyo.value(m.K_den_expr[j, k]))
 
 
 def _set(var: Any, value: float) -> None:

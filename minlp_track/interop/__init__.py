@@ -1,0 +1,1 @@
+"""Interchange with the tracking field's own tools (optional extras)."""
