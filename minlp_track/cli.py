@@ -378,7 +378,7 @@ def cmd_gap(args: argparse.Namespace) -> int:
                          progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
                          scip_settings=settings if args.scip else None, casadi=args.casadi,
                          branch_bound=not args.no_branch_bound, gap_tol=gap_tol,
-                         node_limit=args.node_limit)
+                         node_limit=args.node_limit, maingo=args.maingo, gurobi=args.gurobi)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     if json_out is not None:  # the results first: nothing printed afterwards can lose them
@@ -452,13 +452,23 @@ def cmd_export(args: argparse.Namespace) -> int:
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
     _make_output_dir(out, "--out")
     try:
-        row = export_window(win, name, out, args.seed, args.time_limit)
+        solvers = tuple(s for s, on in (("scip", args.scip), ("maingo", args.maingo)) if on)
+        if args.maingo:
+            from .exact.maingo import maingo_available
+
+            if not maingo_available():
+                raise CliError("--maingo: MAiNGO is not available: install it with "
+                               "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
+        row = export_window(win, name, out, args.seed, args.time_limit, solvers=solvers)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
     print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "
           f"constraints; primal {row['primal'] or '-'}, certified dual {row['dual']} "
           f"(table: {out / 'bounds.csv'})")
+    for c in ("bnb", "scip", "maingo"):
+        if row.get(f"dual_{c}"):
+            print(f"  certified by {c}: {row[f'dual_{c}']}")
     return 0
 
 
@@ -719,6 +729,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-scip", action="store_true", help="do not run SCIP (the default; kept for scripts)")
     p.add_argument("--no-branch-bound", action="store_true",
                    help="do not run the branch and bound on the controls")
+    p.add_argument("--maingo", action="store_true",
+                   help="also MAiNGO, a second deterministic global solver, on the tightened MINLP "
+                        "(needs pip install 'minlp-track[maingo]')")
+    p.add_argument("--gurobi", action="store_true",
+                   help="also Gurobi (12+, pip install gurobipy) where the window fits its pip licence "
+                        "(200 variables); skipped with the reason otherwise")
     p.add_argument("--casadi", action="store_true",
                    help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
     p.add_argument("--scip-settings", metavar="FILE.set",
@@ -733,7 +749,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="directory, created if absent (default ./exported; the committed library is "
                         "models/instances, whose better known bounds are never replaced by worse ones)")
     p.add_argument("--time-limit", type=_positive_seconds("--time-limit"), default=60.0,
-                   help="branch and bound time for the table's certified dual bound, in s (default 60)")
+                   help="time of the branch and bound (and of SCIP and MAiNGO if asked for) for the "
+                        "table's certified dual bounds, in s each (default 60)")
+    p.add_argument("--scip", action="store_true", help="also SCIP: its bound in the table's dual_scip")
+    p.add_argument("--maingo", action="store_true",
+                   help="also MAiNGO (pip install 'minlp-track[maingo]'): its bound in dual_maingo")
     p.set_defaults(func=cmd_export)
 
     p = sub.add_parser("experiment", help="the paper's experiment: runs x UAV counts, results as NetCDF")

@@ -33,11 +33,16 @@ from .window import Window
 
 TABLE = "bounds.csv"
 COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", "variables",
-           "constraints", "primal", "primal_source", "dual", "dual_source", "date")
+           "constraints", "primal", "primal_source", "dual", "dual_source", "dual_bnb", "dual_scip",
+           "dual_maingo", "date")
+#: The certifiers whose bounds the table keeps side by side (``dual_<name>``; empty: not run, or no
+#: bound); ``dual`` is the best of them and of the information bound.
+CERTIFIERS = ("bnb", "scip", "maingo")
 
 
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
-                  time_limit_s: float = 60.0, gap_tol: float = 1e-4) -> dict[str, str]:
+                  time_limit_s: float = 60.0, gap_tol: float = 1e-4,
+                  solvers: tuple[str, ...] = ()) -> dict[str, str]:
     """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms``, ``name.window.json``,
     the primal point ``name.plan.json`` and the metadata ``name.meta.json`` into ``out_dir``, and
     update its ``bounds.csv`` row and ``instances.solu`` (:func:`solu_text`). Returns the table row.
@@ -47,9 +52,14 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     primal and the higher dual of the two, each with its source (:func:`merge_rows`). A row of a
     different window under the same name is replaced.
 
-    The primal value is the better of the heuristic's plan and the branch and bound's incumbent
-    (both re-checked by the evaluator); the dual is the best certified bound of the information
-    bound and the branch and bound (run for ``time_limit_s`` or to ``gap_tol``)."""
+    The primal value is the best of the heuristic's plan and the incumbents of the branch and bound
+    and of ``solvers`` (``"scip"``, ``"maingo"``; each re-checked by the evaluator); the dual is
+    the best certified bound of the information bound, the branch and bound (run for
+    ``time_limit_s`` or to ``gap_tol``) and ``solvers`` (each given ``time_limit_s``), each
+    certifier's own bound kept in its ``dual_<name>`` column and in the metadata's ``duals``."""
+    unknown = [s for s in solvers if s not in CERTIFIERS[1:]]
+    if unknown:
+        raise ValueError(f"solvers: {unknown!r}; the export runs {', '.join(CERTIFIERS[1:])}")
     import pyomo.environ as pyo
 
     out = Path(out_dir)
@@ -65,7 +75,7 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
             model.write(str(tmp / f"{name}.{suffix}"), format=fmt,
                         io_options={"symbolic_solver_labels": True})
     window.save(window_file)
-    found = _best_known(window, seed, time_limit_s, gap_tol)
+    found = _best_known(window, seed, time_limit_s, gap_tol, solvers)
     primal, primal_source, point = found.primal, found.primal_source, found.point
     dual, dual_source, dual_meta, bb = found.dual, found.dual_source, found.dual_meta, found.bb
     free = [v for v in model.component_data_objects(pyo.Var) if not v.fixed]
@@ -76,6 +86,8 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
         "constraints": str(sum(1 for _ in model.component_data_objects(pyo.Constraint, active=True))),
         "primal": "" if primal is None else f"{primal:.10g}", "primal_source": primal_source,
         "dual": f"{dual:.10g}", "dual_source": dual_source,
+        **{f"dual_{c}": "" if found.duals.get(c) is None else f"{found.duals[c]['value']:.10g}"
+           for c in CERTIFIERS},
         "date": dt.date.today().isoformat(),
     }
     table = out / TABLE
@@ -84,7 +96,7 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
         with table.open(newline="", encoding="utf-8") as fh:
             rows = list(csv.DictReader(fh))
     old = next((r for r in rows if r.get("instance") == name), None)
-    new_meta = _metadata(window, name, row, point, dual_meta)
+    new_meta = _metadata(window, name, row, point, dual_meta, found.duals)
     meta = new_meta
     if old is not None and same_instance:
         old_meta = _read_json(out / f"{name}{META_SUFFIX}")
@@ -124,36 +136,69 @@ class _Found:
     dual_source: str
     dual_meta: dict[str, Any]
     bb: Any
+    duals: dict[str, dict[str, Any]]  # certifier → its certified bound's record (absent: none)
 
 
-def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float) -> _Found:
-    """The heuristic, the information bound and the branch and bound on the exported relaxation."""
+def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
+                solvers: tuple[str, ...] = ()) -> _Found:
+    """The heuristic, the information bound, the branch and bound and ``solvers`` on the exported
+    relaxation."""
     planner = NelderMeadPlanner()
     plan = planner.plan(window, np.random.default_rng(seed))
     bound = information_bound(window)
     as_exported = exported_relaxation(window)
-    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, plan.controls if plan.feasible else None)
+    start = plan.controls if plan.feasible else None
+    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, start)
+    rows = [("minlp-track branch and bound", "bnb", bb,
+             f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}; {bb.nodes} boxes, {bb.termination}")]
+    rows += [(r.solver or r.name, c, r, f"{r.name}, time limit {time_limit_s:g} s, started at the "
+                                       f"heuristic's plan; {r.nodes} nodes, {r.termination}")
+             for c, r in _certifier_rows(as_exported, time_limit_s, start, solvers)]
     primal, primal_source = (plan.objective, f"minlp-track nelder-mead (seed {seed}), re-checked") \
         if plan.feasible else (None, "")
     point = {"controls": plan.controls.tolist(), "solver": "minlp-track nelder-mead",
              "settings": f"{planner.starts} starts, {planner.max_evaluations} evaluations, seed {seed}",
              "time_s": round(plan.wall_s, 3)}
-    if bb.objective is not None and bb.controls is not None and (primal is None or bb.objective < primal):
-        primal, primal_source = bb.objective, ("minlp-track branch and bound incumbent, re-checked "
-                                               "(without the closed-loop additions)")
-        point = {"controls": np.asarray(bb.controls).tolist(), "solver": "minlp-track branch and bound",
-                 "settings": f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}",
-                 "time_s": round(bb.wall_s, 3)}
+    for solver, _, r, settings in rows:
+        if r.has_plan and r.objective is not None and (primal is None or r.objective < primal):
+            primal = r.objective
+            primal_source = f"{solver} incumbent, re-checked (without the closed-loop additions)"
+            point = {"controls": np.asarray(r.controls).tolist(), "solver": solver, "settings": settings,
+                     "time_s": round(r.wall_s, 3)}
+    duals: dict[str, dict[str, Any]] = {
+        c: {"value": float(r.bound), "solver": solver, "termination": str(r.termination),
+            "settings": settings, "time_s": round(r.wall_s, 3)}
+             for solver, c, r, settings in rows
+             if r.bound_certified and r.bound is not None and math.isfinite(r.bound)
+             and (primal is None or not bound_contradicts(r.bound, primal))}
     dual, dual_source = bound.bound, "minlp-track information bound (certified)"
     dual_meta = {"solver": "minlp-track information bound", "settings": "", "time_s": round(bound.wall_s, 3)}
-    if bb.bound is not None and bb.bound > dual:
-        dual = bb.bound
-        dual_source = (f"minlp-track branch and bound on the controls (certified; {bb.termination} "
-                       f"after {bb.wall_s:.0f} s)")
-        dual_meta = {"solver": "minlp-track branch and bound on the controls",
-                     "settings": f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}; "
-                                 f"{bb.nodes} boxes, {bb.termination}", "time_s": round(bb.wall_s, 3)}
-    return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb)
+    for c, rec in duals.items():
+        if float(rec["value"]) > dual:
+            dual = float(rec["value"])
+            what = "branch and bound on the controls" if c == "bnb" else rec["solver"]
+            dual_source = (f"minlp-track {what} (certified; {rec['termination']} after {rec['time_s']:.0f} s)"
+                           if c == "bnb" else f"{what} (certified; {rec['termination']} after "
+                                              f"{rec['time_s']:.0f} s)")
+            dual_meta = {"solver": "minlp-track branch and bound on the controls" if c == "bnb"
+                         else rec["solver"], "settings": rec["settings"], "time_s": rec["time_s"]}
+    return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb, duals)
+
+
+def _certifier_rows(window: Window, time_limit_s: float, start: np.ndarray | None,
+                    solvers: tuple[str, ...]) -> list[tuple[str, Any]]:
+    """``(name, MethodResult)`` of each of ``solvers`` on ``window``."""
+    out: list[tuple[str, Any]] = []
+    for c in solvers:
+        if c == "scip":
+            from .exact.scip import solve_scip
+
+            out.append((c, solve_scip(window, time_limit_s, warm_start=start)))
+        else:
+            from .exact.maingo import solve_maingo
+
+            out.append((c, solve_maingo(window, time_limit_s, warm_start=start)))
+    return out
 
 
 #: Beside each instance: the primal point (controls) and the instance's metadata.
@@ -195,7 +240,7 @@ def solu_text(rows: list[dict[str, str]]) -> str:
 
 
 def _metadata(window: Window, name: str, row: dict[str, str], point: dict[str, Any],
-              dual: dict[str, Any]) -> dict[str, Any]:
+              dual: dict[str, Any], duals: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
     """An instance's metadata, MINLPLib style: where it comes from, what it is, and who gave
     each bound with which settings and time."""
     return {
@@ -212,6 +257,8 @@ def _metadata(window: Window, name: str, row: dict[str, str], point: dict[str, A
         "primal": {"value": row["primal"], "source": row["primal_source"], "date": row["date"],
                    **{k: point[k] for k in ("solver", "settings", "time_s")}},
         "dual": {"value": row["dual"], "source": row["dual_source"], "date": row["date"], **dual},
+        "duals": {c: {**rec, "value": row[f"dual_{c}"], "date": row["date"]}
+                  for c, rec in (duals or {}).items()},
         "evaluated_on": RELAXATION,
     }
 
@@ -221,6 +268,16 @@ def _merge_metadata(old: dict[str, Any] | None, new: dict[str, Any], row: dict[s
     """``new`` with each bound's record taken from ``old`` where the merged row kept the old bound
     (from the old table row, dated ``old_date``, when there is no older metadata)."""
     out = dict(new)
+    duals = dict(new.get("duals", {}))
+    for c in CERTIFIERS:
+        value = row.get(f"dual_{c}", "")
+        if value and duals.get(c, {}).get("value") != value:  # the old bound was kept
+            kept = (old or {}).get("duals", {}).get(c)
+            duals[c] = kept if kept is not None and kept.get("value") == value else {
+                "value": value, "date": old_date}
+        elif not value:
+            duals.pop(c, None)
+    out["duals"] = duals
     for side in ("primal", "dual"):
         kept_old = row[side] != new[side]["value"]
         if old is not None and kept_old and old.get(side, {}).get("value") == row[side]:
@@ -305,4 +362,10 @@ def merge_rows(old: dict[str, str], new: dict[str, str]) -> dict[str, str]:
         return out
     if d_old is not None and (d_new is None or d_old > d_new):
         out["dual"], out["dual_source"] = old["dual"], old.get("dual_source", "")
+    for c in CERTIFIERS:  # each certifier's own bound: the higher, unless refuted by the primal
+        key = f"dual_{c}"
+        c_old, c_new = _value(old.get(key)), _value(new.get(key))
+        if c_old is not None and not (primal is not None and bound_contradicts(c_old, primal)) \
+                and (c_new is None or c_old > c_new):
+            out[key] = old[key]
     return out

@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from .errors import SolverMissingError
 from .exact.branch_bound import branch_and_bound
 from .exact.casadi_local import CASADI_METHODS, solve_casadi
 from .exact.information_bound import BoundResult, information_bound
@@ -155,20 +156,102 @@ def refute_contradicted(rows: tuple[MethodResult, ...]) -> tuple[MethodResult, .
     return tuple(out)
 
 
+def _check_solvers(scip: bool, scip_settings: dict[str, Any] | None, maingo: bool,
+                   maingo_settings: dict[str, Any] | None, gurobi: bool) -> None:
+    """Before any long work: settings only for solvers that run, and every solver asked for there."""
+    if scip_settings is not None and not scip:
+        raise ValueError("scip_settings: set SCIP, which runs only with scip=True")
+    if maingo_settings is not None and not maingo:
+        raise ValueError("maingo_settings: set MAiNGO, which runs only with maingo=True")
+    if maingo:
+        from .exact.maingo import check_maingo_settings, maingo_available
+
+        if not maingo_available():
+            raise SolverMissingError("MAiNGO is not available: install it with "
+                                     "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
+        if maingo_settings is not None:
+            check_maingo_settings(maingo_settings)
+    if gurobi:
+        from .exact.gurobi import gurobi_available
+
+        if not gurobi_available():
+            raise SolverMissingError("Gurobi is not available: install it with `pip install gurobipy` "
+                                     "(12 or later)")
+
+
+def _branch_and_bound_row(window: Window, time_limit_s: float, gap_tol: float,
+                          start: np.ndarray | None, node_limit: int | None,
+                          say: Callable[[str], None]) -> MethodResult:
+    """The branch and bound on the controls, reporting its progress every 10 s."""
+    say(f"branch and bound on the controls (time limit {time_limit_s:g} s, "
+        f"gap tolerance {100 * gap_tol:g} %)")
+    last = [0.0]
+
+    def report(wall: float, incumbent: float, bound: float, n_open: int) -> None:
+        if wall - last[0] >= 10.0:
+            last[0] = wall
+            g = relative_gap(incumbent, bound) if math.isfinite(incumbent) else None
+            say(f"  {wall:.0f} s: incumbent {incumbent:.6g}, bound {bound:.6g}, gap "
+                f"{'-' if g is None else f'{100 * g:.2f} %'}, {n_open} open boxes")
+
+    return branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit, progress=report)[0]
+
+
+def _global_solver_rows(window: Window, time_limit_s: float, start: np.ndarray | None,
+                        solvers: dict[str, Any], say: Callable[[str], None]) -> list[MethodResult]:
+    """SCIP, MAiNGO and Gurobi, those of ``solvers`` (name → settings, or None for the defaults)."""
+    rows = []
+    for name, settings in solvers.items():
+        label = {"scip": "SCIP", "maingo": "MAiNGO", "gurobi": "Gurobi"}[name]
+        say(f"{label} (time limit {time_limit_s:g} s, started at the heuristic's plan)")
+
+        def beat(t: float, who: str = label) -> None:
+            say(f"  {who}: {t:.0f} s of {time_limit_s:g} s")
+
+        if name == "scip":
+            rows.append(solve_scip(window, time_limit_s, settings, warm_start=start, heartbeat=beat))
+        elif name == "maingo":
+            from .exact.maingo import solve_maingo
+
+            rows.append(solve_maingo(window, time_limit_s, settings, warm_start=start, heartbeat=beat))
+        else:
+            from .exact.gurobi import solve_gurobi
+
+            rows.append(solve_gurobi(window, time_limit_s, warm_start=start, heartbeat=beat))
+    return rows
+
+
+def _casadi_rows(window: Window, time_limit_s: float, say: Callable[[str], None]) -> list[MethodResult]:
+    """Ipopt and Bonmin through CasADi (local values, never bounds), at most 30 s each."""
+    rows = []
+    for method in CASADI_METHODS:
+        say(f"{method} through CasADi (local)")
+        limit = min(30.0, time_limit_s)
+
+        def beat(t: float, m: str = method, lim: float = limit) -> None:
+            say(f"  {m}: {t:.0f} s of {lim:g} s")
+
+        rows.append(solve_casadi(window, method, limit, heartbeat=beat))
+    return rows
+
+
 def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             planner: NelderMeadPlanner | None = None, scip: bool = False,
             progress: Callable[[str], None] | None = None,
             scip_settings: dict[str, Any] | None = None, casadi: bool = False,
             branch_bound: bool = True, gap_tol: float = 1e-2,
-            node_limit: int | None = None) -> GapReport:
+            node_limit: int | None = None, maingo: bool = False,
+            maingo_settings: dict[str, Any] | None = None, gurobi: bool = False) -> GapReport:
     """Heuristic, information bound, branch and bound on the controls (optional; stops at
     ``gap_tol``, or after ``node_limit`` boxes: a bound that does not depend on the machine's
     speed), SCIP (only with ``scip``: on the README's windows it never moved the plan or the
-    bound) and the CasADi local solves (optional). Each exact method gets
-    ``time_limit_s`` and the heuristic's plan as its start."""
+    bound), MAiNGO (only with ``maingo``: a second global solver,
+    :mod:`minlp_track.exact.maingo`), Gurobi (only with ``gurobi``; skipped with the reason where
+    the window exceeds the pip licence, :mod:`minlp_track.exact.gurobi`) and the CasADi local
+    solves (optional). Each exact method gets ``time_limit_s`` and the heuristic's plan as its
+    start."""
     check_window_numbers(window)
-    if scip_settings is not None and not scip:
-        raise ValueError("scip_settings: set SCIP, which runs only with scip=True")
+    _check_solvers(scip, scip_settings, maingo, maingo_settings, gurobi)
     say = progress or (lambda _: None)
     say("heuristic")
     heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
@@ -176,33 +259,14 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     rows = [heuristic, bound_row(information_bound(window))]
     start = heuristic.controls if heuristic.has_plan else None
     if branch_bound:
-        say(f"branch and bound on the controls (time limit {time_limit_s:g} s, "
-            f"gap tolerance {100 * gap_tol:g} %)")
-        last = [0.0]
-
-        def report(wall: float, incumbent: float, bound: float, n_open: int) -> None:
-            if wall - last[0] >= 10.0:
-                last[0] = wall
-                g = relative_gap(incumbent, bound) if math.isfinite(incumbent) else None
-                say(f"  {wall:.0f} s: incumbent {incumbent:.6g}, bound {bound:.6g}, gap "
-                    f"{'-' if g is None else f'{100 * g:.2f} %'}, {n_open} open boxes")
-
-        rows.append(branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit,
-                                     progress=report)[0])
+        rows.append(_branch_and_bound_row(window, time_limit_s, gap_tol, start, node_limit, say))
         if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is
             say("  interrupted: the remaining methods are skipped")
             return GapReport(window, refute_contradicted(tuple(rows)))
-    if scip:
-        say(f"SCIP (time limit {time_limit_s:g} s, warm-started with the heuristic's plan)")
-        rows.append(solve_scip(window, time_limit_s, scip_settings, warm_start=start,
-                               heartbeat=lambda t: say(f"  SCIP: {t:.0f} s of {time_limit_s:g} s")))
+    solvers = {name: settings for name, run, settings in (("scip", scip, scip_settings),
+                                                          ("maingo", maingo, maingo_settings),
+                                                          ("gurobi", gurobi, None)) if run}
+    rows += _global_solver_rows(window, time_limit_s, start, solvers, say)
     if casadi:
-        for method in CASADI_METHODS:
-            say(f"{method} through CasADi (local)")
-            limit = min(30.0, time_limit_s)
-
-            def beat(t: float, m: str = method, lim: float = limit) -> None:
-                say(f"  {m}: {t:.0f} s of {lim:g} s")
-
-            rows.append(solve_casadi(window, method, limit, heartbeat=beat))
+        rows += _casadi_rows(window, time_limit_s, say)
     return GapReport(window, refute_contradicted(tuple(rows)))

@@ -119,11 +119,21 @@ MAINGO_TERMINATION: Mapping[str, TerminationCondition] = {
     "GLOBALLY_OPTIMAL": T.OPTIMAL, "INFEASIBLE": T.INFEASIBLE,
 }
 
+#: Gurobi through Pyomo's ``gurobi_direct_minlp``: the names of Pyomo's termination conditions
+#: (``pyomo.contrib.solver.common.results.TerminationCondition``) → termination. Pyomo reports
+#: Gurobi's node limit as ``iterationLimit``.
+GUROBI_TERMINATION: Mapping[str, TerminationCondition] = {
+    "convergenceCriteriaSatisfied": T.OPTIMAL, "maxTimeLimit": T.TIME_LIMIT,
+    "iterationLimit": T.ITERATION_LIMIT, "provenInfeasible": T.INFEASIBLE, "interrupted": T.INTERRUPTED,
+    "error": T.ERROR, "licensingProblems": T.ERROR,
+}
+
 #: What each backend can report (ours emit the enumeration directly).
 BACKEND_TERMINATIONS: Mapping[str, frozenset[TerminationCondition]] = {
     "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "ipopt": frozenset(IPOPT_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "bonmin": frozenset(BONMIN_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
+    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.UNKNOWN},
     "maingo": frozenset(MAINGO_TERMINATION.values()) | {T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
                                                         T.ERROR, T.UNKNOWN},
     "branch and bound": frozenset({T.OPTIMAL, T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,

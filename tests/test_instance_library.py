@@ -13,6 +13,7 @@ import pytest
 
 from minlp_track.exact.results import bound_contradicts
 from minlp_track.export import (
+    CERTIFIERS,
     META_SUFFIX,
     OPT_GAP,
     PLAN_SUFFIX,
@@ -50,6 +51,10 @@ def test_every_recorded_primal_is_a_point_the_evaluator_accepts(row):
 @pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
 def test_no_recorded_dual_lies_above_a_known_primal(row):
     assert not bound_contradicts(float(row["dual"]), float(row["primal"])), row["instance"]
+    for c in CERTIFIERS:  # nor any certifier's own
+        if row[f"dual_{c}"]:
+            assert not bound_contradicts(float(row[f"dual_{c}"]), float(row["primal"])), (row["instance"], c)
+            assert float(row[f"dual_{c}"]) <= float(row["dual"]) * (1 + 1e-12), "dual is the best of them"
 
 
 def test_the_solu_summary_and_the_metadata_agree_with_the_table():
@@ -61,6 +66,10 @@ def test_the_solu_summary_and_the_metadata_agree_with_the_table():
         assert meta["size"]["binaries"] == int(row["binaries"])
         for side in ("primal", "dual"):
             assert meta[side]["source"] and meta[side]["date"]
+        recorded = {c for c in CERTIFIERS if row[f"dual_{c}"]}
+        assert set(meta.get("duals", {})) == recorded
+        for c in recorded:
+            assert meta["duals"][c]["value"] == row[f"dual_{c}"] and meta["duals"][c]["date"]
 
 
 def test_solu_lines_follow_minlplib():
@@ -93,3 +102,34 @@ def test_export_writes_the_point_the_metadata_and_the_summary(tiny, tmp_path):
         assert float(again.objective[0]) == pytest.approx(float(kept["primal"]), rel=1e-9)
         meta = json.loads((tmp_path / f"t{META_SUFFIX}").read_text(encoding="utf-8"))
         assert meta["primal"]["value"] == kept["primal"] and meta["dual"]["value"] == kept["dual"]
+
+
+@pytest.mark.solver
+def test_export_keeps_each_certifiers_bound_beside_the_others(tiny, tmp_path):
+    """SCIP's and MAiNGO's bounds go in their own columns and the metadata's ``duals``; exporting
+    again without them keeps them (a certified bound of the same instance is not forgotten)."""
+    pytest.importorskip("maingopy")
+    from dataclasses import replace
+
+    from minlp_track.exact.shadows import sight_possible
+
+    fp = np.array(tiny.buildings[0].footprint_m)  # the UAV hidden: all three prove the optimum fast
+    centre, target = fp.mean(axis=0), tiny.predicted_xyz[0, 1, :2]
+    away = (centre - target) / np.linalg.norm(centre - target)
+    start = centre + away * (np.abs(fp - centre).max() + 60.0)
+    w = replace(tiny, uavs=(replace(tiny.uavs[0], xy_m=tuple(start),
+                                    heading_rad=float(np.arctan2(away[1], away[0]))),))
+    assert not sight_possible(w).any()
+    row = export_window(w, "h", tmp_path, time_limit_s=120.0, solvers=("scip", "maingo"))
+    assert row["dual_bnb"] and row["dual_scip"] and row["dual_maingo"]
+    for c in CERTIFIERS:
+        assert float(row[f"dual_{c}"]) == pytest.approx(float(row["primal"]), rel=1e-4)
+    meta = json.loads((tmp_path / f"h{META_SUFFIX}").read_text(encoding="utf-8"))
+    assert meta["duals"]["maingo"]["solver"].startswith("MAiNGO")
+    assert meta["duals"]["scip"]["termination"] == "optimal"
+    again = export_window(w, "h", tmp_path, time_limit_s=5.0)
+    assert again["dual_scip"] == row["dual_scip"] and again["dual_maingo"] == row["dual_maingo"]
+    meta = json.loads((tmp_path / f"h{META_SUFFIX}").read_text(encoding="utf-8"))
+    assert meta["duals"]["scip"]["value"] == row["dual_scip"]
+    with pytest.raises(ValueError, match="solvers"):
+        export_window(w, "h", tmp_path, solvers=("baron",))

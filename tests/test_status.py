@@ -15,6 +15,8 @@ from minlp_track.planning import PlanResult
 from minlp_track.status import (
     BACKEND_TERMINATIONS,
     BONMIN_TERMINATION,
+    GUROBI_TERMINATION,
+    MAINGO_TERMINATION,
     IPOPT_TERMINATION,
     SCIP_TERMINATION,
     SolutionStatus,
@@ -25,7 +27,8 @@ from minlp_track.status import (
 PACKAGE = Path(__file__).resolve().parents[1] / "minlp_track"
 
 
-@pytest.mark.parametrize("table", [SCIP_TERMINATION, IPOPT_TERMINATION, BONMIN_TERMINATION])
+@pytest.mark.parametrize("table", [SCIP_TERMINATION, IPOPT_TERMINATION, BONMIN_TERMINATION,
+                                   MAINGO_TERMINATION, GUROBI_TERMINATION])
 def test_a_word_the_table_lacks_is_unknown_and_known_words_map(table):
     for word, term in table.items():
         assert termination_from(table, word) is term

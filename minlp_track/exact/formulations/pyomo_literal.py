@@ -427,9 +427,10 @@ def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     a 2 × 2 inverse whose determinant :math:`\det(I + FP) = 1 + \operatorname{tr}(FP) +
     \det F \det P \ge 1` never vanishes; it is the variable ``K_den`` (bounded below by 1, above
     through the bounds of :math:`F` and :math:`P`), so a relaxation never divides by a range
-    containing zero. ``Sm_expr`` (Σ⁻, linear in the previous Σ⁺) and
-    ``K_expr`` are named expressions, so a solver that reads the model as a DAG (MAiNGO) shares
-    them."""
+    containing zero; its upper bound is the smaller of the trace bound and
+    :math:`\det P^{\max} / \det P^{lb}` (the information bound's covariances). ``Sm_expr``
+    (Σ⁻, linear in the previous Σ⁺) and ``K_expr`` are named expressions, so a solver that reads
+    the model as a DAG (MAiNGO) shares them."""
     phi, qd = window.transition
     _, post_max = _no_information_covariances(window)
     idx = pyo.RangeSet(0, 3)
@@ -460,12 +461,23 @@ def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
         return [[(1.0 if a == b else 0.0) + f[a][0] * p[0][b] + f[a][1] * p[1][b] for b in range(2)]
                 for a in range(2)]
 
+    from ..information_bound import lower_covariances
+
+    cov_lb, _ = lower_covariances(window)  # Σ^lb ⪯ Σ⁺ (Loewner), per step and target
+
     def det_bounds(_: Any, j: int, k: int) -> tuple[float, float]:
-        # det(I + FP) = 1 + tr(FP) + det F det P, with det F <= f00 f11 and det P <= p00 p11
+        # det(I + FP) = 1 + tr(FP) + det F det P, with det F <= f00 f11 and det P <= p00 p11; and
+        # det(I + FP) = det P / det P⁺ (P⁺ = P (I + FP)⁻¹ the posterior position block), with
+        # det P <= det of the no-information prior's block and det P⁺ >= that of Σ^lb's
         fmax = [sum(max(abs(b) for b in m.W[a, k, j, i].bounds) for a in m.U) for i in range(3)]
         pmax = prior_max[k - 1, j]
         trace = fmax[0] * pmax[0, 0] + 2 * fmax[1] * abs(pmax[0, 1]) + fmax[2] * pmax[1, 1]
-        return 1.0, float(1.0 + trace + fmax[0] * fmax[2] * pmax[0, 0] * pmax[1, 1])
+        ub = 1.0 + trace + fmax[0] * fmax[2] * pmax[0, 0] * pmax[1, 1]
+        low = cov_lb[k - 1, j, :2, :2]
+        det_low = float(low[0, 0] * low[1, 1] - low[0, 1] ** 2)
+        if det_low > 0:
+            ub = min(ub, float(np.linalg.det(pmax[:2, :2])) / det_low)
+        return 1.0, float(max(ub, 1.0))
 
     # the denominator as a variable bounded below by 1: a relaxation cannot let it reach zero
     m.K_den = pyo.Var(m.J, m.T1, bounds=det_bounds)
