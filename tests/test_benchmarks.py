@@ -110,6 +110,17 @@ def test_gap_benchmark_with_scip(capsys, monkeypatch):
     _check_gap_reports(reports)
 
 
+@pytest.mark.solver
+def test_certifiers_benchmark(capsys, monkeypatch):
+    pytest.importorskip("maingopy")
+    rows, found = run_bench("bench_certifiers", ["--windows", "hidden", "--time-limit", "300"], capsys,
+                            monkeypatch)
+    assert rows[0][0] == "window" and {r[0] for r in rows[1:]} == {"hidden"}
+    assert len(rows) - 1 >= 4  # branch and bound, SCIP, MAiNGO twice (and Gurobi if installed)
+    for r in rows[1:]:  # the analytic optimum: every certifier proves it
+        assert r[4] in ("optimal", "gap limit") and float(r[3].split()[0]) <= 1e-2
+
+
 @pytest.mark.slow
 def test_scaling_benchmark(capsys, monkeypatch):
     rows, found = run_bench("bench_scaling", ["--controls", "2,4", "--time-limit", "600"], capsys,

@@ -100,6 +100,33 @@ def test_the_translation_keeps_double_precision(tiny):
         assert max(values[1:1 + len(expected) - sum(r.equality for r in model.rows)]) <= 1e-6
 
 
+@pytest.mark.parametrize("covariance", ["explicit", "inverse"])
+def test_the_reduced_space_model_is_the_same_problem(tiny, covariance):
+    """Eliminating the explicitly defined variables leaves the controls, the binaries and the
+    implicitly defined variables; at a plan's settled point the reduced model's objective is the
+    evaluator's and every row holds within MAiNGO's tolerance."""
+    import maingopy as mg
+
+    plan = NelderMeadPlanner(starts=2, max_evaluations=80).plan(tiny, np.random.default_rng(0))
+    opt = FormulationOptions(los=tiny.los_mode, tight=True, covariance=covariance)
+    m = build_model(tiny, opt)
+    maingo.bound_for_maingo(m, tiny)
+    assign_solution(m, tiny, plan.controls, opt)
+    maingo.settle_definitions(m)
+    full, reduced = maingo.maingo_model(m), maingo.maingo_model(m, reduced=True)
+    assert len(reduced.pyomo_vars) < len(full.pyomo_vars)
+    names = {v.name for v in reduced.pyomo_vars}
+    assert {"S[0,0]", "delta[0,0]"} <= names and not any(n.startswith(("x[", "y[", "theta[")) for n in names)
+    if covariance == "explicit":  # only the denominators and the objective's variables stay continuous
+        kept = {n.split("[")[0] for v in reduced.pyomo_vars if v.is_continuous() for n in [v.name]}
+        assert kept == {"S", "delta", "q", "R_det", "K_den", "D"}
+    values, _ = mg.MAiNGO(reduced).evaluate_model_at_point(reduced.get_initial_point())
+    assert values[0] == pytest.approx(plan.objective, rel=1e-9)
+    n_eq = sum(r.equality for r in reduced.rows)
+    ineq, eq = values[1:len(values) - n_eq], values[len(values) - n_eq:]
+    assert max(ineq) <= 1e-6 and max(abs(e) for e in eq) <= 1e-6
+
+
 def test_every_variable_gets_a_valid_finite_bound(tiny):
     opt = FormulationOptions(los=tiny.los_mode, tight=True)
     m = build_model(tiny, opt)
@@ -185,9 +212,9 @@ def test_gap_maingo_from_the_command_line(windows, tmp_path, capsys):
     assert main(["gap", "--window", str(path), "--maingo", "--node-limit", "200", "--time-limit", "120",
                  "--json", str(out)]) == 0
     table = capsys.readouterr().out
-    assert "MAiNGO (tightened MINLP, explicit update)" in table
+    assert "MAiNGO (tightened MINLP, explicit update, reduced space)" in table
     rows = {r["name"]: r for r in json.loads(out.read_text())["methods"]}
-    row = rows["MAiNGO (tightened MINLP, explicit update)"]
+    row = rows["MAiNGO (tightened MINLP, explicit update, reduced space)"]
     assert row["termination"] == "optimal" and row["bound_certified"]
     assert row["solver"].startswith("MAiNGO ")
 
@@ -198,3 +225,13 @@ def test_gap_maingo_without_maingo_is_a_clear_error(windows, tmp_path, capsys, m
     windows["tiny"].save(path)
     assert main(["gap", "--window", str(path), "--maingo", "--node-limit", "10"]) == 2
     assert "minlp-track[maingo]" in capsys.readouterr().err
+
+
+def test_gap_gurobi_without_gurobi_is_a_clear_error(windows, tmp_path, capsys, monkeypatch):
+    import minlp_track.exact.gurobi as gurobi
+
+    monkeypatch.setattr(gurobi, "gurobi_available", lambda: False)
+    path = tmp_path / "w.json"
+    windows["tiny"].save(path)
+    assert main(["gap", "--window", str(path), "--gurobi", "--node-limit", "10"]) == 2
+    assert "pip install gurobipy" in capsys.readouterr().err

@@ -55,14 +55,26 @@ if TYPE_CHECKING:
     from ..window import Window
 
 #: The settings MAiNGO runs with unless told otherwise: tolerances of the same order as SCIP's
-#: packaged ``scip.set`` (absolute and relative optimality gap, feasibility of rows), the log off.
+#: packaged ``scip.set`` (absolute and relative optimality gap, feasibility of rows), the log off,
+#: and three of MAiNGO's defaults changed so that it honours its time limit on the library's
+#: windows (measured on the H = 1 and H = 2 instances, 516 and 1,032 variables after the
+#: reduction; MAiNGO checks its limit only between these steps): the root's optimisation-based
+#: bound tightening (``PRE_obbtMaxRounds``) took 68 s before the first node at H = 1, the root's
+#: multistart local searches (``PRE_maxLocalSearches``, Ipopt) more than 40 s at H = 2, and the
+#: local NLP solve at every node (``UBP_solverBab``, SLSQP) 13–60 s per node; with the three off,
+#: 16 nodes/s at H = 1 and the same bounds. The upper bound then comes from the start point (the
+#: heuristic's plan) and from evaluating each node's point; so the two local searches are off only
+#: when a start point is given (:data:`WARM_START_SETTINGS`): without one, MAiNGO needs them to
+#: find any plan.
 DEFAULT_MAINGO_SETTINGS: dict[str, float | int] = {
-    "epsilonA": 1e-9, "epsilonR": 1e-4, "deltaEq": 1e-6, "deltaIneq": 1e-6,
+    "epsilonA": 1e-9, "epsilonR": 1e-4, "deltaEq": 1e-6, "deltaIneq": 1e-6, "PRE_obbtMaxRounds": 0,
     "loggingDestination": 0, "writeCsv": 0, "writeJson": 0, "writeResultFile": 0,
 }
+#: Added to :data:`DEFAULT_MAINGO_SETTINGS` when a start point is given.
+WARM_START_SETTINGS: dict[str, float | int] = {"PRE_maxLocalSearches": 0, "UBP_solverBab": 0}
 
 #: Settings a caller may not override: this driver sets them from its own arguments.
-_OWN_SETTINGS = frozenset({"maxTime", "loggingDestination"})
+_OWN_SETTINGS = frozenset({"maxTime", "maxwTime", "loggingDestination"})
 
 
 def maingo_available() -> bool:
@@ -112,11 +124,13 @@ class PyomoToMaingo:
     constant (see the module docstring); ``x**n`` with an integer ``n`` stays an integer power.
     """
 
-    def __init__(self, index: dict[int, int]) -> None:
+    def __init__(self, index: dict[int, int], definitions: dict[int, Any] | None = None) -> None:
         self.index = index  # id(pyomo var) → position in MAiNGO's variable list
+        self.definitions = definitions or {}  # id(eliminated var) → the expression it equals
         self._functions = _unary_functions()
-        self._named: dict[int, Any] = {}  # id(named expression) → its translation (a DAG node)
+        self._named: dict[int, Any] = {}  # id(named expression or eliminated var) → its translation
         self._variables: Sequence[Any] | None = None
+        self._open: set[int] = set()  # eliminated variables being translated (a cycle guard)
 
     def __call__(self, expr: Any, variables: Sequence[Any]) -> Any:
         import maingopy as mg
@@ -132,7 +146,16 @@ class PyomoToMaingo:
         if type(node) in native_numeric_types:
             return float(node)
         if node.is_variable_type() and not node.fixed:
-            return variables[self.index[id(node)]]
+            key = id(node)
+            if key in self.definitions:  # reduced space: the expression the variable is defined by
+                if key not in self._named:
+                    if key in self._open:
+                        raise ValueError(f"MAiNGO translation: {node.name} is defined through itself")
+                    self._open.add(key)
+                    self._named[key] = self._walk(self.definitions[key], variables)
+                    self._open.discard(key)
+                return self._named[key]
+            return variables[self.index[key]]
         return float(value(node))  # a fixed variable or a parameter: a constant
 
     def _walk(self, node: Any, variables: Sequence[Any]) -> Any:
@@ -235,24 +258,142 @@ def bound_for_maingo(m: Any, window: Window) -> None:
                     m.D[j, k].setub(float(m.Sp[j, k, 0, 0].ub) * float(m.Sp[j, k, 1, 1].ub))
 
 
+def explicit_definitions(rows: Sequence[Any], keep: set[int] | None = None,
+                         keep_denominators: bool = True) -> tuple[dict[int, Any], dict[int, Any], set[int]]:
+    r"""The rows of the form ``v == expression`` that define a continuous variable explicitly (the
+    reduced space of :func:`maingo_model`): ``(definitions, variables, used)`` — id(v) → the
+    expression, id(v) → v, and the ids of the rows used.
+
+    First pass: a row ``v == e`` with ``v`` a free continuous variable not yet defined, ``e`` not
+    a plain variable and free of ``v``. Second pass: ``v == w`` between two variables (symmetry)
+    defines the one not yet defined by the other. A variable some expression divides by is kept:
+    its box (bounded away from zero) is what lets a relaxation divide by it; so are the ids in
+    ``keep`` (the objective's variables: their boxes bound the objective's relaxation)."""
+    from pyomo.core.expr import EqualityExpression
+    from pyomo.core.expr.visitor import identify_variables
+
+    definitions: dict[int, Any] = {}
+    variables: dict[int, Any] = {}
+    used: set[int] = set()
+    keep = (_denominator_variables(rows) if keep_denominators else set()) | (keep or set())
+
+    def sides(row: Any) -> tuple[Any, Any] | None:
+        if not row.equality or not isinstance(row.expr, EqualityExpression):
+            return None
+        lhs, rhs = row.expr.args
+        return lhs, rhs
+
+    def definable(v: Any) -> bool:
+        return (not isinstance(v, int | float) and v.is_variable_type() and not v.fixed
+                and v.is_continuous() and id(v) not in definitions and id(v) not in keep)
+
+    for row in rows:
+        pair = sides(row)
+        if pair is None:
+            continue
+        lhs, rhs = pair
+        rhs_is_var = not isinstance(rhs, int | float) and rhs.is_variable_type()
+        if definable(lhs) and not rhs_is_var and all(w is not lhs for w in identify_variables(rhs)):
+            definitions[id(lhs)], variables[id(lhs)] = rhs, lhs
+            used.add(id(row))
+    for row in rows:
+        pair = sides(row)
+        if pair is None or id(row) in used:
+            continue
+        lhs, rhs = pair
+        if isinstance(rhs, int | float) or not rhs.is_variable_type():
+            continue
+        for a, b in ((lhs, rhs), (rhs, lhs)):
+            if definable(a) and a is not b:
+                definitions[id(a)], variables[id(a)] = b, a
+                used.add(id(row))
+                break
+    return definitions, variables, used
+
+
+def _denominator_variables(rows: Sequence[Any]) -> set[int]:
+    """The ids of the variables that are, alone, the denominator of a division in ``rows``
+    (named expressions followed once)."""
+    from pyomo.core.expr import DivisionExpression
+    from pyomo.core.expr.numvalue import native_types
+
+    out: set[int] = set()
+    seen: set[int] = set()
+    stack = [r.body for r in rows]
+    while stack:
+        node = stack.pop()
+        if type(node) in native_types or not node.is_expression_type():
+            continue
+        if node.is_named_expression_type():
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+        if isinstance(node, DivisionExpression):
+            den = node.args[1]
+            if type(den) not in native_types and den.is_variable_type():
+                out.add(id(den))
+        stack.extend(node.args)
+    return out
+
+
+def settle_definitions(m: Any) -> None:
+    """Recompute every explicitly defined variable of ``m`` from its definition, in dependency
+    order, from the variables that are not so defined (the controls, the binaries, …).
+
+    A start point assigned from the evaluator satisfies the model's rows only to the model's own
+    approximations (the Taylor ``sinc``: positions within about 1e-7 m), which a reduced-space
+    model accumulates into residuals above MAiNGO's feasibility tolerance; settled, the start is
+    the model's own point for those controls."""
+    import pyomo.environ as pyo
+    from pyomo.core.expr.visitor import identify_variables
+
+    rows = list(m.component_data_objects(pyo.Constraint, active=True))
+    definitions, variables, _ = explicit_definitions(rows, keep_denominators=False)
+    done: set[int] = set()
+
+    def settle(key: int) -> None:
+        if key in done:
+            return
+        done.add(key)
+        for w in identify_variables(definitions[key]):
+            if id(w) in definitions:
+                settle(id(w))
+        variables[key].set_value(float(pyo.value(definitions[key])), skip_validation=True)
+
+    for key in definitions:
+        settle(key)
+
+
+#: Slack on the bounds of an eliminated variable, relative to the bound: they are implied by the
+#: model (valid by construction), so a looser version is valid too, and rounding of the expression
+#: that replaced the variable can never cut off a feasible plan.
+BOUND_SLACK = 1e-7
+
+
 def _maingo_model_class() -> type:
     import maingopy as mg
     import pyomo.environ as pyo
+    from pyomo.core.expr.visitor import identify_variables
 
     class WindowModel(mg.MAiNGOmodel):  # type: ignore[misc,name-defined]
         """A Pyomo model as MAiNGO's model: its free variables, rows and active objective."""
 
-        def __init__(self, model: Any) -> None:
+        def __init__(self, model: Any, reduced: bool = False) -> None:
             mg.MAiNGOmodel.__init__(self)
+            rows = list(model.component_data_objects(pyo.Constraint, active=True))
+            objectives = list(model.component_data_objects(pyo.Objective, active=True))
+            in_objective = {id(v) for o in objectives for v in identify_variables(o.expr)}
+            definitions, eliminated, used = (explicit_definitions(rows, in_objective) if reduced
+                                             else ({}, {}, set()))
+            self.eliminated = list(eliminated.values())
             self.pyomo_vars = [v for v in model.component_data_objects(pyo.Var, descend_into=True)
-                               if not v.fixed]
+                               if not v.fixed and id(v) not in eliminated]
             for v in self.pyomo_vars:
                 if v.lb is None or v.ub is None:
                     raise ValueError(f"MAiNGO needs finite bounds: variable {v.name} has "
                                      f"({v.lb}, {v.ub})")
-            self.translate = PyomoToMaingo({id(v): i for i, v in enumerate(self.pyomo_vars)})
-            self.rows = list(model.component_data_objects(pyo.Constraint, active=True))
-            objectives = list(model.component_data_objects(pyo.Objective, active=True))
+            self.translate = PyomoToMaingo({id(v): i for i, v in enumerate(self.pyomo_vars)}, definitions)
+            self.rows = [r for r in rows if id(r) not in used]
             if len(objectives) != 1 or objectives[0].sense != pyo.minimize:
                 raise ValueError("MAiNGO translation: one minimised objective expected")
             self.objective = objectives[0]
@@ -272,7 +413,9 @@ def _maingo_model_class() -> type:
         def evaluate(self, variables: Sequence[Any]) -> Any:
             res = mg.EvaluationContainer()
             res.objective = self.translate(self.objective.expr, variables)
-            res.eq, res.ineq = _translated_rows(self.translate, self.rows, variables)
+            eq, ineq = _translated_rows(self.translate, self.rows, variables)
+            res.eq = eq
+            res.ineq = ineq + _eliminated_bounds(self.translate, self.eliminated, variables)
             return res
 
     return WindowModel
@@ -297,23 +440,43 @@ def _translated_rows(translate: PyomoToMaingo, rows: list[Any], variables: Seque
     return eq, ineq
 
 
-def maingo_model(m: Any) -> Any:
-    """MAiNGO's model of the Pyomo model ``m`` (bounded; see :func:`bound_for_maingo`)."""
-    return _maingo_model_class()(m)
+def _eliminated_bounds(translate: PyomoToMaingo, eliminated: list[Any], variables: Sequence[Any]
+                       ) -> list[Any]:
+    """The bounds of the eliminated variables as rows on the expressions that replaced them,
+    loosened by :data:`BOUND_SLACK` (they are implied; they help MAiNGO's bound propagation)."""
+    import maingopy as mg
+
+    out = []
+    for v in eliminated:
+        expr = translate(v, variables)
+        if v.ub is not None and math.isfinite(v.ub):
+            out.append(expr - mg.FFVar(float(v.ub) + BOUND_SLACK * (1.0 + abs(float(v.ub)))))
+        if v.lb is not None and math.isfinite(v.lb):
+            out.append(mg.FFVar(float(v.lb) - BOUND_SLACK * (1.0 + abs(float(v.lb)))) - expr)
+    return out
+
+
+def maingo_model(m: Any, reduced: bool = False) -> Any:
+    """MAiNGO's model of the Pyomo model ``m`` (bounded; see :func:`bound_for_maingo`). With
+    ``reduced``, every continuous variable a row defines explicitly (:func:`explicit_definitions`)
+    is replaced by its defining expression: MAiNGO then branches on the controls, the binaries and
+    the variables the model defines only implicitly — the reduced-space formulation its
+    McCormick relaxations are made for."""
+    return _maingo_model_class()(m, reduced)
 
 
 # --------------------------------------------------------------------------------------------
 # the driver
 
 
-def _name(tight: bool, covariance: str) -> str:
+def _name(tight: bool, covariance: str, reduced: bool = True) -> str:
     form = "tightened" if tight else "literal"
-    return f"MAiNGO ({form} MINLP, {covariance} update)"
+    return f"MAiNGO ({form} MINLP, {covariance} update{', reduced space' if reduced else ''})"
 
 
 def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
                  warm_start: NDArray[np.float64] | None = None, tight: bool = True,
-                 node_limit: int | None = None, covariance: str = "explicit",
+                 node_limit: int | None = None, covariance: str = "explicit", reduced: bool = True,
                  heartbeat: Callable[[float], None] | None = None) -> MethodResult:
     """Solve the window's MINLP (1)–(30) globally with MAiNGO.
 
@@ -333,13 +496,14 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
         raise ValueError(f"node_limit: {node_limit!r}, must be at least 1")
 
     def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(_name(tight, covariance), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE,
+        return MethodResult(_name(tight, covariance, reduced), TerminationCondition.TIME_LIMIT,
+                            SolutionStatus.NONE,
                             None, None, False, wall_s, None, maingo_version(),
                             f"killed after {hard_s:.1f} s: MAiNGO did not stop at the time limit of "
                             f"{time_limit_s:g} s")
 
     return run_bounded(_solve_maingo_here, time_limit_s, killed, window, time_limit_s, settings,
-                       warm_start, tight, node_limit, covariance, heartbeat=heartbeat)
+                       warm_start, tight, node_limit, covariance, reduced, heartbeat=heartbeat)
 
 
 def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,
@@ -361,7 +525,7 @@ def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,
 
 def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, Any] | None,
                        warm_start: NDArray[np.float64] | None, tight: bool,
-                       node_limit: int | None, covariance: str) -> MethodResult:
+                       node_limit: int | None, covariance: str, reduced: bool) -> MethodResult:
     """:func:`solve_maingo` in this process (no hard limit)."""
     import maingopy as mg
 
@@ -373,13 +537,16 @@ def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, 
     bound_for_maingo(m, window)
     if warm_start is not None:
         assign_solution(m, window, np.asarray(warm_start, dtype=float), opt)
-    model = maingo_model(m)
+        if reduced:
+            settle_definitions(m)
+    model = maingo_model(m, reduced)
     solver = mg.MAiNGO(model)
-    options = {**DEFAULT_MAINGO_SETTINGS, **(settings or {})}
+    options = {**DEFAULT_MAINGO_SETTINGS, **(WARM_START_SETTINGS if warm_start is not None else {}),
+               **(settings or {})}
     if node_limit is not None:
         options["BAB_maxNodes"] = int(node_limit)
     left = time_limit_s - (time.perf_counter() - t0)
-    options["maxTime"] = max(1, int(left))  # MAiNGO's maxTime is whole seconds
+    options["maxTime"] = options["maxwTime"] = max(1, int(left))  # CPU and wall seconds, whole
     for key, val in options.items():
         if not solver.set_option(key, float(val)):
             raise ValueError(f"MAiNGO setting {key!r}: MAiNGO does not know it")
@@ -393,13 +560,14 @@ def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, 
     incumbent = float(solver.get_objective_value()) if has_point else None
     gap_ok = (incumbent is not None and bound is not None
               and incumbent - bound <= max(options["epsilonA"], options["epsilonR"] * abs(incumbent)))
-    termination = _stop_reason(word, float(solver.get_wallclock_solution_time()), options["maxTime"],
+    termination = _stop_reason(word, max(float(solver.get_wallclock_solution_time()),
+                                         float(solver.get_cpu_solution_time())), options["maxTime"],
                                iterations, node_limit, gap_ok)
     version = maingo_version()
 
     def row(solution: SolutionStatus, objective: float | None, bound: float | None, message: str,
             controls: NDArray[np.float64] | None = None) -> MethodResult:
-        return MethodResult(_name(tight, covariance), termination, solution, objective, bound,
+        return MethodResult(_name(tight, covariance, reduced), termination, solution, objective, bound,
                             bound is not None, wall, iterations, version, f"MAiNGO status {word}; {message}",
                             controls, "maingopy")
 

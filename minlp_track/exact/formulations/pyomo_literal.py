@@ -41,6 +41,7 @@ Objective (1)
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -49,7 +50,12 @@ import pyomo.environ as pyo
 
 from ...geometry import Faces, building_faces, plucker
 from ...objective import Evaluation, no_information_objective, propagate
-from ...sensing import RHO2_FLOOR_M2, expected_ground_covariance, ground_covariance_from_parts
+from ...sensing import (
+    RHO2_FLOOR_M2,
+    expected_ground_covariance,
+    ground_covariance_from_parts,
+    radar_constants,
+)
 from ...window import Window
 
 EPS_SIDE = 1e-6  # strictness of (16), relative to each side product's coefficient norm
@@ -451,7 +457,7 @@ def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
                    for a in range(4) for b in range(4) if phi[r, a] * phi[c, b] != 0.0) + float(qd[r, c])
 
     m.Sm_expr = pyo.Expression(m.J, m.T1, idx, idx, rule=prior)
-    _measurement_lift(m, window)
+    _measurement_explicit(m, window)
     two = pyo.RangeSet(0, 1)
     prior_max, _ = _no_information_covariances(window)
 
@@ -604,6 +610,25 @@ def _measurement_lift(m: pyo.ConcreteModel, window: Window) -> None:
     covariance, lifted — ρ² ``q``, ``c2t`` = cos 2θ, ``s2t`` = sin 2θ, ``ecc`` = E cos²φ and ``W``
     are bounded variables defined by the bilinear equations ``lift``, so the model never divides
     (dividing over a box that nears the nadir misled SCIP into a false "infeasible")."""
+    keys, _ = _measurement_variables(m, window)
+    for a, k, j, dx, dy, dz, lp4 in _measurement_geometry(m, window, keys):
+        q = m.q[a, k, j]
+        m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
+        m.lift.add(m.c2t[a, k, j] * q == dx * dx - dy * dy)
+        m.lift.add(m.s2t[a, k, j] * q == 2.0 * dx * dy)
+        m.lift.add(m.ecc[a, k, j] * (q + dz * dz) == 0.5 * ((q + dz * dz) + lp4 * (q - dz * dz)))
+        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
+                                                     m.ecc[a, k, j], window.uavs[a].radar)
+        w11, w12, w22 = (m.W[a, k, j, i] for i in range(3))
+        m.lift.add(rxx * w11 + rxy * w12 == 1.0)  # R W = I
+        m.lift.add(rxx * w12 + rxy * w22 == 0.0)
+        m.lift.add(rxy * w12 + ryy * w22 == 1.0)
+
+
+def _measurement_variables(m: pyo.ConcreteModel, window: Window
+                           ) -> tuple[list[tuple[int, int, int]], dict[str, Any]]:
+    """The measurement variables ``q``, ``c2t``, ``s2t``, ``ecc``, ``W`` per ``(u, k, j)`` with
+    their bounds (:func:`_lift_bounds`) and the empty row list ``lift``: ``(keys, bounds)``."""
     n_h = window.horizon_steps
     m.lift = pyo.ConstraintList()
     keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
@@ -615,22 +640,54 @@ def _measurement_lift(m: pyo.ConcreteModel, window: Window) -> None:
     m.ecc = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["e"][a, k, j])
     m.W = pyo.Var(keys, pyo.RangeSet(0, 2), bounds=lambda _, a, k, j, i: (
         bounds["w"][a, k, j] if i != 1 else (-bounds["w"][a, k, j][1], bounds["w"][a, k, j][1])))
+    return keys, bounds
+
+
+def _measurement_geometry(m: pyo.ConcreteModel, window: Window, keys: list[tuple[int, int, int]]
+                          ) -> Iterator[tuple[int, int, int, Any, Any, float, float]]:
+    """Per ``(a, k, j)`` of ``keys``: the target-minus-UAV offsets (``dx``, ``dy`` expressions of
+    the position variables, ``dz`` a number) and :math:`\\lambda_\varphi^4` of the UAV's radar."""
     for a, k, j in keys:
         u = window.uavs[a]
         t = window.predicted_xyz[j, k]
-        dx, dy, dz = t[0] - m.x[a, k], t[1] - m.y[a, k], float(t[2] - u.altitude_m)
-        q = m.q[a, k, j]
         lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
+        yield a, k, j, t[0] - m.x[a, k], t[1] - m.y[a, k], float(t[2] - u.altitude_m), lp4
+
+
+def _measurement_explicit(m: pyo.ConcreteModel, window: Window) -> None:
+    r"""The measurement information of the explicit form: the same variables as
+    :func:`_measurement_lift`, each defined explicitly (``lift``) — :math:`q = \rho^2`,
+    :math:`\cos 2\theta = (\Delta x^2 - \Delta y^2)/q`, :math:`\sin 2\theta = 2\Delta x\Delta y/q`,
+    :math:`E\cos^2\varphi`, and :math:`W = R^{-1} = \operatorname{adj}R / \det R` — with
+    :math:`\det R` the variable ``R_det``. Every denominator is a variable (or a positive sum of
+    one) whose box is bounded away from zero: :math:`q \ge` the nearest reachable ground range²
+    plus the floor, :math:`\det R \ge \lambda^2` with :math:`\lambda \le \lambda_{\min}(R)` over
+    the box (the bound of ``W`` in :func:`_lift_bounds`), and above
+    :math:`\det R \le (\operatorname{tr} R / 2)^2` with the trace bounded over the box."""
+    keys, bounds = _measurement_variables(m, window)
+
+    def det_bounds(_: Any, a: int, k: int, j: int) -> tuple[float, float]:
+        u = window.uavs[a]
+        kk, _l4, _lp4, sr2 = radar_constants(u.radar)
+        dz = float(window.predicted_xyz[j, k, 2] - u.altitude_m)
+        q_hi = bounds["q"][a, k, j][1]
+        trace = max(kk, 0.0) * q_hi + (q_hi + dz * dz + sr2) * max(1.0, bounds["e"][a, k, j][1])
+        lam = 1.0 / bounds["w"][a, k, j][1]
+        return lam * lam, max(lam * lam, 0.25 * trace * trace)
+
+    m.R_det = pyo.Var(keys, bounds=det_bounds)
+    for a, k, j, dx, dy, dz, lp4 in _measurement_geometry(m, window, keys):
+        q = m.q[a, k, j]
         m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
-        m.lift.add(m.c2t[a, k, j] * q == dx * dx - dy * dy)
-        m.lift.add(m.s2t[a, k, j] * q == 2.0 * dx * dy)
-        m.lift.add(m.ecc[a, k, j] * (q + dz * dz) == 0.5 * ((q + dz * dz) + lp4 * (q - dz * dz)))
+        m.lift.add(m.c2t[a, k, j] == (dx * dx - dy * dy) / q)
+        m.lift.add(m.s2t[a, k, j] == 2.0 * dx * dy / q)
+        m.lift.add(m.ecc[a, k, j] == 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz)))
         rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
-                                                     m.ecc[a, k, j], u.radar)
-        w11, w12, w22 = (m.W[a, k, j, i] for i in range(3))
-        m.lift.add(rxx * w11 + rxy * w12 == 1.0)  # R W = I
-        m.lift.add(rxx * w12 + rxy * w22 == 0.0)
-        m.lift.add(rxy * w12 + ryy * w22 == 1.0)
+                                                     m.ecc[a, k, j], window.uavs[a].radar)
+        m.lift.add(m.R_det[a, k, j] == rxx * ryy - rxy * rxy)
+        m.lift.add(m.W[a, k, j, 0] == ryy / m.R_det[a, k, j])  # W = adj(R) / det R
+        m.lift.add(m.W[a, k, j, 1] == -rxy / m.R_det[a, k, j])
+        m.lift.add(m.W[a, k, j, 2] == rxx / m.R_det[a, k, j])
 
 
 def _fused_information(m: pyo.ConcreteModel, window: Window, j: int, k: int) -> list[list[Any]]:
@@ -774,6 +831,8 @@ def _assign_lift(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
         w_inv = np.linalg.inv(r_cov)
         for i, (rr, cc) in enumerate(((0, 0), (0, 1), (1, 1))):
             _set(m.W[a, k, j, i], w_inv[rr, cc])
+        if hasattr(m, "R_det"):  # the explicit form
+            _set(m.R_det[a, k, j], float(np.linalg.det(r_cov)))
 
 
 def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
