@@ -26,7 +26,7 @@ import numpy as np
 
 from minlp_track import load_scenario
 from minlp_track.exact import MethodResult, branch_and_bound, relative_gap, solve_scip
-from minlp_track.exact.shadows import sight_possible
+from minlp_track.exact.shadows import hidden_window
 from minlp_track.planning import NelderMeadPlanner
 from minlp_track.simulation import LoopOptions, synthetic_window
 from minlp_track.window import Window, load_window
@@ -40,21 +40,10 @@ def _one_target(w: Window) -> Window:
     return replace(w, target_names=w.target_names[:1], track_mean=w.track_mean[:1], track_cov=w.track_cov[:1])
 
 
-def _hidden(w: Window) -> Window:
-    fp = np.array(w.buildings[0].footprint_m)
-    centre, target = fp.mean(axis=0), w.predicted_xyz[0, 1, :2]
-    away = (centre - target) / np.linalg.norm(centre - target)
-    start = centre + away * (np.abs(fp - centre).max() + 60.0)
-    out = replace(w, uavs=(replace(w.uavs[0], xy_m=tuple(start),
-                                   heading_rad=float(np.arctan2(away[1], away[0]))),))
-    assert not sight_possible(out).any()
-    return out
-
-
 def windows(library: Path | None) -> dict[str, Window]:
     world = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
     tiny = _one_target(synthetic_window(world, 1, 3, LoopOptions(horizon_steps=1)))
-    out = {"hidden": _hidden(tiny), "tiny": tiny,
+    out = {"hidden": hidden_window(tiny), "tiny": tiny,
            "later": _one_target(synthetic_window(world, 1, 6, LoopOptions(horizon_steps=1)))}
     if library is not None:
         from minlp_track.export import exported_relaxation

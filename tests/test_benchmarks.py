@@ -113,7 +113,7 @@ def test_gap_benchmark_with_scip(capsys, monkeypatch):
 @pytest.mark.solver
 def test_certifiers_benchmark(capsys, monkeypatch):
     pytest.importorskip("maingopy")
-    rows, found = run_bench("bench_certifiers", ["--windows", "hidden", "--time-limit", "300"], capsys,
+    rows, _ = run_bench("bench_certifiers", ["--windows", "hidden", "--time-limit", "300"], capsys,
                             monkeypatch)
     assert rows[0][0] == "window" and {r[0] for r in rows[1:]} == {"hidden"}
     assert len(rows) - 1 >= 4  # branch and bound, SCIP, MAiNGO twice (and Gurobi if installed)

@@ -20,7 +20,7 @@ from minlp_track.exact import read_scip_settings, solve_scip
 from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 from minlp_track.exact.results import bound_contradicts
-from minlp_track.exact.shadows import sight_possible
+from minlp_track.exact.shadows import hidden_window
 from minlp_track.gap import run_gap
 from minlp_track.objective import evaluate, no_information_objective
 from minlp_track.planning import NelderMeadPlanner
@@ -44,19 +44,6 @@ def world():
     return load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
 
 
-def _hidden(w):
-    """The UAV behind the building from the target's view at every point it can reach: no plan
-    measures anything, so the optimum is the no-information objective (known analytically)."""
-    fp = np.array(w.buildings[0].footprint_m)
-    centre, target = fp.mean(axis=0), w.predicted_xyz[0, 1, :2]
-    away = (centre - target) / np.linalg.norm(centre - target)
-    start = centre + away * (np.abs(fp - centre).max() + 60.0)
-    uav = replace(w.uavs[0], xy_m=tuple(start), heading_rad=float(np.arctan2(away[1], away[0])))
-    out = replace(w, uavs=(uav,))
-    assert not sight_possible(out).any()
-    return out
-
-
 @pytest.fixture(scope="module")
 def tiny(world):
     return _one_target(synthetic_window(world, 1, 3, LoopOptions(horizon_steps=1)))
@@ -67,7 +54,7 @@ def windows(world, tiny):
     """H = 1, one UAV: the hidden window (analytic optimum), the tiny window (the target visible),
     and the same UAV one step later."""
     later = _one_target(synthetic_window(world, 1, 6, LoopOptions(horizon_steps=1)))
-    return {"hidden": _hidden(tiny), "tiny": tiny, "later": later}
+    return {"hidden": hidden_window(tiny), "tiny": tiny, "later": later}
 
 
 def test_the_translation_keeps_double_precision(tiny):

@@ -222,15 +222,10 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
     bound <= optimum <= heuristic for every method."""
     from minlp_track.branch_bound import branch_and_bound
-    from minlp_track.exact.shadows import sight_possible
+    from minlp_track.exact.shadows import hidden_window, sight_possible
     from minlp_track.objective import no_information_objective
 
-    fp = np.array(tiny.buildings[0].footprint_m)
-    centre, target = fp.mean(axis=0), tiny.predicted_xyz[0, 1, :2]
-    away = (centre - target) / np.linalg.norm(centre - target)
-    start = centre + away * (np.abs(fp - centre).max() + 60.0)
-    uav = replace(tiny.uavs[0], xy_m=tuple(start), heading_rad=float(np.arctan2(away[1], away[0])))
-    w = replace(tiny, uavs=(uav,))
+    w = hidden_window(tiny)
     assert not sight_possible(w).any()
     known = no_information_objective(w)
     res = solve_scip(w, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(1000))

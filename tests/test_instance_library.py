@@ -109,17 +109,9 @@ def test_export_keeps_each_certifiers_bound_beside_the_others(tiny, tmp_path):
     """SCIP's and MAiNGO's bounds go in their own columns and the metadata's ``duals``; exporting
     again without them keeps them (a certified bound of the same instance is not forgotten)."""
     pytest.importorskip("maingopy")
-    from dataclasses import replace
+    from minlp_track.exact.shadows import hidden_window
 
-    from minlp_track.exact.shadows import sight_possible
-
-    fp = np.array(tiny.buildings[0].footprint_m)  # the UAV hidden: all three prove the optimum fast
-    centre, target = fp.mean(axis=0), tiny.predicted_xyz[0, 1, :2]
-    away = (centre - target) / np.linalg.norm(centre - target)
-    start = centre + away * (np.abs(fp - centre).max() + 60.0)
-    w = replace(tiny, uavs=(replace(tiny.uavs[0], xy_m=tuple(start),
-                                    heading_rad=float(np.arctan2(away[1], away[0]))),))
-    assert not sight_possible(w).any()
+    w = hidden_window(tiny)  # the UAV hidden: all three prove the optimum fast
     row = export_window(w, "h", tmp_path, time_limit_s=120.0, solvers=("scip", "maingo"))
     assert row["dual_bnb"] and row["dual_scip"] and row["dual_maingo"]
     for c in CERTIFIERS:
