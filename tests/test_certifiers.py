@@ -222,3 +222,23 @@ def test_gap_gurobi_without_gurobi_is_a_clear_error(windows, tmp_path, capsys, m
     windows["tiny"].save(path)
     assert main(["gap", "--window", str(path), "--gurobi", "--node-limit", "10"]) == 2
     assert "pip install gurobipy" in capsys.readouterr().err
+
+
+@pytest.mark.solver
+@pytest.mark.slow
+def test_gurobi_and_the_branch_and_bound_prove_the_same_optimum(windows):
+    """On the step-6 window (one target visible) Gurobi proves an optimum where SCIP and MAiNGO
+    do not move (README, "Three certifiers"); its proved optimum and the branch and bound's
+    agree to the gap tolerance, and neither bound lies above the other's plan."""
+    gurobi = pytest.importorskip("minlp_track.exact.gurobi")
+    if not gurobi.gurobi_available():
+        pytest.skip("gurobipy 12+ not installed")
+    w = windows["later"]
+    plan = NelderMeadPlanner(starts=2, max_evaluations=120).plan(w, np.random.default_rng(0))
+    g = gurobi.solve_gurobi(w, SAFETY_CAP_S, warm_start=plan.controls, node_limit=2_000_000)
+    bb, _ = branch_and_bound(w, SAFETY_CAP_S, GAP_TOL, plan.controls, max_nodes=20000)
+    assert bb.termination is TerminationCondition.GAP_LIMIT
+    assert g.has_plan and g.bound_certified
+    assert not bound_contradicts(g.bound, bb.objective) and not bound_contradicts(bb.bound, g.objective)
+    if g.termination is TerminationCondition.OPTIMAL:
+        assert g.objective == pytest.approx(bb.objective, rel=GAP_TOL)
