@@ -78,7 +78,7 @@ def table(results: dict[str, list[MethodResult]]) -> list[tuple[str, ...]]:
             gap = relative_gap(best, bound)
             out.append((name, r.name, "-" if bound is None else f"{bound:.6g}",
                         "-" if gap is None else f"{100 * gap:.3g} %",
-                        str(r.termination) if r.message.find("skipped") < 0 else "skipped (licence)",
+                        str(r.termination),
                         f"{r.wall_s:.1f} s", "-" if r.nodes is None else str(r.nodes)))
     return out
 

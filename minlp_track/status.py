@@ -53,6 +53,9 @@ class TerminationCondition(StrEnum):
     COMPLETED = "completed"
     """A direct computation that always finishes (the information bound)."""
     ERROR = "error"
+    SKIPPED = "skipped"
+    """The method did not run on this input (e.g. a window beyond a solver licence's size limit);
+    the record's message says why."""
     UNKNOWN = "unknown"
     """The backend said something its table lacks (its word is in the message)."""
 
@@ -133,7 +136,7 @@ BACKEND_TERMINATIONS: Mapping[str, frozenset[TerminationCondition]] = {
     "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "ipopt": frozenset(IPOPT_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "bonmin": frozenset(BONMIN_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
-    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.UNKNOWN},
+    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.SKIPPED, T.UNKNOWN},
     "maingo": frozenset(MAINGO_TERMINATION.values()) | {T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
                                                         T.ERROR, T.UNKNOWN},
     "branch and bound": frozenset({T.OPTIMAL, T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,

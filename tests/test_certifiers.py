@@ -181,6 +181,7 @@ def test_gurobi_certifies_where_the_window_fits_and_is_skipped_with_the_reason_w
     big = synthetic_window(world, 1, 3, LoopOptions(horizon_steps=2))
     skipped = gurobi.solve_gurobi(big, SAFETY_CAP_S)
     assert skipped.objective is None and not skipped.bound_certified
+    assert skipped.termination is TerminationCondition.SKIPPED
     assert "pip licence" in skipped.message and "variables" in skipped.message
 
 

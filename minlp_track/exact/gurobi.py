@@ -82,7 +82,7 @@ def gurobi_skip_reason(window: Window) -> str | None:
 
 def skipped_row(reason: str) -> MethodResult:
     """A report row for a Gurobi run that did not happen, and why."""
-    return MethodResult(NAME, TerminationCondition.ERROR, SolutionStatus.NONE, None, None, False, 0.0,
+    return MethodResult(NAME, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
                         None, "Gurobi", reason)
 
 
