@@ -437,6 +437,7 @@ def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0)
 
 
 def cmd_export(args: argparse.Namespace) -> int:
+    from .errors import SolverMissingError
     from .export import check_instance_name, check_table, export_window
 
     out = _output_dir(args.out, "--out")
@@ -445,7 +446,11 @@ def cmd_export(args: argparse.Namespace) -> int:
             check_instance_name(args.name)
         if out.is_dir():
             check_table(out)
-    except ValueError as exc:
+        if args.maingo:  # before the window is built
+            from .exact.maingo import require_maingo
+
+            require_maingo()
+    except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     win = _window_from_args(args)  # checks --window before the folder is made
     scen = win.meta.get("scenario", "window")
@@ -453,14 +458,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     _make_output_dir(out, "--out")
     try:
         solvers = tuple(s for s, on in (("scip", args.scip), ("maingo", args.maingo)) if on)
-        if args.maingo:
-            from .exact.maingo import maingo_available
-
-            if not maingo_available():
-                raise CliError("--maingo: MAiNGO is not available: install it with "
-                               "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
         row = export_window(win, name, out, args.seed, args.time_limit, solvers=solvers)
-    except ValueError as exc:
+    except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
     print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "

@@ -12,7 +12,6 @@ from typing import Any
 
 import numpy as np
 
-from .errors import SolverMissingError
 from .exact.branch_bound import branch_and_bound
 from .exact.casadi_local import CASADI_METHODS, solve_casadi
 from .exact.information_bound import BoundResult, information_bound
@@ -164,19 +163,15 @@ def _check_solvers(scip: bool, scip_settings: dict[str, Any] | None, maingo: boo
     if maingo_settings is not None and not maingo:
         raise ValueError("maingo_settings: set MAiNGO, which runs only with maingo=True")
     if maingo:
-        from .exact.maingo import check_maingo_settings, maingo_available
+        from .exact.maingo import check_maingo_settings, require_maingo
 
-        if not maingo_available():
-            raise SolverMissingError("MAiNGO is not available: install it with "
-                                     "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
+        require_maingo()
         if maingo_settings is not None:
             check_maingo_settings(maingo_settings)
     if gurobi:
-        from .exact.gurobi import gurobi_available
+        from .exact.gurobi import require_gurobi
 
-        if not gurobi_available():
-            raise SolverMissingError("Gurobi is not available: install it with `pip install gurobipy` "
-                                     "(12 or later)")
+        require_gurobi()
 
 
 def _branch_and_bound_row(window: Window, time_limit_s: float, gap_tol: float,

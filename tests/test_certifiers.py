@@ -243,3 +243,10 @@ def test_gurobi_and_the_branch_and_bound_prove_the_same_optimum(windows):
     assert not bound_contradicts(g.bound, bb.objective) and not bound_contradicts(bb.bound, g.objective)
     if g.termination is TerminationCondition.OPTIMAL:
         assert g.objective == pytest.approx(bb.objective, rel=GAP_TOL)
+
+
+def test_export_maingo_without_maingo_is_a_clear_error(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(maingo, "maingo_available", lambda: False)
+    assert main(["export", "--horizon", "1", "--out", str(tmp_path / "lib"), "--maingo",
+                 "--time-limit", "1"]) == 2
+    assert "minlp-track[maingo]" in capsys.readouterr().err

@@ -44,6 +44,14 @@ def gurobi_available() -> bool:
     return bool(gurobipy.gurobi.version() >= (12, 0, 0))
 
 
+def require_gurobi() -> None:
+    """Raise :class:`~minlp_track.errors.SolverMissingError` (with how to install it) unless
+    Gurobi 12 or later can be imported."""
+    if not gurobi_available():
+        raise SolverMissingError("Gurobi is not available: install it with `pip install gurobipy` "
+                                 "(12 or later)")
+
+
 def gurobi_version() -> str:
     import gurobipy
 
@@ -96,8 +104,7 @@ def solve_gurobi(window: Window, time_limit_s: float = 60.0, warm_start: NDArray
     Gurobi. A window too large for the licence returns :func:`skipped_row` without running."""
     if node_limit is not None and node_limit < 1:
         raise ValueError(f"node_limit: {node_limit!r}, must be at least 1")
-    if not gurobi_available():
-        raise SolverMissingError("Gurobi is not available: install it with `pip install gurobipy`")
+    require_gurobi()
     reason = gurobi_skip_reason(window)
     if reason is not None:
         return skipped_row(reason)

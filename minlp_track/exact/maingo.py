@@ -86,6 +86,14 @@ def maingo_available() -> bool:
     return True
 
 
+def require_maingo() -> None:
+    """Raise :class:`~minlp_track.errors.SolverMissingError` (with how to install it) unless
+    MAiNGO can be imported."""
+    if not maingo_available():
+        raise SolverMissingError("MAiNGO is not available: install it with "
+                                 "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
+
+
 def maingo_version() -> str:
     """``"MAiNGO 0.10.3"`` (the version of the ``maingopy`` package, which bundles the solver)."""
     from importlib.metadata import PackageNotFoundError, version
@@ -487,9 +495,7 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
     ``BAB_maxNodes``. ``time_limit_s`` covers building, translating and solving; the call runs in
     a child process killed after :func:`~minlp_track.exact.deadline.hard_limit_s`.
     """
-    if not maingo_available():
-        raise SolverMissingError("MAiNGO is not available: install it with "
-                                 "`pip install 'minlp-track[maingo]'` (PyPI maingopy)")
+    require_maingo()
     if settings is not None:
         check_maingo_settings(settings)
     if node_limit is not None and node_limit < 1:
