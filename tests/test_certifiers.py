@@ -151,7 +151,8 @@ def test_no_certified_bound_beats_a_feasible_plan(windows, name):
     w = windows[name]
     rep = run_gap(w, SAFETY_CAP_S, seed=0, planner=NelderMeadPlanner(starts=2, max_evaluations=120),
                   scip=True, scip_settings={**read_scip_settings(), "limits/nodes": 60},
-                  maingo=True, maingo_settings={"BAB_maxNodes": 60}, gap_tol=GAP_TOL, node_limit=20000)
+                  maingo=True, maingo_settings={"BAB_maxIterations": 60}, gap_tol=GAP_TOL,
+                  node_limit=20000)
     plans = [m for m in rep.methods if m.has_plan]
     assert len(plans) >= 3  # heuristic, branch and bound, SCIP and/or MAiNGO
     for m in plans:

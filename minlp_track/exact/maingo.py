@@ -27,6 +27,19 @@ What else the translation does
 * Fixed variables (the tightened model fixes hidden measurements) become constants.
 * A ranged row ``l <= g <= u`` becomes two inequalities ``g - u <= 0`` and ``l - g <= 0``.
 
+The formulation MAiNGO gets
+---------------------------
+The tightened model with the explicit covariance update and measurement information
+(``FormulationOptions(covariance="explicit")``), in reduced space (:func:`maingo_model`): every
+continuous variable that a row ``v == expression`` defines is replaced by its expression, except
+the variables something divides by (their boxes keep every denominator away from zero) and the
+objective's (MAiNGO relaxes the objective apart from the rows; eliminating the determinants sent
+its root bound from 0.0013 to −6e5 on the smallest window). The eliminated variables' bounds
+stay as rows, loosened by :data:`BOUND_SLACK`. Measured on one-step windows
+(``benchmarks/bench_certifiers.py``): 3.5–4.2× the nodes per second of the inverse update, the
+same bounds; no formulation tried moves MAiNGO's bound past the tightened model's starting bound
+where a target is visible (README, "Three certifiers").
+
 The dual bound
 --------------
 MAiNGO's final lower bound (``get_final_LBD``) is the least lower bound over the nodes it has not
@@ -489,10 +502,14 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
     """Solve the window's MINLP (1)–(30) globally with MAiNGO.
 
     ``tight`` uses the tightened formulation (as SCIP's default), otherwise the literal one.
-    ``warm_start`` (controls ``(U, H, 2)``) is completed to a full point and given to MAiNGO as
-    its initial point (its local searches start there; MAiNGO takes no incumbent). ``settings``
+    ``warm_start`` (controls ``(U, H, 2)``) is completed to a full point (settled through the
+    definitions in reduced space) and given to MAiNGO as its initial point, which it checks and
+    keeps as its first incumbent when feasible; with a start point MAiNGO's own local searches are
+    off (:data:`WARM_START_SETTINGS`). ``reduced`` and ``covariance`` choose the formulation
+    (module docstring; the default is the one MAiNGO handles best of those measured). ``settings``
     are MAiNGO options over :data:`DEFAULT_MAINGO_SETTINGS`; ``node_limit`` sets
-    ``BAB_maxNodes``. ``time_limit_s`` covers building, translating and solving; the call runs in
+    ``BAB_maxIterations`` (nodes processed; MAiNGO's ``BAB_maxNodes`` limits the nodes held in
+    memory). ``time_limit_s`` covers building, translating and solving; the call runs in
     a child process killed after :func:`~minlp_track.exact.deadline.hard_limit_s`.
     """
     require_maingo()
@@ -550,7 +567,7 @@ def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, 
     options = {**DEFAULT_MAINGO_SETTINGS, **(WARM_START_SETTINGS if warm_start is not None else {}),
                **(settings or {})}
     if node_limit is not None:
-        options["BAB_maxNodes"] = int(node_limit)
+        options["BAB_maxIterations"] = int(node_limit)
     left = time_limit_s - (time.perf_counter() - t0)
     options["maxTime"] = options["maxwTime"] = max(1, int(left))  # CPU and wall seconds, whole
     for key, val in options.items():
