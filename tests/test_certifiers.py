@@ -227,23 +227,23 @@ def test_gap_gurobi_without_gurobi_is_a_clear_error(windows, tmp_path, capsys, m
 
 
 @pytest.mark.solver
-@pytest.mark.slow
-def test_gurobi_and_the_branch_and_bound_prove_the_same_optimum(windows):
-    """On the step-6 window (one target visible) Gurobi proves an optimum where SCIP and MAiNGO
-    do not move (README, "Three certifiers"); its proved optimum and the branch and bound's
-    agree to the gap tolerance, and neither bound lies above the other's plan."""
+def test_gurobi_and_the_branch_and_bound_never_contradict_each_other(windows):
+    """On the step-6 window (one target visible; Gurobi proves it optimal in about 60,000 nodes:
+    ``benchmarks/bench_certifiers.py``), a node-limited Gurobi run: its certified bound lies
+    below the branch and bound's plan and the branch and bound's below Gurobi's, and both plans
+    pass the evaluator."""
     gurobi = pytest.importorskip("minlp_track.exact.gurobi")
     if not gurobi.gurobi_available():
         pytest.skip("gurobipy 12+ not installed")
     w = windows["later"]
     plan = NelderMeadPlanner(starts=2, max_evaluations=120).plan(w, np.random.default_rng(0))
-    g = gurobi.solve_gurobi(w, SAFETY_CAP_S, warm_start=plan.controls, node_limit=2_000_000)
+    g = gurobi.solve_gurobi(w, SAFETY_CAP_S, warm_start=plan.controls, node_limit=3000)
     bb, _ = branch_and_bound(w, SAFETY_CAP_S, GAP_TOL, plan.controls, max_nodes=20000)
     assert bb.termination is TerminationCondition.GAP_LIMIT
-    assert g.has_plan and g.bound_certified
+    assert g.termination in (TerminationCondition.NODE_LIMIT, TerminationCondition.OPTIMAL)
+    assert g.has_plan and g.bound_certified and bb.has_plan
     assert not bound_contradicts(g.bound, bb.objective) and not bound_contradicts(bb.bound, g.objective)
-    if g.termination is TerminationCondition.OPTIMAL:
-        assert g.objective == pytest.approx(bb.objective, rel=GAP_TOL)
+    assert g.bound <= g.objective * (1 + 1e-9)
 
 
 def test_export_maingo_without_maingo_is_a_clear_error(tmp_path, capsys, monkeypatch):
