@@ -160,8 +160,6 @@ def _solve_gurobi_here(window: Window, time_limit_s: float, warm_start: NDArray[
     res.solution_loader.load_vars()
     controls = np.array([[[m.S[a, k].value, m.delta[a, k].value] for k in m.K] for a in m.U])
     check = recheck(window, controls)
-    message = f"Gurobi incumbent {res.incumbent_objective:.6g}; re-evaluated {check.objective:.6g}"
-    if not check.feasible:
-        message += f"; violates {check.broken}"
+    message = check.incumbent_note("Gurobi", res.incumbent_objective)
     return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound, message,
                controls)

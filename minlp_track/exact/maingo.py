@@ -596,7 +596,7 @@ def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, 
 
     if termination is TerminationCondition.INFEASIBLE:
         return row(SolutionStatus.NONE, None, math.inf, "no plan satisfies (2)-(30)")
-    if not has_point:
+    if incumbent is None:  # MAiNGO holds no point
         return row(SolutionStatus.NONE, None, bound, "no solution found")
     point = solver.get_solution_point()
     values = dict(zip((id(v) for v in model.pyomo_vars), point, strict=True))
@@ -606,8 +606,6 @@ def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, 
 
     controls = np.array([[[at(m.S[a, k]), at(m.delta[a, k])] for k in m.K] for a in m.U])
     check = recheck(window, controls)
-    message = f"MAiNGO incumbent {incumbent:.6g}; re-evaluated {check.objective:.6g}"
-    if not check.feasible:
-        message += f"; violates {check.broken}"
+    message = check.incumbent_note("MAiNGO", incumbent)
     return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound,
                message, controls)

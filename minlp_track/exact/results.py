@@ -158,6 +158,12 @@ class Recheck:
             return SolutionStatus.INFEASIBLE
         return SolutionStatus.OPTIMAL if proved_optimal else SolutionStatus.FEASIBLE
 
+    def incumbent_note(self, solver: str, incumbent: float) -> str:
+        """``"SCIP incumbent 0.1; re-evaluated 0.1[; violates ...]"``: a global solver's own value
+        of its plan beside the evaluator's verdict (every driver's message)."""
+        note = f"{solver} incumbent {incumbent:.6g}; re-evaluated {self.objective:.6g}"
+        return note + (f"; violates {self.broken}" if not self.feasible else "")
+
 
 def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
     """Re-evaluate ``controls`` with the window's evaluator (every driver's last step)."""

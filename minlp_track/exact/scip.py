@@ -167,8 +167,6 @@ def _solve_scip_here(window: Window, time_limit_s: float, settings: dict[str, An
     res.solution_loader.load_vars()
     controls = np.array([[[model.S[a, k].value, model.delta[a, k].value] for k in model.K] for a in model.U])
     check = recheck(window, controls)
-    message = f"SCIP incumbent {res.incumbent_objective:.6g}; re-evaluated {check.objective:.6g}"
-    if not check.feasible:
-        message += f"; violates {check.broken}"
+    message = check.incumbent_note("SCIP", res.incumbent_objective)
     return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound,
                bound is not None, message, controls)
