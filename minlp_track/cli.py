@@ -438,7 +438,7 @@ def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0)
 
 def cmd_export(args: argparse.Namespace) -> int:
     from .errors import SolverMissingError
-    from .export import check_instance_name, check_table, export_window
+    from .export import CERTIFIERS, check_instance_name, check_table, export_window
 
     out = _output_dir(args.out, "--out")
     try:
@@ -465,7 +465,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "
           f"constraints; primal {row['primal'] or '-'}, certified dual {row['dual']} "
           f"(table: {out / 'bounds.csv'})")
-    for c in ("bnb", "scip", "maingo"):
+    for c in CERTIFIERS:
         if row.get(f"dual_{c}"):
             print(f"  certified by {c}: {row[f'dual_{c}']}")
     return 0

@@ -176,12 +176,9 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
     for c, rec in duals.items():
         if float(rec["value"]) > dual:
             dual = float(rec["value"])
-            what = "branch and bound on the controls" if c == "bnb" else rec["solver"]
-            dual_source = (f"minlp-track {what} (certified; {rec['termination']} after {rec['time_s']:.0f} s)"
-                           if c == "bnb" else f"{what} (certified; {rec['termination']} after "
-                                              f"{rec['time_s']:.0f} s)")
-            dual_meta = {"solver": "minlp-track branch and bound on the controls" if c == "bnb"
-                         else rec["solver"], "settings": rec["settings"], "time_s": rec["time_s"]}
+            who = "minlp-track branch and bound on the controls" if c == "bnb" else rec["solver"]
+            dual_source = f"{who} (certified; {rec['termination']} after {rec['time_s']:.0f} s)"
+            dual_meta = {"solver": who, "settings": rec["settings"], "time_s": rec["time_s"]}
     return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb, duals)
 
 
