@@ -208,22 +208,17 @@ def test_gap_maingo_from_the_command_line(windows, tmp_path, capsys):
     assert row["solver"].startswith("MAiNGO ")
 
 
-def test_gap_maingo_without_maingo_is_a_clear_error(windows, tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(maingo, "maingo_available", lambda: False)
+@pytest.mark.parametrize("solver, flag, hint", [("maingo", "--maingo", "minlp-track[maingo]"),
+                                               ("gurobi", "--gurobi", "pip install gurobipy")])
+def test_gap_without_the_solver_is_a_clear_error(windows, tmp_path, capsys, monkeypatch, solver, flag, hint):
+    import importlib
+
+    module = importlib.import_module(f"minlp_track.exact.{solver}")
+    monkeypatch.setattr(module, f"{solver}_available", lambda: False)
     path = tmp_path / "w.json"
     windows["tiny"].save(path)
-    assert main(["gap", "--window", str(path), "--maingo", "--node-limit", "10"]) == 2
-    assert "minlp-track[maingo]" in capsys.readouterr().err
-
-
-def test_gap_gurobi_without_gurobi_is_a_clear_error(windows, tmp_path, capsys, monkeypatch):
-    import minlp_track.exact.gurobi as gurobi
-
-    monkeypatch.setattr(gurobi, "gurobi_available", lambda: False)
-    path = tmp_path / "w.json"
-    windows["tiny"].save(path)
-    assert main(["gap", "--window", str(path), "--gurobi", "--node-limit", "10"]) == 2
-    assert "pip install gurobipy" in capsys.readouterr().err
+    assert main(["gap", "--window", str(path), flag, "--node-limit", "10"]) == 2
+    assert hint in capsys.readouterr().err
 
 
 @pytest.mark.solver

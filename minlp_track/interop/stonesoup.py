@@ -230,9 +230,16 @@ def stonesoup_distances(run: StoneSoupRun, uav: str, c: float, p: float) -> dict
 
     o_metric, g_metric = OSPAMetric(c=c, p=p), GOSPAMetric(c=c, p=p)
     out = {"ospa": np.zeros(len(run.timestamps)), "gospa": np.zeros(len(run.timestamps))}
+    est_at: dict[dt.datetime, list[Any]] = {t: [] for t in run.timestamps}
+    truth_at: dict[dt.datetime, list[Any]] = {t: [] for t in run.timestamps}
+    for tr in run.tracks.get(uav, ()):
+        for s in tr.states:
+            est_at.setdefault(s.timestamp, []).append(s)
+    for path in run.truths:
+        for s in path.states:
+            truth_at.setdefault(s.timestamp, []).append(s)
     for k, t in enumerate(run.timestamps):
-        est = [s for tr in run.tracks.get(uav, ()) for s in tr.states if s.timestamp == t]
-        truth = [s for path in run.truths for s in path.states if s.timestamp == t]
+        est, truth = est_at[t], truth_at[t]
         if not est and not truth:  # Stone Soup needs a state to know the time
             continue
         out["ospa"][k] = float(o_metric.compute_OSPA_distance(est, truth).value)
