@@ -7,6 +7,7 @@ import math
 import os
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -321,6 +322,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_window(args: argparse.Namespace) -> int:
+    from .gap import rule_text
     from .planning import NelderMeadPlanner
     from .simulation import LoopOptions, window_at
 
@@ -331,16 +333,18 @@ def cmd_window(args: argparse.Namespace) -> int:
         raise CliError(f"--uav {args.uav}: must be <= --uavs {args.uavs}")
     _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
     out = _output_path(args.out, "--out", (".json",))
+    rule, n = _integration_choice(args)
     planner = NelderMeadPlanner(starts=args.starts, max_evaluations=args.evaluations)
     say = _Progress()
     say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
         f"(seed {args.seed}) ...")
     win = window_at(sc, args.uavs, args.step, args.seed, args.uav - 1, planner,
-                    LoopOptions(horizon_steps=args.horizon), args.random_starts,
-                    progress=_step_progress(say, args.step))
+                    LoopOptions(horizon_steps=args.horizon, integration=rule, integration_subintervals=n),
+                    args.random_starts, progress=_step_progress(say, args.step))
     win.save(out)
     print(f"window of {win.uavs[0].name} at step {args.step}: {win.n_uavs} UAV(s), "
-          f"{win.n_targets} target(s) in its picture, H = {win.horizon_steps}; wrote {out}")
+          f"{win.n_targets} target(s) in its picture, H = {win.horizon_steps}, "
+          f"{rule_text(win)}; wrote {out}")
     return 0
 
 
@@ -408,7 +412,12 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
         if chosen:
             raise CliError(f"--window {args.window}: cannot be combined with {', '.join(chosen)} "
                            "(the saved window fixes them)")
-        return load_window(_input_file(args.window, "--window"))
+        win = load_window(_input_file(args.window, "--window"))
+        rule, n = _integration_choice(args, win)
+        if (rule, n) != (win.integration, win.integration_subintervals):
+            win = replace(win, integration=rule, integration_subintervals=n)
+        return win
+    rule, n = _integration_choice(args)
     for key, default in WINDOW_DEFAULTS.items():
         if getattr(args, key) is None:
             setattr(args, key, default)
@@ -417,7 +426,8 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
         raise CliError(f"--uavs {args.uavs}: the scenario defines only {len(sc.uavs)} UAVs")
     say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
         f"(seed {args.seed}) ...")
-    return window_at(sc, args.uavs, args.step, args.seed, options=LoopOptions(horizon_steps=args.horizon),
+    options = LoopOptions(horizon_steps=args.horizon, integration=rule, integration_subintervals=n)
+    return window_at(sc, args.uavs, args.step, args.seed, options=options,
                      progress=_step_progress(say, args.step))
 
 
@@ -452,7 +462,15 @@ def cmd_export(args: argparse.Namespace) -> int:
             require_maingo()
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
+    if args.integration == "kalman-bucy":  # before the closed loop that builds the window
+        raise CliError("--integration kalman-bucy: export writes the exact formulations, which transcribe "
+                       "the discrete integration rule")
     win = _window_from_args(args)  # checks --window before the folder is made
+    from .exact.formulations.pyomo_literal import unsupported_reason
+
+    reason = unsupported_reason(win)
+    if reason is not None:
+        raise CliError(f"--window {args.window}: {reason}")
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
     _make_output_dir(out, "--out")
@@ -643,6 +661,30 @@ def _window_arguments(p: argparse.ArgumentParser, verb: str) -> None:
     p.add_argument("--step", type=_steps("--step"), help="step of the window (default 5)")
     p.add_argument("--seed", type=_seed(), default=0, help="seed of the run and the heuristic (default 0)")
     p.add_argument("--window", metavar="FILE.json", help=f"{verb} this saved window instead")
+    _integration_arguments(p, "(default: discrete; with --window: the window's)")
+
+
+def _integration_arguments(p: argparse.ArgumentParser, default: str) -> None:
+    """The covariance rule of the windows (:attr:`minlp_track.window.Window.integration`)."""
+    from .window import INTEGRATION_RULES, SUBINTERVALS_MAX
+
+    p.add_argument("--integration", choices=INTEGRATION_RULES, default=None,
+                   help="how the covariances (12)-(14) are carried over a step: the exact discrete "
+                        "equivalent, or the paper's Kalman-Bucy equation solved exactly over "
+                        f"sub-intervals {default}")
+    p.add_argument("--subintervals", type=_int_at_least("--subintervals", 1, SUBINTERVALS_MAX),
+                   default=None, help="sub-intervals per step of --integration kalman-bucy (default 4)")
+
+
+def _integration_choice(args: argparse.Namespace, window: Window | None = None) -> tuple[str, int]:
+    """The rule and sub-intervals asked for: the options, else the window's, else the defaults;
+    ``--subintervals`` without the continuous rule is refused rather than ignored."""
+    rule = args.integration or (window.integration if window is not None else "discrete")
+    n = args.subintervals or (window.integration_subintervals if window is not None else 4)
+    if args.subintervals is not None and rule != "kalman-bucy":
+        raise CliError(f"--subintervals {args.subintervals}: read only by --integration kalman-bucy "
+                       f"(the rule here is {rule})")
+    return rule, n
 
 
 def _planner_budget_arguments(p: argparse.ArgumentParser) -> None:
@@ -711,6 +753,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget of the plans before it")
     p.add_argument("--out", metavar="FILE.json", required=True, help="where to write the window")
+    _integration_arguments(p, "(default discrete); the window file records it")
     p.set_defaults(func=cmd_window)
 
     p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")

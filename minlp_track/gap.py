@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from .exact.branch_bound import branch_and_bound
-from .exact.casadi_local import CASADI_METHODS, solve_casadi
+from .exact.casadi_local import CASADI_LABELS, CASADI_METHODS, solve_casadi
+from .exact.formulations.pyomo_literal import unsupported_reason
 from .exact.information_bound import BoundResult, information_bound
 from .exact.results import MethodResult, bound_contradicts, from_plan, relative_gap
 from .exact.scip import solve_scip
@@ -28,6 +29,19 @@ def bound_row(ib: BoundResult) -> MethodResult:
     """The information bound as a report row (a value, no plan)."""
     return MethodResult(ib.name, TerminationCondition.COMPLETED, SolutionStatus.NONE, None, ib.bound,
                         ib.certified, ib.wall_s, None, "minlp-track", ib.note)
+
+
+def rule_text(window: Window) -> str:
+    """The window's covariance rule in words (the tables' captions)."""
+    if window.continuous:
+        return f"Kalman-Bucy rule ({window.integration_subintervals} sub-intervals per step)"
+    return "discrete rule"
+
+
+def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
+    """A report row for a method that did not run, and why."""
+    return MethodResult(name, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
+                        None, solver, reason)
 
 
 def _solver_label(m: MethodResult) -> str:
@@ -84,7 +98,8 @@ class GapReport:
         best = self.best_bound
         head = (f"window: {self.window.uavs[0].name} at step {self.window.step}, "
                 f"{self.window.n_uavs} UAV(s), {self.window.n_targets} target(s), "
-                f"H = {self.window.horizon_steps}, {len(self.window.buildings)} buildings")
+                f"H = {self.window.horizon_steps}, {len(self.window.buildings)} buildings, "
+                f"{rule_text(self.window)}")
         rows = [("method", "status", "objective", "bound", "gap to best bound", "wall", "nodes")]
         for m in self.methods:
             bound = "-" if m.bound is None else (f"{m.bound:.6g}" + (" (certified)" if m.bound_certified
@@ -120,7 +135,9 @@ class GapReport:
 
         return {"window": {"step": self.window.step, "owner": self.window.uavs[0].name,
                            "uavs": self.window.n_uavs, "targets": self.window.n_targets,
-                           "horizon_steps": self.window.horizon_steps},
+                           "horizon_steps": self.window.horizon_steps,
+                           "integration": self.window.integration,
+                           "integration_subintervals": self.window.integration_subintervals},
                 "methods": [{k: clean(v) for k, v in m.to_dict().items()} for m in self.methods],
                 "best_bound": clean(self.best_bound), "gap": clean(self.gap),
                 "heuristic_feasible": self.heuristic.has_plan,
@@ -196,8 +213,12 @@ def _global_solver_rows(window: Window, time_limit_s: float, start: np.ndarray |
                         solvers: dict[str, Any], say: Callable[[str], None]) -> list[MethodResult]:
     """SCIP, MAiNGO and Gurobi, those of ``solvers`` (name → settings, or None for the defaults)."""
     rows = []
+    reason = unsupported_reason(window)
     for name, settings in solvers.items():
         label = {"scip": "SCIP", "maingo": "MAiNGO", "gurobi": "Gurobi"}[name]
+        if reason is not None:
+            rows.append(skipped(f"{label} (tightened MINLP)", reason, label))
+            continue
         say(f"{label} (time limit {time_limit_s:g} s, started at the heuristic's plan)")
 
         def beat(t: float, who: str = label) -> None:
@@ -219,7 +240,11 @@ def _global_solver_rows(window: Window, time_limit_s: float, start: np.ndarray |
 def _casadi_rows(window: Window, time_limit_s: float, say: Callable[[str], None]) -> list[MethodResult]:
     """Ipopt and Bonmin through CasADi (local values, never bounds), at most 30 s each."""
     rows = []
+    reason = unsupported_reason(window)
     for method in CASADI_METHODS:
+        if reason is not None:
+            rows.append(skipped(CASADI_LABELS[method], reason, "CasADi"))
+            continue
         say(f"{method} through CasADi (local)")
         limit = min(30.0, time_limit_s)
 

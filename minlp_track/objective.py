@@ -22,6 +22,22 @@ For a batch of plans ``controls (B, U, H, 2)`` (see :mod:`minlp_track.window`):
    (:func:`minlp_track.sensing.expected_ground_covariance`). Computed in the Woodbury form
    :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top (I + S H\Sigma^- H^\top)^{-1} S H \Sigma^-`, valid
    for singular :math:`S` (no line of sight). This is also what the simulator's filters do.
+   Or, with ``window.integration == "kalman-bucy"``, the paper's continuous rule: over each of
+   the ``n = window.integration_subintervals`` equal sub-intervals of a step, the Riccati
+   equation (13)–(14),
+
+   .. math:: \dot\Sigma = F\Sigma + \Sigma F^\top + \bar Q - \Sigma H^\top \bar S H \Sigma,
+             \qquad \bar S = S / \Delta t,
+
+   is solved exactly (Hamiltonian exponential,
+   :func:`minlp_track.kernels.kalman.riccati_flow`), with :math:`S` the fused information (10)
+   of the measurements at the sub-interval's end — UAVs on their exact arcs, targets on their
+   predicted lines, sight, contact and range tested there — held as a rate over the
+   sub-interval: a radar measuring once per step with covariance :math:`R` is the spectral
+   density :math:`\bar R = R\,\Delta t`. Without information this is the discrete rule's
+   prediction; as :math:`\Delta t \to 0` the discrete rule converges to it (first order), and as
+   ``n`` grows it converges to the equation with the continuously varying geometry (first order:
+   the rate is held from the sub-interval's end). ψ reported is the sight at the steps' ends.
 4. Objective (1), right-endpoint rule: :math:`F = \sum_{k=1}^{H}\sum_j \Delta t\,
    \gamma(\hat X_{jk})\,|\Sigma^+_{jk}|`.
 
@@ -55,6 +71,7 @@ from .kernels import kalman as kkal
 from .kernels import window as kwin
 from .kernels._jit import entry_point
 from .sensing import radar_constants
+from .tracking import cv_discrete
 from .window import Window
 
 CONSTRAINTS = (
@@ -158,6 +175,7 @@ class WindowArrays:
 def _eval_data(w: Window) -> kwin.EvalData:
     uavs = w.uavs
     phi, qd = w.transition
+    phi_h, qd_h = cv_discrete(w.dt_s / w.integration_subintervals, w.process_noise_psd)
     sight = building_faces(w.buildings, w.los_margin_m)
     c = np.ascontiguousarray
     return kwin.EvalData(
@@ -173,7 +191,10 @@ def _eval_data(w: Window) -> kwin.EvalData:
                             for u in uavs], dtype=float),
         radar=np.array([radar_constants(u.radar) for u in uavs], dtype=float).reshape(-1, 4),
         p0=c(w.track_cov, dtype=float), phi=c(phi, dtype=float), qd=c(qd, dtype=float),
-        gamma=c(w.gamma, dtype=float), full=w.determinant == "full")
+        gamma=c(w.gamma, dtype=float), full=w.determinant == "full",
+        continuous=w.continuous, n_sub=int(w.integration_subintervals),
+        sample_targets=c(np.swapaxes(w.sample_xyz, 0, 1)), q=float(w.process_noise_psd),
+        phi_h=c(phi_h, dtype=float), qd_h=c(qd_h, dtype=float))
 
 
 def _constraint_data(w: Window) -> kwin.ConstraintData:
@@ -207,16 +228,26 @@ _ARRAYS: weakref.WeakKeyDictionary[Window, WindowArrays] = weakref.WeakKeyDictio
 
 def propagate(window: Window, info: NDArray[np.float64]) -> NDArray[np.float64]:
     r"""Posterior covariances ``(B, H, J, 4, 4)`` given fused measurement information
-    ``info (B, H, J, 2, 2)`` (:math:`S_{jk}`; zeros where nothing is measured).
+    ``info (B, n_samples, J, 2, 2)`` (:math:`S` of the measurements at each of the window's
+    measurement times, :attr:`~minlp_track.window.Window.n_samples`; zeros where nothing is
+    measured), under the window's integration rule (point 3 of the module docstring).
 
-    Per step: :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`, then
+    Discrete: per step :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`, then
     :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top G H \Sigma^-` with
     :math:`G = (I + S A)^{-1} S` and :math:`A` the position block of :math:`\Sigma^-` (the
-    Woodbury form, valid for singular S). Compiled
-    (:func:`minlp_track.kernels.kalman.propagate_batch`), for any transition.
+    Woodbury form, valid for singular S). Continuous: the Riccati flow over each sub-interval with
+    the rate :math:`S/\Delta t`. Compiled (:func:`minlp_track.kernels.kalman.propagate_batch`,
+    :func:`~minlp_track.kernels.kalman.propagate_continuous_batch`).
     """
     d = WindowArrays.of(window).ev
-    return kkal.propagate_batch(d.p0, d.phi, d.qd, np.ascontiguousarray(info, dtype=float))
+    want = (window.n_samples, window.n_targets, 2, 2)
+    if np.ndim(info) != 5 or np.shape(info)[1:] != want:
+        raise ValueError(f"info shape {np.shape(info)}: expected (B, *{want}) (the window's measurement "
+                         "times)")
+    x = np.ascontiguousarray(info, dtype=float)
+    if window.continuous:
+        return kkal.propagate_continuous_batch(d.p0, d.q, d.dt, d.n_sub, d.phi_h, d.qd_h, x)
+    return kkal.propagate_batch(d.p0, d.phi, d.qd, x)
 
 
 def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
@@ -229,7 +260,7 @@ def objective_from_cov(window: Window, cov: NDArray[np.float64]) -> tuple[
 def no_information_objective(window: Window) -> float:
     """Objective (1) if nothing were measured: an upper bound on every plan's objective, because
     information only shrinks covariances (Loewner order) and γ does not depend on the plan."""
-    zero = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
+    zero = np.zeros((1, window.n_samples, window.n_targets, 2, 2))
     return float(objective_from_cov(window, propagate(window, zero))[0][0])
 
 

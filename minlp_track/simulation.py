@@ -115,6 +115,8 @@ class LoopOptions:
     arc_substeps: int = 4
     arc_margin_m: float = 1.0
     keep_in_area: bool = True
+    integration: str = "discrete"  # the windows' covariance rule (Window.integration)
+    integration_subintervals: int = 4
 
 
 def build_window(
@@ -156,6 +158,7 @@ def build_window(
         comm_limited=options.comm_limited, arc_substeps=options.arc_substeps,
         arc_margin_m=options.arc_margin_m,
         area_m=scenario.world.extent_m if options.keep_in_area else None,
+        integration=options.integration, integration_subintervals=options.integration_subintervals,
         meta={"scenario": scenario.name, "owner": scenario.uavs[owner].name},
     )
 

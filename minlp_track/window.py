@@ -38,7 +38,7 @@ A saved window is read back with :func:`load_window` (a JSON file written by
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -76,10 +76,14 @@ from .validation import (
     as_point,
 )
 
-__all__ = ["WINDOW_FORMAT", "Window", "WindowFieldError", "WindowFileError", "WindowUav", "load_window",
-           "window_from_dict"]
+__all__ = ["INTEGRATION_RULES", "SUBINTERVALS_MAX", "WINDOW_FORMAT", "Window", "WindowFieldError",
+           "WindowFileError", "WindowUav", "load_window", "window_from_dict"]
 
 WINDOW_FORMAT = "minlp-track-window/1"
+#: The integration rules of the covariances (12)–(14) (:attr:`Window.integration`).
+INTEGRATION_RULES = ("discrete", "kalman-bucy")
+#: Sub-intervals per step of the continuous rule, at most.
+SUBINTERVALS_MAX = 32
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,6 +132,13 @@ class Window:
         ``((x_min, y_min), (x_max, y_max))``: the area of operations every sample must stay in
         (not in the paper; without it a UAV with nothing in its picture flies away for good).
         None switches it off.
+    integration, integration_subintervals:
+        How the covariances (12)–(14) are carried over a step (:mod:`minlp_track.objective`,
+        point 3): ``"discrete"``, the exact discrete equivalent with the step's measurements at its
+        end (the simulator's filters, the default); or ``"kalman-bucy"``, the paper's
+        continuous-time Riccati equation solved exactly over ``integration_subintervals`` equal
+        sub-intervals per step, each with the information rate of the measurements at its end's
+        geometry. The sub-intervals are read only by the continuous rule.
     terminal_loiter:
         Every UAV's final state must have a clear loiter circle (hard turn at minimum speed, see
         :func:`minlp_track.dynamics.loiter_violation`). Not in the paper: it makes the receding
@@ -154,6 +165,8 @@ class Window:
     arc_margin_m: float = 1.0
     area_m: tuple[tuple[float, float], tuple[float, float]] | None = None
     terminal_loiter: bool = True
+    integration: str = "discrete"
+    integration_subintervals: int = 4
     meta: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -168,6 +181,13 @@ class Window:
             raise ValueError(f"horizon_steps = {self.horizon_steps!r}: must be >= 1")
         if not self.uavs:
             raise ValueError("uavs = (): a window needs its planning UAV")
+        if self.integration not in INTEGRATION_RULES:
+            raise ValueError(f"integration = {self.integration!r}: must be one of "
+                             f"{', '.join(INTEGRATION_RULES)}")
+        n = self.integration_subintervals
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= SUBINTERVALS_MAX:
+            raise ValueError(f"integration_subintervals = {n!r}: must be an integer in "
+                             f"[1, {SUBINTERVALS_MAX}]")
         for u in self.uavs:
             if len(u.fixed_controls) > self.horizon_steps:
                 raise ValueError(f"uavs[{u.name}].fixed_controls: more than horizon_steps")
@@ -200,6 +220,54 @@ class Window:
         for k in range(self.horizon_steps):
             out[:, k + 1] = out[:, k] @ phi.T
         return out
+
+    @property
+    def continuous(self) -> bool:
+        """Whether the covariances follow the Kalman–Bucy rule (else the discrete one)."""
+        return self.integration == "kalman-bucy"
+
+    @property
+    def sample_fractions(self) -> NDArray[np.float64]:
+        """Where in each step the measurements are taken, as fractions of the step: ``[1]`` under
+        the discrete rule, ``[1/n, 2/n, …, 1]`` under the continuous one."""
+        n = self.integration_subintervals if self.continuous else 1
+        return np.arange(1, n + 1) / n
+
+    @property
+    def n_samples(self) -> int:
+        """Measurement times in the window: ``H n`` under the continuous rule, ``H`` otherwise."""
+        return self.horizon_steps * len(self.sample_fractions)
+
+    def sampling_window(self) -> Window:
+        """The window whose steps are this window's measurement intervals: under the continuous
+        rule ``H n`` steps of ``dt / n``, each UAV's heading change limit divided by n and its
+        fixed and prior controls split into n equal parts (a plan of this window, each control
+        repeated n times with its heading change divided by n, flies the same arcs and is at the
+        measurement times at its steps' ends); its targets' predicted positions are this
+        window's at the measurement times (:attr:`sample_xyz`). Under the discrete rule, the window
+        itself. Its geometry (reachable sets, shadows) is that of the measurements."""
+        if not self.continuous:
+            return self
+        n = self.integration_subintervals
+
+        def split(controls: tuple[tuple[float, float], ...]) -> tuple[tuple[float, float], ...]:
+            return tuple((s, d / n) for s, d in controls for _ in range(n))
+
+        uavs = tuple(replace(u, heading_change_max_rad=u.heading_change_max_rad / n,
+                             fixed_controls=split(u.fixed_controls),
+                             prior_controls=None if u.prior_controls is None else split(u.prior_controls))
+                     for u in self.uavs)
+        return replace(self, dt_s=self.dt_s / n, horizon_steps=self.horizon_steps * n, uavs=uavs,
+                       integration="discrete", meta={**self.meta, "sampling_window_of": n})
+
+    @cached_property
+    def sample_xyz(self) -> NDArray[np.float64]:
+        """Predicted target positions at every measurement time ``(J, n_samples, 3)``: under the
+        continuous rule index ``k n + i`` is the end of sub-interval i of step k, time
+        ``t_c + (k + (i + 1)/n) dt`` (the predicted positions of :meth:`sampling_window`); under
+        the discrete rule the steps' ends (:attr:`predicted_xyz` without time 0)."""
+        src = self.sampling_window() if self.continuous else self
+        return np.array(src.predicted_xyz[:, 1:])
 
     @cached_property
     def predicted_xyz(self) -> NDArray[np.float64]:
@@ -243,6 +311,8 @@ class Window:
             "arc_margin_m": self.arc_margin_m,
             "area_m": None if self.area_m is None else [list(p) for p in self.area_m],
             "terminal_loiter": self.terminal_loiter,
+            "integration": self.integration,
+            "integration_subintervals": self.integration_subintervals,
             "meta": self.meta,
         }
 
@@ -303,6 +373,8 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
         comm_limited=top.boolean("comm_limited"), arc_substeps=_arc_substeps(top),
         arc_margin_m=top.number("arc_margin_m", *MARGIN_M), area_m=area,
         terminal_loiter=top.boolean("terminal_loiter", default=True),
+        integration=top.string("integration", INTEGRATION_RULES, default="discrete"),
+        integration_subintervals=_subintervals(top),
         meta=_read_meta(top),
     )
     top.done()
@@ -322,6 +394,14 @@ def _arc_substeps(top: Table) -> int:
     if n > ARC_SUBSTEPS_MAX:
         raise top.fail("arc_substeps", n, f"must be <= {ARC_SUBSTEPS_MAX} (4 chords already check a step's "
                        "arc to 0.2 m)")
+    return n
+
+
+def _subintervals(top: Table) -> int:
+    n = top.integer("integration_subintervals", 1, default=4)
+    if n > SUBINTERVALS_MAX:
+        raise top.fail("integration_subintervals", n, f"must be <= {SUBINTERVALS_MAX} (each "
+                       "sub-interval is a line-of-sight test of every UAV and target)")
     return n
 
 

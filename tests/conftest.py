@@ -14,8 +14,12 @@ from minlp_track import Scenario, default_scenario, load_scenario, scenario_from
 from minlp_track.scenario import default_scenario_text
 from minlp_track.window import Window
 
+# derandomize: every run draws the same examples (a red run can be rerun and looked at; a
+# once-in-a-while example does not turn CI red at random — it is found by running with
+# --hypothesis-seed, and then it becomes a test of its own)
 settings.register_profile(
-    "ci", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    "ci", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+    derandomize=True,
 )
 settings.load_profile("ci")
 

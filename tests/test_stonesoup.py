@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -118,7 +119,50 @@ def test_ospa_and_gospa_equal_stone_soups_on_random_point_sets(est, truth, c, p)
     ref_g = GOSPAMetric(c=c, p=p).compute_gospa_metric(e, g)[0].value["distance"]
     assert gospa(np.array(est), np.array(truth), c, p) == pytest.approx(ref_g, rel=1e-9, abs=1e-9)
     ref_o = OSPAMetric(c=c, p=p).compute_OSPA_distance(e, g).value
-    assert ospa(np.array(est), np.array(truth), c, p) == pytest.approx(ref_o, rel=1e-9, abs=1e-9)
+    ours = ospa(np.array(est), np.array(truth), c, p)
+    assert ours == pytest.approx(_ospa_by_permutations(est, truth, c, p), rel=1e-9, abs=1e-9)
+    # Stone Soup 1.9 assigns by the least sum of distances, not of their p-th powers (below):
+    # equal for p = 1, never below the optimal assignment otherwise
+    if p == 1.0:
+        assert ours == pytest.approx(ref_o, rel=1e-9, abs=1e-9)
+    else:
+        assert ours <= ref_o * (1 + 1e-9) + 1e-9
+
+
+def _ospa_by_permutations(est, truth, c, p):
+    """OSPA by its definition: the least over every assignment of the cut-off distances' p-th
+    powers (brute force over permutations: an independent reference)."""
+    import itertools
+
+    small, large = (est, truth) if len(est) <= len(truth) else (truth, est)
+    m, n = len(small), len(large)
+    if n == 0:
+        return 0.0
+    if m == 0:
+        return c
+    best = min(sum(min(c, math.dist(small[i], large[perm[i]])) ** p for i in range(m))
+               for perm in itertools.permutations(range(n), m))
+    return ((best + c**p * (n - m)) / n) ** (1 / p)
+
+
+def test_ospa_assigns_by_the_p_th_powers_where_stone_soup_does_not():
+    """Found by the property test above: with p = 2 the optimal assignment pairs (-1, 0) with
+    (-2, 0) and (0, 0) with (-1, 0) (1 + 1 = 2), not (-1, 0) with itself (0 + 4 = 4). Stone Soup
+    1.9's ``OSPAMetric`` minimises the sum of distances (both 2, a tie it breaks the other way)
+    and reports √2; the definition (its own docstring's) gives 1."""
+    import datetime as dt
+
+    from stonesoup.metricgenerator.ospametric import OSPAMetric
+    from stonesoup.types.array import StateVector
+    from stonesoup.types.state import State
+
+    est, truth = [(-1.0, 0.0), (0.0, 0.0)], [(-1.0, 0.0), (-2.0, 0.0)]
+    assert ospa(np.array(est), np.array(truth), 10.0, 2.0) == pytest.approx(1.0, rel=1e-12)
+    t = dt.datetime(2000, 1, 1)
+    ref = OSPAMetric(c=10.0, p=2.0).compute_OSPA_distance(
+        [State(StateVector(list(x)), timestamp=t) for x in est],
+        [State(StateVector(list(x)), timestamp=t) for x in truth]).value
+    assert ref == pytest.approx(math.sqrt(2.0), rel=1e-12)  # if this changes, Stone Soup was mended
 
 
 def test_stone_soups_visibility_equals_our_line_of_sight_below_the_roofs():

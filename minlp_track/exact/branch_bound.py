@@ -130,6 +130,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -147,6 +148,7 @@ from ..objective import (
 from ..planning import ControlEncoding, SearchObjective
 from ..scenario import Radar
 from ..sensing import radar_constants
+from ..tracking import cv_discrete
 from ..window import Window
 from .information_bound import eigenvalue_constants
 from .results import MethodResult, SolutionStatus, TerminationCondition, recheck, relative_gap
@@ -173,12 +175,12 @@ class BoxContext:
     xy0: NDArray[np.float64]  # (U, 2)
     heading0: NDArray[np.float64]  # (U,)
     altitude: NDArray[np.float64]  # (U,)
-    targets: NDArray[np.float64]  # (H, J, 3) predicted positions at steps 1..H
+    targets: NDArray[np.float64]  # (n_samples, J, 3) predicted positions at the measurement times
     radar: NDArray[np.float64]  # (U, 8): box_radar_constants per UAV
     range_max: NDArray[np.float64]  # (U,), inf without a range limit
     comm_r2: float  # squared comms radius of UAV 0
     dz_uav2: NDArray[np.float64]  # (U,) squared altitude difference to UAV 0
-    shadows: ShadowSet  # disc index a H + k: UAV a at step k+1
+    shadows: ShadowSet  # disc index a n_samples + k: UAV a at measurement time k+1
     footprints: tuple[NDArray[np.float64], ...]  # packed: the buildings grown as the arc check grows
     # them, then the buildings themselves
     inside_mask: NDArray[np.bool_]  # (U, 2 buildings): the footprints a disc may not lie inside (point 5)
@@ -190,10 +192,20 @@ class BoxContext:
     kalman: tuple[NDArray[np.float64], ...]  # (p0 (J, 4, 4), phi, qd, gamma (J, H)) of the recursion
     weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
     tangent: bool = True  # also the tangent bound ("The tangent bound" in the module docstring)
+    # the continuous rule: (continuous, n, q, phi_h, qd_h); targets and shadows are then at its
+    # measurement times (the window's sampling_window)
+    sampling: tuple[Any, ...] = (False, 1, 0.0, np.eye(4), np.zeros((4, 4)))
 
     @classmethod
     def of(cls, window: Window, tangent: bool = True) -> BoxContext:
+        """The context of ``window``; under the continuous rule without the tangent bound (it is of
+        the discrete rule) and with the information at the rule's measurement times."""
         uavs, n_h, tol, margin = window.uavs, window.horizon_steps, FEASIBILITY_TOL, window.arc_margin_m
+        geometry = window.sampling_window()  # where the measurements are taken
+        n_sub = window.integration_subintervals
+        phi_h, qd_h = cv_discrete(window.dt_s / n_sub, window.process_noise_psd)
+        sampling = (window.continuous, n_sub, float(window.process_noise_psd),
+                    np.ascontiguousarray(phi_h), np.ascontiguousarray(qd_h))
         alt = np.array([u.altitude_m for u in uavs], dtype=float)
         n_bld = len(window.buildings)
         # point 5: per UAV the buildings it cannot fly over, grown as the arc check grows them
@@ -223,19 +235,20 @@ class BoxContext:
         return cls(
             window, np.array([u.xy_m for u in uavs], dtype=float).reshape(-1, 2),
             np.array([u.heading_rad for u in uavs], dtype=float), alt,
-            np.array(np.swapaxes(window.predicted_xyz[:, 1:], 0, 1), dtype=float, order="C"),
+            np.array(np.swapaxes(window.sample_xyz, 0, 1), dtype=float, order="C"),
             np.array([box_radar_constants(u.radar) for u in uavs]),
             np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m for u in uavs],
                      dtype=float),
             uavs[0].comm_radius_m ** 2,
             np.array([(u.altitude_m - uavs[0].altitude_m) ** 2 for u in uavs], dtype=float),
-            ShadowSet.of([per_k for per_u in window_shadows(window) for per_k in per_u]),
+            ShadowSet.of([per_k for per_u in window_shadows(geometry) for per_k in per_u]),
             packed_footprints(grown_buildings(window.buildings, margin) + window.buildings),
             inside, pad, loiter,
             np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
             np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
             tuple(np.array(x, dtype=float, order="C") for x in (window.track_cov, *window.transition,
-                                                                window.gamma)), w, tangent)
+                                                                window.gamma)), w,
+            tangent and not window.continuous, sampling)
 
     def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64], cutoff: float = math.inf) -> tuple[
             NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
@@ -249,7 +262,7 @@ class BoxContext:
                                self.targets, self.radar, self.range_max, bool(w.comm_limited),
                                self.comm_r2, self.dz_uav2, screens, self.footprints,
                                (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman,
-                               w.determinant == "full", self.tangent, cutoff)
+                               w.determinant == "full", self.tangent, cutoff, self.sampling)
 
 
 def tangent_terms(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[

@@ -32,7 +32,7 @@ from .results import (
 )
 
 CASADI_METHODS = ("ipopt", "bonmin")
-_LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",
+CASADI_LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",
            "bonmin": "Bonmin B-BB (local on this nonconvex MINLP)"}
 
 def _import_nl(model: Any) -> tuple[Any, list[str]]:
@@ -94,7 +94,7 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
         raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
 
     def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None,
+        return MethodResult(CASADI_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None,
                             None, False, wall_s, None, _solver_name(method), f"killed after {hard_s:.1f} s: "
                             f"it did not stop at its time limit of {time_limit_s:g} s", None, _interface())
 
@@ -125,7 +125,7 @@ def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
         assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
     nl, names = _import_nl(model)
     solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
-    label = _LABELS[method]
+    label = CASADI_LABELS[method]
     version, iface = _solver_name(method), _interface()
 
     def row(termination: TerminationCondition, solution: SolutionStatus, message: str,

@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 from ..errors import SolverMissingError
 from ..status import GUROBI_TERMINATION, SolutionStatus, TerminationCondition, termination_from
 from .deadline import run_bounded
-from .results import MethodResult, recheck
+from .results import MethodResult, collocated_row, recheck
 
 if TYPE_CHECKING:
     from ..window import Window
@@ -114,8 +114,9 @@ def solve_gurobi(window: Window, time_limit_s: float = 60.0, warm_start: NDArray
                             wall_s, None, "Gurobi", f"killed after {hard_s:.1f} s: Gurobi did not stop at "
                             f"the time limit of {time_limit_s:g} s")
 
-    return run_bounded(_solve_gurobi_here, time_limit_s, killed, window, time_limit_s, warm_start, mip_gap,
-                       node_limit, heartbeat=heartbeat)
+    row = run_bounded(_solve_gurobi_here, time_limit_s, killed, window, time_limit_s, warm_start, mip_gap,
+                      node_limit, heartbeat=heartbeat)
+    return collocated_row(window, row)
 
 
 def _solve_gurobi_here(window: Window, time_limit_s: float, warm_start: NDArray[np.float64] | None,

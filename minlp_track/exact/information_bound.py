@@ -107,14 +107,22 @@ def information_bound(window: Window) -> BoundResult:
 
 
 def lower_covariances(window: Window) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
-    """Covariances ``(H, J, 4, 4)`` below (Loewner) those of every plan, and ``sight_possible``.
+    """Covariances ``(H, J, 4, 4)`` below (Loewner) those of every plan, and ``sight_possible``
+    ``(U, n_samples, J)`` at the window's measurement times.
+
+    Under the continuous rule the points 2, 4 and 5 are applied at its measurement times, through
+    the window's :meth:`~minlp_track.window.Window.sampling_window` (its reachable discs hold the
+    positions there), and point 3 holds for the Riccati flow: it is monotone in its start and
+    antitone in the information rate (the comparison theorem for Riccati equations), so the bound
+    information as the rate over each sub-interval gives covariances below every plan's.
 
     An unbounded information bound (a reachable point right above a target) is capped at 1e12,
     which changes the bound by less than 1e-12 relative (the posterior position block is ~0).
     """
-    rho2 = min_ground_range2(window)
-    possible = sight_possible(window)
-    info = np.zeros((1, window.horizon_steps, window.n_targets, 2, 2))
+    geometry = window.sampling_window()
+    rho2 = min_ground_range2(geometry)
+    possible = sight_possible(geometry)
+    info = np.zeros((1, window.n_samples, window.n_targets, 2, 2))
     for a, u in enumerate(window.uavs):
         dz = float(0.0 - u.altitude_m)
         ell = min_eigenvalue_bound(u.radar, rho2[a], dz)  # (H, J)

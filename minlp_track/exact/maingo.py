@@ -62,7 +62,7 @@ from numpy.typing import NDArray
 from ..errors import SolverMissingError
 from ..status import MAINGO_TERMINATION, SolutionStatus, TerminationCondition, termination_from
 from .deadline import run_bounded
-from .results import MethodResult, recheck
+from .results import MethodResult, collocated_row, recheck
 
 if TYPE_CHECKING:
     from ..window import Window
@@ -525,8 +525,9 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
                             f"killed after {hard_s:.1f} s: MAiNGO did not stop at the time limit of "
                             f"{time_limit_s:g} s")
 
-    return run_bounded(_solve_maingo_here, time_limit_s, killed, window, time_limit_s, settings,
-                       warm_start, tight, node_limit, covariance, reduced, heartbeat=heartbeat)
+    row = run_bounded(_solve_maingo_here, time_limit_s, killed, window, time_limit_s, settings,
+                      warm_start, tight, node_limit, covariance, reduced, heartbeat=heartbeat)
+    return collocated_row(window, row)
 
 
 def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,

@@ -112,6 +112,20 @@ class MethodResult:
                 "solver": self.solver, "interface": self.interface, "message": self.message}
 
 
+def collocated_row(window: Window, row: MethodResult) -> MethodResult:
+    """A global solver's row for ``window``: under the continuous rule its model is the collocated
+    one (:func:`minlp_track.exact.formulations.pyomo_literal.build_model`), which approximates the
+    rule's exact flow to the scheme's error, so its bound (or infeasibility) is that model's and is
+    not reported as certified; its plan was re-checked by the evaluator as always."""
+    if not window.continuous or not row.bound_certified:
+        return row
+    from dataclasses import replace
+
+    return replace(row, bound_certified=False,
+                   message=f"{row.message}; the bound is the collocated model's (Kalman-Bucy rule, Radau): "
+                           "an approximation of the rule's exact flow, not a certificate")
+
+
 def relative_gap(incumbent: float | None, bound: float | None) -> float | None:
     """The one gap formula: (incumbent − bound) / ``|incumbent|`` (None when either is missing)."""
     if incumbent is None or bound is None:

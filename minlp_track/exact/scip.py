@@ -24,6 +24,7 @@ from .results import (
     MethodResult,
     SolutionStatus,
     TerminationCondition,
+    collocated_row,
     recheck,
     termination_from,
 )
@@ -107,8 +108,9 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
                             f"killed after {hard_s:.1f} s: building the model and solving it did not "
                             f"stop at the time limit of {time_limit_s:g} s")
 
-    return run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
-                       tight, covariance, heartbeat=heartbeat)
+    row = run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
+                      tight, covariance, heartbeat=heartbeat)
+    return collocated_row(window, row)
 
 
 def _name(tight: bool, covariance: str = "inverse") -> str:

@@ -49,7 +49,7 @@ from ..sensing import RHO2_FLOOR_M2
 from ._jit import inline, jit
 from .dynamics import sinc
 from .geometry import footprint_distance
-from .kalman import objective_one, propagate_one
+from .kalman import objective_one, propagate_one, riccati_flow
 from .tangent import information_spread, tangent_bound, tangent_reference, tangent_scratch
 
 INFO_CAP = 1e12  # m⁻²: the information of one measurement is capped here (module docstring of branch_bound)
@@ -526,6 +526,46 @@ def resume_kalman(p0: NDArray[np.float64], phi: NDArray[np.float64], qd: NDArray
         propagate_one(begin, phi, qd, info[k0:, j:j + 1], cov[k0:, j:j + 1], p, tmp)
 
 
+@inline
+def sub_boxes(lo: NDArray[np.float64], hi: NDArray[np.float64], b: int, n_sub: int,
+              f_lo: NDArray[np.float64], f_hi: NDArray[np.float64]) -> None:
+    """Box b of ``lo, hi (N, U, H, 2)`` as a box ``f_lo[0], f_hi[0] (U, H n, 2)`` of the sampling
+    window: each step's speed interval n times, its heading change interval divided by n. A plan
+    of box b flown to the end of sub-interval i of step k is the sampling window's plan of
+    repeated controls flown k n + i + 1 sub-steps, so the discs of this box hold it."""
+    for a in range(lo.shape[1]):
+        for k in range(lo.shape[2]):
+            for i in range(n_sub):
+                f_lo[0, a, k * n_sub + i, 0] = lo[b, a, k, 0]
+                f_hi[0, a, k * n_sub + i, 0] = hi[b, a, k, 0]
+                f_lo[0, a, k * n_sub + i, 1] = lo[b, a, k, 1] / n_sub
+                f_hi[0, a, k * n_sub + i, 1] = hi[b, a, k, 1] / n_sub
+
+
+@inline
+def continuous_kalman(p0: NDArray[np.float64], q: float, dt: float, n_sub: int,
+                      phi_h: NDArray[np.float64], qd_h: NDArray[np.float64], info: NDArray[np.float64],
+                      changed: NDArray[np.int64], cov: NDArray[np.float64], p: NDArray[np.float64],
+                      work: NDArray[np.float64]) -> None:
+    """The continuous rule's recursion of the bound (:func:`~minlp_track.kernels.kalman.riccati_flow`
+    over each sub-interval with the dominating information ``info (H n, J, 2, 2)`` as its rate),
+    brought up to date from the step holding sample ``changed[j]`` on, as :func:`resume_kalman`
+    does for the discrete rule. The Riccati flow is monotone in the Loewner order — in the start
+    (a larger start stays larger) and antitone in the rate (comparison theorem for Riccati
+    equations) — so the covariances lie below those of every plan of the box."""
+    n_h, n_j = cov.shape[0], cov.shape[1]
+    for j in range(n_j):
+        k0 = changed[j] // n_sub
+        if k0 >= n_h:
+            continue
+        p[:, :] = p0[j] if k0 == 0 else cov[k0 - 1, j]
+        for k in range(k0, n_h):
+            for i in range(n_sub):
+                s = info[k * n_sub + i, j]
+                riccati_flow(p, s[0, 0] / dt, s[0, 1] / dt, s[1, 1] / dt, q, dt / n_sub, phi_h, qd_h, work)
+            cov[k, j] = p
+
+
 @jit
 def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0: NDArray[np.float64],
                th0: NDArray[np.float64], alt: NDArray[np.float64], targets: NDArray[np.float64],
@@ -533,7 +573,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
                comm_r2: float, dz_uav2: NDArray[np.float64], screens: tuple[Any, ...],
                footprints: tuple[NDArray[np.float64], ...], shadows: tuple[Any, ...],
                triangles: tuple[NDArray[np.float64], ...], kalman: tuple[NDArray[np.float64], ...],
-               full: bool, tangent: bool, cutoff: float) -> tuple[
+               full: bool, tangent: bool, cutoff: float, sampling: tuple[Any, ...]) -> tuple[
                    NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)`` and which
     boxes provably hold no feasible plan ``(N,)``: per box its discs, the screens, the dominating
@@ -552,8 +592,16 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     With ``tangent``, the bound of each feasible box whose bound is below ``cutoff`` (the
     incumbent: the others are pruned anyway) is the larger of that and the tangent bound of
     :mod:`minlp_track.kernels.tangent`, and its per-control shares of the spread go to the third
-    output ``(N, U H 2)`` (zeros where it was not computed)."""
+    output ``(N, U H 2)`` (zeros where it was not computed).
+
+    ``sampling = (continuous, n, q, phi_h, qd_h)``: under the continuous rule (``continuous``) the
+    information is bounded at the rule's measurement times, the ends of the ``n`` sub-intervals
+    of every step — ``targets`` and the shadows are then those of the sampling window
+    (:meth:`minlp_track.window.Window.sampling_window`), whose discs hold the positions there —
+    and the recursion is :func:`continuous_kalman` (no tangent bound: it is of the discrete
+    rule)."""
     p0, phi, qd, gamma = kalman
+    continuous, n_sub, q, phi_h, qd_h = sampling
     mask, pad, loiter_mask, limits, has_area, area, sep_lim, tol = screens
     fv, fe, fl, fn, fo = footprints
     start, wedge, front = shadows
@@ -569,7 +617,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     det = np.empty((n_h, n_j))
     changed = np.empty(n_j, dtype=np.int64)
     talk = np.empty(n_u, dtype=np.bool_)
-    work = np.empty((2, _MU.shape[0]))
+    work_mu = np.empty((2, _MU.shape[0]))
     p = np.empty((4, 4))
     tmp = np.empty((4, 4))
     vis = np.zeros((n_u, n_h, n_j), dtype=np.bool_)
@@ -577,6 +625,16 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     mbar = np.zeros((n_u, n_h, n_j, 3))
     scratch = tangent_scratch(n_u, n_h, n_j)
     scores = np.zeros((n_b, n_u, n_h, 2))
+    n_s = n_h * n_sub if continuous else 0  # the continuous rule's samples, their discs and information
+    f_lo = np.empty((1, n_u, n_s, 2))
+    f_hi = np.empty((1, n_u, n_s, 2))
+    f_centres = np.empty((n_u, n_s, 2))
+    f_radii = np.empty((n_u, n_s))
+    f_info = np.zeros((n_s, n_j, 2, 2))
+    f_vis = np.zeros((n_u, n_s, n_j), dtype=np.bool_)
+    f_xr = np.zeros((n_u, n_s, n_j, 2))
+    f_mbar = np.zeros((n_u, n_s, n_j, 3))
+    work = np.empty((6, 8, 8))
     bad = n_h  # the first step at which the previous box failed a screen of point 5 (H: none)
     for b in range(n_b):
         shared = 0 if b == 0 else shared_steps(lo, hi, b, b - 1)
@@ -586,14 +644,24 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
                                  sep_lim, tol)
         infeasible[b] = bad < n_h or loiter_impossible(lo, hi, b, centres, radii, th0, dt, limits,
                                                        loiter_mask, fv, fe, fl, fn, fo, tol)
-        box_information(shared, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2,
-                        dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work, info, changed,
-                        vis, xr, mbar)
-        if b == 0:
-            changed[:] = 0
-        resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
+        if continuous:
+            sub_boxes(lo, hi, b, n_sub, f_lo, f_hi)
+            box_discs(f_lo, f_hi, 0, xy0, th0, dt / n_sub, f_centres, f_radii)
+            box_information(shared * n_sub, f_centres, f_radii, targets, alt, rc, range_max, comm_limited,
+                            comm_r2, dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu,
+                            f_info, changed, f_vis, f_xr, f_mbar)
+            if b == 0:
+                changed[:] = 0
+            continuous_kalman(p0, q, dt, n_sub, phi_h, qd_h, f_info, changed, cov, p, work)
+        else:
+            box_information(shared, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2,
+                            dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu, info, changed,
+                            vis, xr, mbar)
+            if b == 0:
+                changed[:] = 0
+            resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
         lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
-        if tangent and not infeasible[b] and lb[b] < cutoff:
+        if tangent and not continuous and not infeasible[b] and lb[b] < cutoff:
             second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc,
                                    kalman, full, scratch, scores[b])
             if second > lb[b]:  # a NaN never wins

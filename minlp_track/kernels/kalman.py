@@ -137,3 +137,204 @@ def objective_batch(cov: NDArray[np.float64], gamma: NDArray[np.float64], dt: fl
     for b in range(n_b):
         obj[b] = objective_one(cov[b], gamma, dt, full, det[b])
     return obj, det
+
+
+# ----------------------------------------------------------------------------------------------
+# The continuous rule: Kalman–Bucy (12)–(14) over sub-intervals, solved exactly
+# ----------------------------------------------------------------------------------------------
+
+#: Scaling and squaring: the Hamiltonian times the interval is halved until its infinity norm is
+#: at most this, then its exponential is the Taylor polynomial of degree ``TAYLOR_DEGREE``
+#: (remainder below ``THETA**13 / 13!`` ≈ 1e-22 relative).
+THETA = 0.125
+TAYLOR_DEGREE = 12
+#: The exponential is squared while its argument's norm stays at most this; beyond, its power is
+#: applied as that many Möbius steps (each well conditioned) instead of squared further.
+MOBIUS_NORM = 4.0
+
+
+@inline
+def _matmul8(a: NDArray[np.float64], b: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+    for r in range(8):
+        for c in range(8):
+            s = 0.0
+            for m in range(8):
+                s += a[r, m] * b[m, c]
+            out[r, c] = s
+
+
+@inline
+def _expm8(a: NDArray[np.float64], norm: float, squarings: int, e: NDArray[np.float64],
+           term: NDArray[np.float64]) -> None:
+    """``e ← exp(a)`` of an 8×8 ``a`` whose infinity norm is ``norm``: Taylor (Horner) of
+    ``a / 2^s`` with ``2^-s norm <= THETA``, squared ``squarings`` times (``<= s``): the result is
+    ``exp(a / 2^(s - squarings))``. ``a`` is scaled in place."""
+    s = 0
+    while norm > THETA:
+        norm *= 0.5
+        s += 1
+    scale = 0.5**s
+    for r in range(8):
+        for c in range(8):
+            a[r, c] *= scale
+    for r in range(8):  # e = I + a / N
+        for c in range(8):
+            e[r, c] = a[r, c] / TAYLOR_DEGREE + (1.0 if r == c else 0.0)
+    for m in range(TAYLOR_DEGREE - 1, 0, -1):  # e = I + a e / m
+        _matmul8(a, e, term)
+        for r in range(8):
+            for c in range(8):
+                e[r, c] = term[r, c] / m + (1.0 if r == c else 0.0)
+    for _ in range(min(squarings, s)):
+        _matmul8(e, e, term)
+        e[:, :] = term
+
+
+@inline
+def _eliminate4(lu: NDArray[np.float64]) -> None:
+    """Forward elimination with partial pivoting of the 4×8 ``lu = [A | B]`` in place."""
+    for col in range(4):
+        piv = col
+        for r in range(col + 1, 4):
+            if abs(lu[r, col]) > abs(lu[piv, col]):
+                piv = r
+        if piv != col:
+            for c in range(8):
+                lu[col, c], lu[piv, c] = lu[piv, c], lu[col, c]
+        for r in range(col + 1, 4):
+            f = lu[r, col] / lu[col, col]
+            for c in range(col, 8):
+                lu[r, c] -= f * lu[col, c]
+
+
+@inline
+def _solve4_right(y: NDArray[np.float64], x: NDArray[np.float64], out: NDArray[np.float64],
+                  lu: NDArray[np.float64]) -> None:
+    """``out ← x y⁻¹`` for 4×4 ``x, y`` (Gaussian elimination on ``yᵀ outᵀ = xᵀ`` with partial
+    pivoting; ``lu`` a 4×8 scratch)."""
+    for r in range(4):
+        for c in range(4):
+            lu[r, c] = y[c, r]
+            lu[r, 4 + c] = x[c, r]
+    _eliminate4(lu)
+    for rhs in range(4):
+        for r in range(3, -1, -1):
+            s = lu[r, 4 + rhs]
+            for c in range(r + 1, 4):
+                s -= lu[r, c] * out[rhs, c]
+            out[rhs, r] = s / lu[r, r]
+
+
+@inline
+def _hamiltonian(a: NDArray[np.float64], s00: float, s01: float, s11: float, q: float, h: float) -> float:
+    """``a ← h M``, the Hamiltonian of :func:`riccati_flow` over ``h``; returns its infinity norm."""
+    a[:, :] = 0.0
+    a[0, 2] = h  # F
+    a[1, 3] = h
+    a[2, 6] = q * h  # Q̄
+    a[3, 7] = q * h
+    a[4, 0] = s00 * h  # Hᵀ S̄ H
+    a[4, 1] = s01 * h
+    a[5, 0] = s01 * h
+    a[5, 1] = s11 * h
+    a[6, 4] = -h  # -Fᵀ
+    a[7, 5] = -h
+    norm = 0.0
+    for r in range(8):
+        row = 0.0
+        for c in range(8):
+            row += abs(a[r, c])
+        norm = max(norm, row)
+    return norm
+
+
+@inline
+def _mobius(e: NDArray[np.float64], p: NDArray[np.float64], steps: int, work: NDArray[np.float64]) -> None:
+    """``p ← (E₁₁p + E₁₂)(E₂₁p + E₂₂)⁻¹``, ``steps`` times, symmetrised (``work`` as in
+    :func:`riccati_flow`)."""
+    x, y, lu, out = work[3, :4, :4], work[4, :4, :4], work[5, :4, :], work[2, :4, :4]
+    for _ in range(steps):
+        for r in range(4):
+            for c in range(4):
+                sx = e[r, 4 + c]
+                sy = e[4 + r, 4 + c]
+                for m in range(4):
+                    sx += e[r, m] * p[m, c]
+                    sy += e[4 + r, m] * p[m, c]
+                x[r, c] = sx
+                y[r, c] = sy
+        _solve4_right(y, x, out, lu)
+        for r in range(4):
+            for c in range(4):
+                p[r, c] = 0.5 * (out[r, c] + out[c, r])
+
+
+@inline
+def riccati_flow(p: NDArray[np.float64], s00: float, s01: float, s11: float, q: float, h: float,
+                 phi_h: NDArray[np.float64], qd_h: NDArray[np.float64],
+                 work: NDArray[np.float64]) -> None:
+    r"""``p ←`` the solution after ``h`` seconds of the Riccati equation (13)–(14) of the
+    constant-velocity model, :math:`\dot\Sigma = F\Sigma + \Sigma F^\top + \bar Q - \Sigma H^\top
+    \bar S H \Sigma`, from ``p``, with a constant information rate :math:`\bar S` (2×2, 1/(m² s),
+    entries ``s00, s01, s11``) and :math:`\bar Q = q\,\mathrm{diag}(0, 0, 1, 1)`.
+
+    Exact (the Hamiltonian of :mod:`minlp_track.tracking`): with
+    :math:`E = \exp(h M)`, :math:`M = [[F, \bar Q], [H^\top\bar S H, -F^\top]]`,
+    :math:`\Sigma(h) = (E_{11}\Sigma + E_{12})(E_{21}\Sigma + E_{22})^{-1}`; without information
+    (:math:`\bar S = 0`) this is the prediction :math:`\Phi_h\Sigma\Phi_h^\top + Q_{d,h}` over
+    ``h`` (``phi_h, qd_h``), used then. ``work (6, 8, 8)`` is scratch."""
+    if s00 == 0.0 and s01 == 0.0 and s11 == 0.0:
+        _predict(p, phi_h, qd_h, work[0, :4, :4])
+        return
+    a, e, term = work[0], work[1], work[2]
+    norm = _hamiltonian(a, s00, s01, s11, q, h)
+    steps = 1  # Möbius steps of exp(h M / steps)
+    while norm / steps > MOBIUS_NORM:
+        steps *= 2
+    squarings = 0  # exp(h M / 2^s) squared down to exp(h M / steps)
+    n = norm
+    while n > THETA:
+        n *= 0.5
+        squarings += 1
+    drop = 0
+    while (1 << drop) < steps:
+        drop += 1
+    _expm8(a, norm, squarings - drop, e, term)
+    _mobius(e, p, steps, work)
+
+
+@inline
+def propagate_continuous(p0: NDArray[np.float64], q: float, dt: float, n_sub: int,
+                         phi_h: NDArray[np.float64], qd_h: NDArray[np.float64],
+                         info: NDArray[np.float64], out: NDArray[np.float64],
+                         p: NDArray[np.float64], work: NDArray[np.float64]) -> None:
+    """One plan under the continuous rule: ``info (H n, J, 2, 2)`` the information of the
+    measurements at the end of each of the ``n = n_sub`` sub-intervals of every step (the
+    evaluator's :math:`S`, 1/m², of one measurement per step), held over its sub-interval as the
+    rate :math:`\\bar S = S / \\Delta t` (a radar measuring once per step with covariance R is the
+    spectral density :math:`\\bar R = R\\Delta t`); ``out (H, J, 4, 4)`` the covariances at the
+    steps' ends. ``p (4, 4)``, ``work (6, 8, 8)`` scratch."""
+    n_h, n_j = out.shape[0], out.shape[1]
+    h = dt / n_sub
+    for j in range(n_j):
+        p[:, :] = p0[j]
+        for k in range(n_h):
+            for i in range(n_sub):
+                s = info[k * n_sub + i, j]
+                riccati_flow(p, s[0, 0] / dt, s[0, 1] / dt, s[1, 1] / dt, q, h, phi_h, qd_h, work)
+            out[k, j] = p
+
+
+@jit
+def propagate_continuous_batch(p0: NDArray[np.float64], q: float, dt: float, n_sub: int,
+                               phi_h: NDArray[np.float64], qd_h: NDArray[np.float64],
+                               info: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`propagate_continuous` for ``info (B, H n, J, 2, 2)`` → ``(B, H, J, 4, 4)``."""
+    n_b, n_j = info.shape[0], info.shape[2]
+    n_h = info.shape[1] // n_sub
+    out = np.empty((n_b, n_h, n_j, 4, 4))
+    p = np.empty((4, 4))
+    work = np.empty((6, 8, 8))
+    for b in range(n_b):
+        propagate_continuous(p0, q, dt, n_sub, phi_h, qd_h, info[b], out[b], p, work)
+    return out

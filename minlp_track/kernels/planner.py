@@ -53,7 +53,8 @@ def _penalised(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np
     """The penalised value of one point ``z`` (``flat``/``plan``: one plan's controls, flat and
     shaped, sharing memory; ``viol``, ``s``: scratch)."""
     _decode(z, lo, span, free, flat)
-    obj = objective_plan(plan, ev, s.xy[0], s.th[0], s.psi[0], s.det[0], s.cov[0], s.info, s.p, s.tmp)
+    obj = objective_plan(plan, ev, s.xy[0], s.th[0], s.psi[0], s.det[0], s.cov[0], s.info, s.p, s.tmp,
+                         s.samples)
     violations_plan(plan, s.xy[0], s.th[0], cons, viol)
     ok = math.isfinite(obj)
     weighted = 0.0
@@ -68,7 +69,7 @@ def penalised_batch(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArr
                     free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
                     weights: NDArray[np.float64], cap: float) -> NDArray[np.float64]:
     """Penalised values ``(N,)`` of the points ``z (N, n)``."""
-    s = scratch(1, n_u, n_h, ev.targets.shape[1], False)
+    s = scratch(1, n_u, n_h, ev.targets.shape[1], False, ev)
     flat = np.empty(lo.shape[0])
     plan = flat.reshape((n_u, n_h, 2))
     viol = np.empty(N_CONSTRAINTS)
@@ -196,7 +197,7 @@ def nelder_mead_lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget:
     sig = 1.0 - 1.0 / n
     flat = np.empty(lo.shape[0])
     p = (lo, span, free, flat, flat.reshape((n_u, n_h, 2)), ev, cons, weights, cap,
-         np.empty(N_CONSTRAINTS), scratch(1, n_u, n_h, ev.targets.shape[1], False))
+         np.empty(N_CONSTRAINTS), scratch(1, n_u, n_h, ev.targets.shape[1], False, ev))
     active = np.ones(n_s, dtype=np.bool_)
     shrink = np.zeros(n_s, dtype=np.bool_)
     xr = np.empty((n_s, n))

@@ -17,7 +17,7 @@ from ..sensing import covariance_entries
 from ._jit import inline, jit
 from .dynamics import arc_offset, loiter_one, rollout_row
 from .geometry import pair_blocked
-from .kalman import objective_one, propagate_one
+from .kalman import objective_one, propagate_continuous, propagate_one
 
 N_CONSTRAINTS = 8  # the order of minlp_track.objective.CONSTRAINTS
 
@@ -90,6 +90,12 @@ class EvalData(NamedTuple):
     qd: NDArray[np.float64]
     gamma: NDArray[np.float64]  # (J, H) importance weights
     full: bool  # |Sigma| of the full state (else of the position block)
+    continuous: bool  # the Kalman-Bucy rule (else the discrete one)
+    n_sub: int  # its sub-intervals per step
+    sample_targets: NDArray[np.float64]  # (H n, J, 3) predicted positions at its measurement times
+    q: float  # process noise spectral density
+    phi_h: NDArray[np.float64]  # the transition and process noise over one sub-interval
+    qd_h: NDArray[np.float64]
 
 
 class ConstraintData(NamedTuple):
@@ -124,16 +130,57 @@ class ConstraintData(NamedTuple):
 def objective_plan(controls: NDArray[np.float64], d: EvalData, xy: NDArray[np.float64],
                    th: NDArray[np.float64], psi: NDArray[np.bool_], det: NDArray[np.float64],
                    cov: NDArray[np.float64], info: NDArray[np.float64], p: NDArray[np.float64],
-                   tmp: NDArray[np.float64]) -> float:
+                   tmp: NDArray[np.float64], s: SampleScratch) -> float:
     """Objective (1) of one plan ``controls (U, H, 2)``, filling its trajectory, ψ, determinants
-    and covariances (``info``, ``p``, ``tmp``: scratch)."""
+    and covariances (``info``, ``p``, ``tmp``, ``s``: scratch). ψ is the sight at the steps' ends
+    under either rule; the continuous rule also reads the sub-intervals' (``s.spsi``)."""
     for u in range(controls.shape[0]):
         rollout_row(d.xy0[u, 0], d.xy0[u, 1], d.th0[u], controls[u, :, 0], controls[u, :, 1], d.dt,
                     xy[u], th[u])
     sight_information(xy, d.alt, d.targets, d.normal, d.offset, d.plucker, d.start, d.box, d.segment,
                       d.comm_r2, d.range_max, d.radar, psi, info)
-    propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
+    if d.continuous:
+        sample_positions(controls, xy, th, d.dt, d.n_sub, s.sxy)
+        sight_information(s.sxy, d.alt, d.sample_targets, d.normal, d.offset, d.plucker, d.start, d.box,
+                          d.segment, d.comm_r2, d.range_max, d.radar, s.spsi, s.sinfo)
+        propagate_continuous(d.p0, d.q, d.dt, d.n_sub, d.phi_h, d.qd_h, s.sinfo, cov, p, s.work)
+    else:
+        propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
     return objective_one(cov, d.gamma, d.dt, d.full, det)
+
+
+@inline
+def sample_positions(controls: NDArray[np.float64], xy: NDArray[np.float64], th: NDArray[np.float64],
+                     dt: float, n_sub: int, out: NDArray[np.float64]) -> None:
+    """Positions ``out (U, H n + 1, 2)`` of the continuous rule's measurement times: index
+    ``k n + i + 1`` is the end of sub-interval i of step k, on step k's exact arc (the last one of
+    each step is the step's end, ``xy[:, k + 1]`` itself); index 0 the start."""
+    n_u, n_h = controls.shape[0], controls.shape[1]
+    for u in range(n_u):
+        out[u, 0, 0], out[u, 0, 1] = xy[u, 0, 0], xy[u, 0, 1]
+        for k in range(n_h):
+            for i in range(n_sub - 1):
+                ox, oy = arc_offset(th[u, k], controls[u, k, 0], controls[u, k, 1], dt, (i + 1) / n_sub)
+                out[u, k * n_sub + i + 1, 0] = xy[u, k, 0] + ox
+                out[u, k * n_sub + i + 1, 1] = xy[u, k, 1] + oy
+            out[u, (k + 1) * n_sub, 0], out[u, (k + 1) * n_sub, 1] = xy[u, k + 1, 0], xy[u, k + 1, 1]
+
+
+class SampleScratch(NamedTuple):
+    """The continuous rule's scratch: positions, sight and information at its measurement times,
+    and the Riccati flow's (empty under the discrete rule)."""
+
+    sxy: NDArray[np.float64]
+    spsi: NDArray[np.bool_]
+    sinfo: NDArray[np.float64]
+    work: NDArray[np.float64]
+
+
+@inline
+def sample_scratch(n_u: int, n_h: int, n_j: int, d: EvalData) -> SampleScratch:
+    n_s = n_h * d.n_sub if d.continuous else 0
+    return SampleScratch(np.empty((n_u, n_s + 1, 2)), np.empty((n_u, n_s, n_j), dtype=np.bool_),
+                         np.empty((n_s, n_j, 2, 2)), np.empty((6, 8, 8)))
 
 
 class Scratch(NamedTuple):
@@ -147,15 +194,16 @@ class Scratch(NamedTuple):
     info: NDArray[np.float64]
     p: NDArray[np.float64]
     tmp: NDArray[np.float64]
+    samples: SampleScratch
 
 
 @inline
-def scratch(n_b: int, n_u: int, n_h: int, n_j: int, keep: bool) -> Scratch:
+def scratch(n_b: int, n_u: int, n_h: int, n_j: int, keep: bool, d: EvalData) -> Scratch:
     """Outputs for ``n_b`` plans (covariances for one only unless ``keep``) and scratch."""
     return Scratch(np.empty((n_b, n_u, n_h + 1, 2)), np.empty((n_b, n_u, n_h + 1)),
                     np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_), np.empty((n_b, n_h, n_j)),
                     np.empty((n_b if keep else 1, n_h, n_j, 4, 4)), np.empty((n_h, n_j, 2, 2)),
-                    np.empty((4, 4)), np.empty((4, 4)))
+                    np.empty((4, 4)), np.empty((4, 4)), sample_scratch(n_u, n_h, n_j, d))
 
 
 @jit
@@ -166,11 +214,11 @@ def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tu
     headings ``(B, U, H+1)``, ψ ``(B, U, H, J)``, determinants ``(B, H, J)`` and covariances
     ``(B, H, J, 4, 4)`` — the last only with ``keep`` (else one plan's, overwritten)."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(n_b, n_u, n_h, d.targets.shape[1], keep)
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], keep, d)
     obj = np.empty(n_b)
     for b in range(n_b):
         obj[b] = objective_plan(controls[b], d, s.xy[b], s.th[b], s.psi[b], s.det[b],
-                                s.cov[b if keep else 0], s.info, s.p, s.tmp)
+                                s.cov[b if keep else 0], s.info, s.p, s.tmp, s.samples)
     return obj, s.xy, s.th, s.psi, s.det, s.cov
 
 
@@ -178,11 +226,11 @@ def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tu
 def objective_values(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.float64]:
     """Objective (1) ``(B,)`` of plans ``controls (B, U, H, 2)`` alone."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(1, n_u, n_h, d.targets.shape[1], False)
+    s = scratch(1, n_u, n_h, d.targets.shape[1], False, d)
     obj = np.empty(n_b)
     for b in range(n_b):
         obj[b] = objective_plan(controls[b], d, s.xy[0], s.th[0], s.psi[0], s.det[0], s.cov[0], s.info,
-                                s.p, s.tmp)
+                                s.p, s.tmp, s.samples)
     return obj
 
 
@@ -192,12 +240,12 @@ def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: Cons
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """:func:`evaluate_plans` (covariances kept) and the ``(B, 8)`` violations, in one call."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(n_b, n_u, n_h, d.targets.shape[1], True)
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], True, d)
     obj = np.empty(n_b)
     viol = np.empty((n_b, N_CONSTRAINTS))
     for b in range(n_b):
         obj[b] = objective_plan(controls[b], d, s.xy[b], s.th[b], s.psi[b], s.det[b], s.cov[b],
-                                s.info, s.p, s.tmp)
+                                s.info, s.p, s.tmp, s.samples)
         violations_plan(controls[b], s.xy[b], s.th[b], c, viol[b])
     return obj, s.xy, s.th, s.psi, s.det, s.cov, viol
 

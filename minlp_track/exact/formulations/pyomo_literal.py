@@ -79,8 +79,17 @@ class FormulationOptions:
     #: form, no division); ``"explicit"``: Σ⁺ as an explicit rational expression of Σ⁻ and the fused
     #: information through one 2 × 2 division per target and step (:func:`_explicit_update`).
     covariance: Literal["inverse", "explicit"] = "inverse"
+    #: The continuous rule's collocation (windows with ``integration = "kalman-bucy"``): the
+    #: Riccati ODE (13)–(14) of each step on ``collocation_elements`` finite elements of
+    #: ``collocation_points`` Radau points each (``pyomo.dae``, ``LAGRANGE-RADAU``).
+    collocation_points: int = 3
+    collocation_elements: int = 1
 
     def __post_init__(self) -> None:
+        for name in ("collocation_points", "collocation_elements"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 10:
+                raise ValueError(f"FormulationOptions.{name}: {v!r}, expected an integer in [1, 10]")
         for name, allowed in (("los", ("segment", "line")), ("heading", ("unwrapped", "literal")),
                               ("covariance", ("inverse", "explicit"))):
             if getattr(self, name) not in allowed:
@@ -106,6 +115,18 @@ def _affine_range(coef: np.ndarray, const: float, box: np.ndarray, z: float) -> 
     return float(lo), float(hi)
 
 
+def unsupported_reason(window: Window) -> str | None:
+    """Why :func:`build_model` does not take ``window`` (None: it does): it transcribes the
+    discrete rule, and the continuous one with the information of each step's end held over the
+    step (``integration_subintervals = 1``) — more sub-intervals would need the line of sight at
+    every sub-interval's end as binaries of their own."""
+    if window.continuous and window.integration_subintervals != 1:
+        return ("the exact formulations transcribe the Kalman-Bucy rule with integration_subintervals = 1 "
+                "(the information of each step's end held over the step); this window has "
+                f"{window.integration_subintervals}")
+    return None
+
+
 def build_model(window: Window, options: FormulationOptions | None = None) -> pyo.ConcreteModel:
     """The literal MINLP of ``window`` as a Pyomo model (components named by equation number).
 
@@ -114,6 +135,9 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     measurement selection (10), covariances (10)–(14), objective (1); then, if
     ``options.tight``, the tightenings of :func:`tighten`.
     """
+    reason = unsupported_reason(window)
+    if reason is not None:
+        raise ValueError(reason)
     opt = options or FormulationOptions()
     m = pyo.ConcreteModel(name=f"minlp-track window step {window.step} ({window.uavs[0].name})")
     n_h = window.horizon_steps
@@ -129,7 +153,9 @@ def build_model(window: Window, options: FormulationOptions | None = None) -> py
     _line_of_sight_15_25(m, window, opt, boxes)
     _comms(m, window, boxes)
     _selection_10(m, window, boxes)
-    if opt.covariance == "explicit":
+    if window.continuous:
+        _kalman_bucy_block(m, window, opt)
+    elif opt.covariance == "explicit":
         _explicit_covariance_block(m, window)
     else:
         _covariance_block(m, window)
@@ -416,6 +442,78 @@ def _covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     _prediction_13(m, window)
     _measurement_lift(m, window)
     _update_10_14(m, window)
+
+
+#: The 10 entries (r <= c) of a symmetric 4 × 4 matrix.
+_UPPER = tuple((r, c) for r in range(4) for c in range(r, 4))
+
+
+def _kalman_bucy_block(m: pyo.ConcreteModel, window: Window, opt: FormulationOptions) -> None:
+    r"""Σ per target over each step as the solution of the Kalman–Bucy equations (12)–(14),
+    collocated (the continuous rule of :mod:`minlp_track.objective` with one sub-interval):
+
+    .. math:: rac{d\Sigma_{jk}}{d	au} = \Delta t\,ig(F\Sigma_{jk} + \Sigma_{jk}F^	op + ar Q
+              - \Sigma_{jk}H^	op ar S_{jk} H\Sigma_{jk}ig),\quad 	au \in [0, 1],\qquad
+              ar S_{jk} = S_{jk}/\Delta t,
+
+    with :math:`S_{jk}` the fused information (10) of the step's end (:func:`_fused_information`,
+    the lifted :math:`W = R^{-1}` of :func:`_measurement_lift`) held over the step, written with
+    (14) substituted (:math:`K R K^	op = \Sigma H^	op ar R^{-1} H \Sigma`). ``Sig[j, k, r, c,
+    τ]`` (r ≤ c: the matrix is symmetric) on the ``pyomo.dae`` ContinuousSet ``tau``, its
+    derivative ``dSig``, the ODE ``c12_14_riccati``, the continuity ``c13_start`` (step k starts
+    where step k − 1 ended; step 1 at the track's covariance) and ``c13_end`` tying ``Sp`` (Σ at
+    the step's end, which the objective (1) reads) to it. Discretised by
+    ``TransformationFactory("dae.collocation")`` with ``LAGRANGE-RADAU``,
+    ``opt.collocation_elements`` finite elements of ``opt.collocation_points`` points (the
+    scheme's order at the elements' ends is 2 ncp − 1)."""
+    from pyomo.dae import ContinuousSet, DerivativeVar
+
+    _measurement_lift(m, window)
+    prior_max, post_max = _no_information_covariances(window)
+    # |Σ(τ)_rc| within step k: below the no-information flow from the step's start (Loewner:
+    # information only shrinks it), whose diagonals are convex in time (position variance: a cubic
+    # with a non-negative second derivative; velocity variance: increasing), so below the larger
+    # of their values at the step's two ends; 10 % room for the collocation error
+    begin = np.concatenate([np.asarray(window.track_cov, dtype=float)[None], post_max[:-1]])  # (H, J, 4, 4)
+    lim = 1.1 * np.maximum(np.diagonal(begin, axis1=2, axis2=3), np.diagonal(prior_max, axis1=2, axis2=3))
+    start = np.asarray(window.track_cov, dtype=float)
+    dt, q = float(window.dt_s), float(window.process_noise_psd)
+    m.A = pyo.RangeSet(0, 3)
+    m.E = pyo.Set(initialize=_UPPER, dimen=2)
+    m.tau = ContinuousSet(bounds=(0.0, 1.0))
+    m.Sig = pyo.Var(m.J, m.T1, m.E, m.tau, bounds=lambda _, j, k, r, c, t: (
+        (0.0, float(lim[k - 1, j, r])) if r == c else
+        (-math.sqrt(lim[k - 1, j, r] * lim[k - 1, j, c]), math.sqrt(lim[k - 1, j, r] * lim[k - 1, j, c]))))
+    m.dSig = DerivativeVar(m.Sig, wrt=m.tau)
+    m.Sp = pyo.Var(m.J, m.T1, m.A, m.A, bounds=_symmetric_bounds(post_max))
+    info = {(j, k): _fused_information(m, window, j, k) for j in m.J for k in m.T1}
+
+    def sig(mdl: Any, j: int, k: int, r: int, c: int, t: float) -> Any:
+        return mdl.Sig[j, k, min(r, c), max(r, c), t]
+
+    def riccati(mdl: Any, j: int, k: int, r: int, c: int, t: float) -> Any:
+        if t == 0.0:
+            return pyo.Constraint.Skip
+        # F Σ + Σ Fᵀ: F = [[0, I], [0, 0]] moves rows / columns 2, 3 up to 0, 1
+        drift = ((sig(mdl, j, k, r + 2, c, t) if r < 2 else 0.0)
+                 + (sig(mdl, j, k, r, c + 2, t) if c < 2 else 0.0))
+        noise = q if (r == c and r >= 2) else 0.0
+        s = info[j, k]
+        gain = sum(sig(mdl, j, k, r, a, t) * s[a][b] * sig(mdl, j, k, b, c, t)
+                   for a in range(2) for b in range(2))
+        return mdl.dSig[j, k, r, c, t] == dt * (drift + noise) - gain
+
+    m.c12_14_riccati = pyo.Constraint(m.J, m.T1, m.E, m.tau, rule=riccati)
+
+    def first(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
+        before = float(start[j, r, c]) if k == 1 else mdl.Sig[j, k - 1, r, c, 1.0]
+        return mdl.Sig[j, k, r, c, 0.0] == before
+
+    m.c13_start = pyo.Constraint(m.J, m.T1, m.E, rule=first)
+    m.c13_end = pyo.Constraint(m.J, m.T1, m.A, m.A, rule=lambda mdl, j, k, r, c: (
+        mdl.Sp[j, k, r, c] == mdl.Sig[j, k, min(r, c), max(r, c), 1.0]))
+    pyo.TransformationFactory("dae.collocation").apply_to(
+        m, wrt=m.tau, nfe=opt.collocation_elements, ncp=opt.collocation_points, scheme="LAGRANGE-RADAU")
 
 
 def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
@@ -733,6 +831,8 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
     _assign_buildings_and_sight(m, window, ev, opt)
     _assign_lift(m, window, ev)
     _assign_covariances(m, window, ev)
+    if hasattr(m, "Sig"):
+        _assign_kalman_bucy(m, window, ev)
 
 
 def _assign_kinematics(m: pyo.ConcreteModel, controls: np.ndarray, ev: Evaluation,
@@ -861,6 +961,31 @@ def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) ->
         for j in m.J:
             for k in m.T1:
                 _set(m.K_den[j, k], pyo.value(m.K_den_expr[j, k]))
+
+
+def _assign_kalman_bucy(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
+    """``Sig`` and ``dSig`` of :func:`_kalman_bucy_block` at every collocation time: the exact
+    flow from the evaluator's covariance at the step's start with the step's information rate
+    (the collocation equations then hold to the scheme's error)."""
+    from ...objective import sight_and_fused_information
+    from ...tracking import cv_continuous_noise, kalman_bucy_covariance, kalman_bucy_rhs
+
+    _, info = sight_and_fused_information(window, ev.xy[:1])
+    q_bar = cv_continuous_noise(window.process_noise_psd)
+    dt = float(window.dt_s)
+    for j in m.J:
+        prev = np.asarray(window.track_cov[j], dtype=float)
+        for k in m.T1:
+            rate = np.zeros((4, 4))
+            rate[:2, :2] = info[0, k - 1, j] / dt
+            for t in m.tau:
+                p = kalman_bucy_covariance(prev, t * dt, q_bar, rate, substeps=4) if t > 0 else prev
+                dp = dt * kalman_bucy_rhs(p, q_bar, rate)
+                for r, c in _UPPER:
+                    _set(m.Sig[j, k, r, c, t], p[r, c])
+                    if t > 0:
+                        _set(m.dSig[j, k, r, c, t], dp[r, c])
+            prev = ev.cov[0, k - 1, j]
 
 
 def _set(var: Any, value: float) -> None:
