@@ -27,6 +27,8 @@ EXACT_TIME_LIMIT_S = 10.0
 CENSUS_NODE_LIMIT = 20_000
 #: What ``--planner`` accepts.
 PLANNER_CHOICES = PLANNER_NAMES
+#: The planners that take ``--exact-time-limit`` (per plan).
+TIMED_PLANNERS = (*EXACT_PLANNERS, "polish")
 
 
 class CliError(Exception):
@@ -95,8 +97,8 @@ def _make_output_dir(out: Path, option: str) -> Path:
 
 def _exact_time_limit(args: argparse.Namespace) -> float:
     """``--exact-time-limit``, refused where no exact planner runs (it would be ignored)."""
-    if args.planner not in EXACT_PLANNERS and args.exact_time_limit is not None:
-        raise CliError("--exact-time-limit: applies only with --planner scip or bnb")
+    if args.planner not in TIMED_PLANNERS and args.exact_time_limit is not None:
+        raise CliError(f"--exact-time-limit: applies only with --planner {' or '.join(TIMED_PLANNERS)}")
     return EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
 
 
@@ -570,8 +572,9 @@ def _census_spec(args: argparse.Namespace, sc: Scenario) -> Any:
                        "after step 0 otherwise)")
     if args.compare and args.planner in args.compare:
         raise CliError(f"--compare {','.join(args.compare)}: names the flown --planner {args.planner}")
-    if not {args.planner, *(args.compare or ())} & set(EXACT_PLANNERS) and args.exact_time_limit is not None:
-        raise CliError("--exact-time-limit: applies only when --planner or --compare names scip or bnb")
+    if not {args.planner, *(args.compare or ())} & set(TIMED_PLANNERS) and args.exact_time_limit is not None:
+        raise CliError(f"--exact-time-limit: applies only when --planner or --compare names "
+                       f"{' or '.join(TIMED_PLANNERS)}")
     limit = EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
     node_limit = CENSUS_NODE_LIMIT if args.time_limit is None and args.node_limit is None else args.node_limit
     try:
@@ -695,7 +698,8 @@ def _planner_budget_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--evaluations", type=_int_at_least("--evaluations", 1, 100_000_000), default=1200,
                    help="evaluation budget per plan")
     p.add_argument("--exact-time-limit", type=_positive_seconds("--exact-time-limit"), default=None,
-                   help=f"time limit per plan of a planner scip / bnb (default {EXACT_TIME_LIMIT_S:g} s)")
+                   help=f"time limit per plan of a planner {' / '.join(TIMED_PLANNERS)} "
+                        f"(default {EXACT_TIME_LIMIT_S:g} s)")
 
 
 def _dask_arguments(p: argparse.ArgumentParser) -> None:

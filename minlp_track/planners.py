@@ -9,15 +9,16 @@ from __future__ import annotations
 from .planning import EXACT_PLANNERS, AimedPlanner, NelderMeadPlanner, Planner
 
 #: The planners the closed loop can fly: the paper's heuristic, the aimed planner
-#: (:class:`~minlp_track.planning.AimedPlanner`), and the exact methods (SCIP, the branch and
-#: bound), each warm-started with the heuristic.
-PLANNER_NAMES = ("heuristic", "aimed", *EXACT_PLANNERS)
+#: (:class:`~minlp_track.planning.AimedPlanner`), the heuristic polished by Ipopt
+#: (:class:`~minlp_track.exact.polish.PolishPlanner`), and the exact methods (SCIP, the branch
+#: and bound), each warm-started with the heuristic.
+PLANNER_NAMES = ("heuristic", "aimed", "polish", *EXACT_PLANNERS)
 
 
 def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
                  exact_time_limit_s: float = 10.0) -> Planner:
     """The planner called ``name`` (:data:`PLANNER_NAMES`) with the heuristic's ``starts`` and
-    ``evaluations`` (per plan) and, for an exact method, its time limit per plan."""
+    ``evaluations`` (per plan) and, for an exact method or the polish, its time limit per plan."""
     if name not in PLANNER_NAMES:
         raise ValueError(f"planner = {name!r}: must be one of {', '.join(PLANNER_NAMES)}")
     heuristic = NelderMeadPlanner(starts=starts, max_evaluations=evaluations)
@@ -25,6 +26,10 @@ def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
         return heuristic
     if name == "aimed":
         return AimedPlanner(starts=starts, max_evaluations=evaluations)
+    if name == "polish":
+        from .exact.polish import PolishPlanner  # imported when needed: it loads CasADi
+
+        return PolishPlanner(heuristic, exact_time_limit_s)
     from .exact.planner import ExactPlanner  # imported when needed: it loads the solver layer
 
     return ExactPlanner(name, exact_time_limit_s, heuristic=heuristic)

@@ -1,0 +1,56 @@
+"""The polish planner: the heuristic, then Ipopt on the smooth piece of the window around its plan
+(:mod:`minlp_track.exact.casadi_native`), re-checked by the evaluator — ``--planner polish``."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
+from ..window import Window
+from .casadi_native import polish
+
+
+@dataclass(frozen=True)
+class PolishPlanner:
+    """A :class:`~minlp_track.planning.Planner`: ``heuristic`` (default the paper's multi-start
+    Nelder–Mead), then :func:`~minlp_track.exact.casadi_native.polish` of its plan (at most
+    ``rounds`` Ipopt solves of ``max_iterations`` iterations, ``time_limit_s`` in all). The plan
+    returned is the evaluator's verdict on the better of the two; the heuristic's plan is kept
+    when it is infeasible (there is no piece around it to polish)."""
+
+    heuristic: Any = None  # a Planner; default NelderMeadPlanner()
+    time_limit_s: float = 10.0
+    rounds: int = 3
+    max_iterations: int = 200
+
+    def __post_init__(self) -> None:
+        if not self.time_limit_s > 0:
+            raise ValueError(f"time_limit_s = {self.time_limit_s!r}: must be > 0")
+        for name in ("rounds", "max_iterations"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"{name} = {v!r}: must be an integer >= 1")
+
+    @property
+    def name(self) -> str:
+        return "polish"
+
+    def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
+        t0 = time.perf_counter()
+        first = (self.heuristic or NelderMeadPlanner()).plan(window, rng)
+        if not first.feasible:
+            return PlanResult(self.name, first.solution, first.objective, first.violations, first.controls,
+                              first.xy, first.evaluations, time.perf_counter() - t0,
+                              "heuristic plan kept: infeasible, nothing to polish")
+        result = polish(window, first.controls, self.max_iterations, self.time_limit_s, self.rounds)
+        out = result_from_evaluation(
+            self.name, window, result.controls, first.evaluations, time.perf_counter() - t0,
+            f"polish: {result.accepted} (Ipopt {result.ipopt_status}, {result.iterations} iterations); "
+            f"heuristic {first.objective:.9g} -> {result.objective:.9g}")
+        out.extra.update({"heuristic_objective": first.objective,
+                          "ipopt_iterations": float(result.iterations), "polish_wall_s": result.wall_s})
+        return out
