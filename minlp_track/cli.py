@@ -384,7 +384,8 @@ def cmd_gap(args: argparse.Namespace) -> int:
                          progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
                          scip_settings=settings if args.scip else None, casadi=args.casadi,
                          branch_bound=not args.no_branch_bound, gap_tol=gap_tol,
-                         node_limit=args.node_limit, maingo=args.maingo, gurobi=args.gurobi)
+                         node_limit=args.node_limit, maingo=args.maingo, gurobi=args.gurobi,
+                         polish=args.polish)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     if json_out is not None:  # the results first: nothing printed afterwards can lose them
@@ -783,6 +784,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "(200 variables); skipped with the reason otherwise")
     p.add_argument("--casadi", action="store_true",
                    help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
+    p.add_argument("--polish", action="store_true",
+                   help="also Ipopt on the smooth piece around the heuristic's plan (native CasADi; local, "
+                        "re-checked; the better plan then starts the exact methods)")
     p.add_argument("--scip-settings", metavar="FILE.set",
                    help="SCIP parameters (default: the packaged minlp_track/data/scip.set)")
     p.add_argument("--json", metavar="FILE", help="the table as JSON")

@@ -261,15 +261,17 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
             scip_settings: dict[str, Any] | None = None, casadi: bool = False,
             branch_bound: bool = True, gap_tol: float = 1e-2,
             node_limit: int | None = None, maingo: bool = False,
-            maingo_settings: dict[str, Any] | None = None, gurobi: bool = False) -> GapReport:
+            maingo_settings: dict[str, Any] | None = None, gurobi: bool = False,
+            polish: bool = False) -> GapReport:
     """Heuristic, information bound, branch and bound on the controls (optional; stops at
     ``gap_tol``, or after ``node_limit`` boxes: a bound that does not depend on the machine's
     speed), SCIP (only with ``scip``: on the README's windows it never moved the plan or the
     bound), MAiNGO (only with ``maingo``: a second global solver,
     :mod:`minlp_track.exact.maingo`), Gurobi (only with ``gurobi``; skipped with the reason where
     the window exceeds the pip licence, :mod:`minlp_track.exact.gurobi`) and the CasADi local
-    solves (optional). Each exact method gets ``time_limit_s`` and the heuristic's plan as its
-    start."""
+    solves (optional), and with ``polish`` Ipopt on the smooth piece around the heuristic's plan
+    (:mod:`minlp_track.exact.casadi_native`; local, re-checked). Each exact method gets
+    ``time_limit_s`` and the heuristic's plan as its start."""
     check_window_numbers(window)
     _check_solvers(scip, scip_settings, maingo, maingo_settings, gurobi)
     say = progress or (lambda _: None)
@@ -278,6 +280,14 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     say("information bound")
     rows = [heuristic, bound_row(information_bound(window))]
     start = heuristic.controls if heuristic.has_plan else None
+    if polish and start is not None:
+        from .exact.polish import polish_row
+
+        say("Ipopt polish of the heuristic's plan (local)")
+        polished = polish_row(window, start, min(30.0, time_limit_s))
+        rows.append(polished)
+        if polished.has_plan and (polished.objective or math.inf) < (heuristic.objective or math.inf):
+            start = polished.controls  # the better start for the exact methods
     if branch_bound:
         rows.append(_branch_and_bound_row(window, time_limit_s, gap_tol, start, node_limit, say))
         if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is

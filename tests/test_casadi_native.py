@@ -68,21 +68,23 @@ def test_collocation_integrator_converges_to_the_exact_flow(window):
 
 def test_the_piece_keeps_the_plan_s_measurements(window):
     """At Ipopt's point of the piece every measurement the plan counted still counts (sight,
-    range, contact), and the evaluator accepts the point."""
+    range, contact), the evaluator accepts the point, and its objective is at most the piece's
+    (a measurement the pattern leaves out only adds information)."""
     import casadi as ca
 
     plan = NelderMeadPlanner(max_evaluations=300).plan(window, np.random.default_rng(0)).controls
-    opti, c, loose = cn.piece(window, plan)
+    nlp, loose = cn.piece(window, plan)
     assert loose == 0
-    opti.solver("ipopt", {"print_time": 0}, {"print_level": 0, "sb": "yes", "max_iter": 100})
-    point = np.asarray(opti.solve().value(c)).reshape(plan.shape)
+    solver, inputs = nlp.solver({"print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
+                                 "ipopt.max_iter": 100})
+    sol = solver(**inputs)
+    point = np.asarray(sol["x"]).ravel()[:window.n_controls].reshape(plan.shape)
     lo, hi = window.control_bounds()
     point = np.clip(point, lo, hi)
     before, after = cn._sample_sight(window, plan), cn._sample_sight(window, point)
     assert before.any() and np.all(after[before])
     assert bool(evaluate(window, point).feasible[0])
-    # the piece's objective at its point is at least the evaluator's (more sight can only help)
-    piece_value = float(ca.DM(opti.value(opti.f, [c == point.reshape(-1)])))
+    piece_value = float(ca.Function("f", [ca.vertcat(*nlp.x)], [nlp.f])(point.reshape(-1)))
     assert piece_value >= float(evaluate(window, point).objective[0]) * (1 - 1e-9)
 
 
@@ -120,3 +122,16 @@ def test_polish_flies_the_closed_loop(tmp_path):
     assert main(["simulate", "--uavs", "2", "--steps", "2", "--planner", "polish", "--evaluations", "100",
                  "--starts", "2", "--exact-time-limit", "5", "--quiet", "--json", str(out)]) == 0
     assert "PolishPlanner" in json.loads(out.read_text())["settings"]["planner"]
+
+
+def test_gap_polish_row_is_a_re_checked_local_value(capsys):
+    from minlp_track.gap import run_gap
+
+    w = window_at(default_scenario(), 1, 5, 0, options=LoopOptions(horizon_steps=3))
+    report = run_gap(w, 60.0, node_limit=50, polish=True)
+    row = next(m for m in report.methods if m.name.startswith("heuristic + Ipopt polish"))
+    assert row.has_plan and not row.bound_certified and row.bound is None
+    assert row.objective == pytest.approx(float(evaluate(w, row.controls).objective[0]), rel=1e-15)
+    assert row.objective <= report.heuristic.objective
+    assert main(["gap", "--horizon", "1", "--polish", "--node-limit", "20"]) == 0
+    assert "heuristic + Ipopt polish" in capsys.readouterr().out

@@ -1,5 +1,6 @@
-r"""A window transcribed natively in CasADi (``casadi.Opti``), with its sight pattern as data: the
-smooth piece of the MINLP around one plan, and the polish planner that solves it with Ipopt.
+r"""A window transcribed natively in CasADi, with its sight pattern as data: its objective under
+either integration rule (:func:`objective_function`, on the MX graph), the smooth piece of the
+MINLP around one plan (:func:`piece`, on the SX graph), and the polish that solves it with Ipopt.
 
 The piece
 ---------
@@ -15,7 +16,11 @@ side holds what must stay outside it — and the window is a smooth NLP in the c
 - the covariances under the window's rule: the discrete one in the evaluator's Woodbury form, or
   the Kalman–Bucy equation (13)–(14) over each sub-interval by CasADi's own collocation
   integrator (Radau, :data:`KB_POINTS` points on :data:`KB_ELEMENTS` elements per
-  sub-interval);
+  sub-interval; :func:`objective_function`). The piece Ipopt solves uses the discrete rule: under
+  the continuous rule, a window's discrete twin is polished and the evaluator judges its plan
+  under the continuous rule — the collocated piece (the integrator's inner Newton, or direct
+  collocation with the states as variables) was measured 10–50 times slower, and Ipopt stopped
+  in its step computation on the stiff sub-intervals where a target is seen;
 - objective (1);
 - constraints that keep the fixed pattern true: the UAV's end of each counted measurement's
   segment stays on the positive side of a plane that separates the segment from each building at
@@ -40,7 +45,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -50,8 +55,9 @@ from ..dynamics import arc_displacement, loiter_violation
 from ..geometry import Faces, building_faces
 from ..objective import evaluate
 from ..sensing import covariance_entries, radar_constants
-from ..tracking import cv_continuous_noise
+from ..tracking import cv_continuous_noise, cv_discrete
 from ..window import Window
+from .deadline import silenced
 
 #: CasADi's collocation integrator for the continuous rule: points and elements per sub-interval.
 KB_POINTS = 3
@@ -107,7 +113,7 @@ def trajectory(window: Window, controls: Any) -> Trajectory:
     h = window.horizon_steps
     start, heading = [], []
     for a, u in enumerate(window.uavs):
-        x, y, th = ca.MX(u.xy_m[0]), ca.MX(u.xy_m[1]), ca.MX(u.heading_rad)
+        x, y, th = float(u.xy_m[0]), float(u.xy_m[1]), float(u.heading_rad)
         pos, hd = [(x, y)], [th]
         for k in range(h):
             s, d = controls[(a * h + k) * 2], controls[(a * h + k) * 2 + 1]
@@ -209,11 +215,14 @@ def riccati_integrator(window: Window, points: int = KB_POINTS, elements: int = 
 
 
 def covariances(window: Window, info: list[list[tuple[Any, ...]]]) -> list[list[Any]]:
-    """``[k][j]``: Σ at step k's end (4 × 4 MX) under the window's integration rule."""
+    """``[k][j]``: Σ at step k's end (4 × 4) under the window's integration rule: the discrete one
+    in the evaluator's Woodbury form; the continuous one over each sub-interval by
+    :func:`riccati_integrator` (MX), a sub-interval without information by the exact prediction."""
     import casadi as ca
 
     phi, qd = window.transition
     n = len(window.sample_fractions)
+    phi_h, qd_h = cv_discrete(window.dt_s / n, window.process_noise_psd)
     flow = riccati_integrator(window) if window.continuous else None
     out: list[list[Any]] = [[None] * window.n_targets for _ in range(window.horizon_steps)]
     for j in range(window.n_targets):
@@ -221,11 +230,14 @@ def covariances(window: Window, info: list[list[tuple[Any, ...]]]) -> list[list[
         for k in range(window.horizon_steps):
             if flow is None:
                 p = _discrete_step(p, phi, qd, info[k][j])
-            else:
-                for i in range(n):
-                    s = info[k * n + i][j]
-                    rate = ca.vertcat(*[v / window.dt_s for v in s])
-                    p = _full(flow(x0=_upper(p), p=rate)["xf"])
+                out[k][j] = p
+                continue
+            for i in range(n):
+                s = info[k * n + i][j]
+                if all(isinstance(v, float) and v == 0.0 for v in s):
+                    p = _discrete_step(p, phi_h, qd_h, s)
+                else:
+                    p = _full(flow(x0=_upper(p), p=ca.vertcat(*[v / window.dt_s for v in s]))["xf"])
             out[k][j] = p
     return out
 
@@ -245,7 +257,7 @@ def objective(window: Window, traj: Trajectory, psi: NDArray[np.bool_]) -> Any:
     return total
 
 
-def objective_function(window: Window, psi: NDArray[np.bool_]) -> Any:
+def objective_function(window: Window, psi: NDArray[np.bool_]) -> Any:  # MX: the integrator
     """``f(controls (U H 2,)) -> objective`` of the piece with pattern ψ, as a CasADi Function:
     at a plan whose own ψ this is, the evaluator's objective (tested)."""
     import casadi as ca
@@ -444,28 +456,76 @@ class PolishResult:
     wall_s: float
 
 
-def piece(window: Window, plan: NDArray[np.float64]) -> tuple[Any, Any, int]:
-    """The smooth piece around ``plan`` as a ``casadi.Opti`` problem: ``(opti, controls, loose)``
-    (module docstring; ``loose`` counts the segments and chords that have no single face to keep)."""
-    import casadi as ca
+class NlpBuilder:
+    """An NLP on CasADi's SX graph, built piece by piece: decision variables with initial values
+    and bounds, equalities and inequalities (``g >= 0``), the objective; :meth:`solver` makes the
+    ``nlpsol``. (``casadi.Opti`` does the same on MX; SX keeps the derivatives of this many small
+    scalar operations fast.)"""
 
-    opti = ca.Opti()
-    c = opti.variable(window.n_controls)
-    traj = trajectory(window, c)
+    def __init__(self) -> None:
+        self.x: list[Any] = []
+        self.x0: list[float] = []
+        self.lbx: list[float] = []
+        self.ubx: list[float] = []
+        self.g: list[Any] = []
+        self.lbg: list[float] = []
+        self.ubg: list[float] = []
+        self.f: Any = 0.0
+
+    def variable(self, n: int, init: Any, lo: Any = -math.inf, hi: Any = math.inf) -> Any:
+        import casadi as ca
+
+        v = ca.SX.sym(f"v{len(self.x)}", n)
+        self.x.append(v)
+        self.x0 += [float(a) for a in np.broadcast_to(np.asarray(init, dtype=float), (n,))]
+        self.lbx += [float(a) for a in np.broadcast_to(np.asarray(lo, dtype=float), (n,))]
+        self.ubx += [float(a) for a in np.broadcast_to(np.asarray(hi, dtype=float), (n,))]
+        return v
+
+    def equal(self, expr: Any) -> None:
+        self.g.append(expr)
+        n = int(expr.numel()) if hasattr(expr, "numel") else 1
+        self.lbg += [0.0] * n
+        self.ubg += [0.0] * n
+
+    def geq(self, rows: list[Any]) -> None:
+        for expr in rows:
+            self.g.append(expr)
+            self.lbg.append(0.0)
+            self.ubg.append(math.inf)
+
+    def solver(self, options: dict[str, Any]) -> tuple[Any, dict[str, Any]]:
+        """The ``nlpsol`` and its inputs."""
+        import casadi as ca
+
+        prob = {"x": ca.vertcat(*self.x), "f": self.f, "g": ca.vertcat(*self.g) if self.g else ca.SX(0, 1)}
+        return (ca.nlpsol("polish", "ipopt", prob, options),
+                {"x0": self.x0, "lbx": self.lbx, "ubx": self.ubx, "lbg": self.lbg, "ubg": self.ubg})
+
+
+def piece(window: Window, plan: NDArray[np.float64]) -> tuple[NlpBuilder, int]:
+    """The smooth piece around ``plan`` as an NLP on the SX graph whose variables are the controls:
+    ``(nlp, loose)`` (module docstring; ``loose`` counts the segments and chords that have no
+    plane or face to keep). Of a discrete-rule window (:func:`polish` gives a continuous-rule
+    window's discrete twin)."""
+    if window.continuous:
+        raise ValueError("piece: the SX piece is of the discrete rule (polish uses the window's "
+                         "discrete twin)")
+    nlp = NlpBuilder()
     lo, hi = window.control_bounds()
-    opti.subject_to(opti.bounded(ca.DM(lo.reshape(-1)), c, ca.DM(hi.reshape(-1))))
+    c = nlp.variable(window.n_controls, np.asarray(plan, dtype=float).reshape(-1), lo.reshape(-1),
+                     hi.reshape(-1))
+    traj = trajectory(window, c)
     psi = _sample_sight(window, plan)
     xy = _sample_positions(window, plan)
-    opti.minimize(objective(window, traj, psi))
+    nlp.f = objective(window, traj, psi)
     rows: list[Any] = []  # each >= 0
     loose = _sight_constraints(window, traj, psi, xy, rows)
     loose += _avoidance_constraints(window, traj, plan, rows)
     loose += _loiter_constraints(window, traj, plan, rows)
     _team_constraints(window, traj, rows)
-    if rows:
-        opti.subject_to(ca.vertcat(*rows) >= 0)
-    opti.set_initial(c, ca.DM(np.asarray(plan, dtype=float).reshape(-1)))
-    return opti, c, loose
+    nlp.geq(rows)
+    return nlp, loose
 
 
 def _sample_positions(window: Window, plan: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -479,14 +539,20 @@ def _sample_positions(window: Window, plan: NDArray[np.float64]) -> NDArray[np.f
     return out
 
 
+def _fine(window: Window, plan: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``plan`` as a plan of the sampling window: each control n times, the turn divided by n."""
+    n = len(window.sample_fractions)
+    fine = np.repeat(np.asarray(plan, dtype=float), n, axis=1)
+    fine[..., 1] /= n
+    return fine
+
+
 def _sample_sight(window: Window, plan: NDArray[np.float64]) -> NDArray[np.bool_]:
     """ψ ``(U, n_samples, J)`` of ``plan`` at the window's measurement times (the evaluator's)."""
     from ..objective import sight_and_fused_information
 
     g = window.sampling_window()
-    fine = np.repeat(np.asarray(plan, dtype=float), len(window.sample_fractions), axis=1)
-    fine[..., 1] /= len(window.sample_fractions)
-    ev = evaluate(g, fine)
+    ev = evaluate(g, _fine(window, plan))
     psi, _ = sight_and_fused_information(g, ev.xy)
     return np.asarray(psi[0])
 
@@ -519,17 +585,17 @@ def _polish_once(window: Window, plan: NDArray[np.float64], start: float, max_it
                  time_limit_s: float) -> PolishResult:
     """One round of :func:`polish`."""
     t0 = time.perf_counter()
-    opti, c, loose = piece(window, plan)
-    opti.solver("ipopt", {"print_time": 0, "expand": not window.continuous},
-                {"print_level": 0, "sb": "yes", "max_iter": int(max_iterations),
-                                            "max_wall_time": float(time_limit_s), "tol": 1e-9})
-    try:
-        sol = opti.solve()
-        point = np.asarray(sol.value(c), dtype=float)
-    except RuntimeError:  # not converged: its last iterate is still a candidate
-        point = np.asarray(opti.debug.value(c), dtype=float)
-    word = str(opti.stats().get("return_status", "?"))
-    iters = int(opti.stats().get("iter_count", 0))
+    twin = replace(window, integration="discrete") if window.continuous else window
+    nlp, loose = piece(twin, plan)
+    solver, inputs = nlp.solver({"print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
+                                 "ipopt.max_iter": int(max_iterations), "ipopt.tol": 1e-9,
+                                 "ipopt.max_wall_time": max(0.1, time_limit_s - (time.perf_counter() - t0))})
+    with silenced(1):  # Ipopt prints from C++ whatever its print level
+        sol = solver(**inputs)
+    point = np.asarray(sol["x"], dtype=float).ravel()[:window.n_controls]
+    stats = solver.stats()
+    word = str(stats.get("return_status", "?"))
+    iters = int(stats.get("iter_count", 0))
     lo, hi = window.control_bounds()
     point = np.clip(point.reshape(plan.shape), lo, hi)
     alphas = np.array([1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125, 0.015625])
@@ -544,6 +610,6 @@ def _polish_once(window: Window, plan: NDArray[np.float64], start: float, max_it
     return PolishResult(plan, start, start, word, "start", iters, loose, time.perf_counter() - t0)
 
 
-__all__ = ["KB_ELEMENTS", "KB_POINTS", "PolishResult", "Trajectory", "covariances", "fused_information",
-           "objective", "objective_function", "piece", "polish", "riccati_integrator", "sample_time",
-           "trajectory"]
+__all__ = ["KB_ELEMENTS", "KB_POINTS", "NlpBuilder", "PolishResult", "Trajectory", "covariances",
+           "fused_information", "objective", "objective_function", "piece", "polish", "riccati_integrator",
+           "sample_time", "trajectory"]

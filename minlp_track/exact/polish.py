@@ -10,8 +10,27 @@ from typing import Any
 import numpy as np
 
 from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
+from ..status import IPOPT_TERMINATION, termination_from
 from ..window import Window
 from .casadi_native import polish
+from .results import MethodResult, recheck
+
+#: The name of the polish's row in a gap report.
+POLISH_NAME = "heuristic + Ipopt polish (local, CasADi native)"
+
+
+def polish_row(window: Window, plan: np.ndarray, time_limit_s: float = 10.0) -> MethodResult:
+    """The polish of ``plan`` (the heuristic's) as a gap report's row: Ipopt's termination, the
+    evaluator's verdict on the plan returned, never a bound."""
+    import casadi as ca
+
+    r = polish(window, plan, time_limit_s=time_limit_s)
+    check = recheck(window, r.controls)
+    return MethodResult(POLISH_NAME, termination_from(IPOPT_TERMINATION, r.ipopt_status), check.solution(),
+                        check.objective, None, False, r.wall_s, None, "Ipopt (bundled with CasADi)",
+                        f"Ipopt {r.ipopt_status}, {r.iterations} iterations; plan from {r.accepted}; "
+                        f"heuristic {r.start_objective:.9g} -> {r.objective:.9g}", r.controls,
+                        f"CasADi {ca.CasadiMeta.version()} (casadi.Opti, native)")
 
 
 @dataclass(frozen=True)
