@@ -21,6 +21,7 @@ import argparse
 import statistics
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 import scipy.optimize
@@ -38,6 +39,7 @@ from .harness import Spec, machine, print_table, run
 def evaluator_specs(n_plans: int = 256) -> list[Spec]:
     sc = default_scenario()
     w = synthetic_window(sc, 1, step=10)
+    kb = replace(w, integration="kalman-bucy", integration_subintervals=4)
     lo, hi = w.control_bounds()
     plans = np.random.default_rng(0).uniform(lo, hi, (n_plans, *lo.shape))
     group = f"evaluator, {n_plans} plans"
@@ -48,6 +50,8 @@ def evaluator_specs(n_plans: int = 256) -> list[Spec]:
         Spec(group, f"{-(-n_plans // chunk)} calls of {chunk}",
              lambda: [evaluate(w, plans[i:i + chunk]) for i in range(0, n_plans, chunk)], n_plans),
         Spec(group, "one batched call", lambda: evaluate(w, plans), n_plans),
+        Spec(group, "one batched call, Kalman-Bucy rule (4 sub-intervals)", lambda: evaluate(kb, plans),
+             n_plans),
     ]
 
 

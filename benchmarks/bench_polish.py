@@ -1,7 +1,7 @@
 """The polish planner against the heuristic alone, and the native CasADi route against the .nl one.
 
 Run: ``python -m benchmarks.bench_polish [--rules discrete,kalman-bucy] [--seeds 0] [--steps 10,20,30]
-[--uavs 2,3] [--nl]``
+[--uavs 2,3] [--sets readme,files,runs] [--nl]``
 
 Windows: the README's (UAV 1 at step 5 of the default scenario's seed-0 run, H = 5: its optimum
 0.0999152 is certified by the branch and bound); all first 2 and 3 UAVs at their file starts
@@ -37,14 +37,18 @@ from minlp_track.window import Window
 from .harness import machine
 
 
-def windows(uavs: Sequence[int], steps: Sequence[int], seeds: Sequence[int]) -> list[tuple[str, Window]]:
+def windows(uavs: Sequence[int], steps: Sequence[int], seeds: Sequence[int],
+            sets: Sequence[str] = ("readme", "files", "runs")) -> list[tuple[str, Window]]:
     sc = default_scenario()
-    out = [("README: U1 step 5, 1 UAV, H 5", window_at(sc, 1, 5, 0, options=LoopOptions(horizon_steps=5)))]
-    for n in (2, 3):
+    out = []
+    if "readme" in sets:
+        w = window_at(sc, 1, 5, 0, options=LoopOptions(horizon_steps=5))
+        out.append(("README: U1 step 5, 1 UAV, H 5", w))
+    for n in (2, 3) if "files" in sets else ():
         for h in (3, 5):
             w = synthetic_window(sc, n, 5, LoopOptions(horizon_steps=h))
             out.append((f"file starts, {n} UAVs, H {h}", w))
-    for n in uavs:
+    for n in uavs if "runs" in sets else ():
         for seed in seeds:
             for step in steps:
                 w = window_at(sc, n, step, seed, options=LoopOptions(horizon_steps=5), random_starts=True)
@@ -91,7 +95,7 @@ def nl_table() -> None:
         first = NelderMeadPlanner().plan(w, np.random.default_rng(0))
         print(f"| {name} | heuristic | {first.objective:.6g} | {time.perf_counter() - t0:.2f} s | - |")
         r = polish(w, first.controls)
-        print(f"| {name} | polish (native Opti, Ipopt) | {r.objective:.6g} | {r.wall_s:.2f} s | "
+        print(f"| {name} | polish (native SX graph, Ipopt) | {r.objective:.6g} | {r.wall_s:.2f} s | "
               f"{r.ipopt_status} |")
         for method in ("ipopt", "bonmin"):
             row = solve_casadi(w, method, 30.0, warm_start=first.controls)
@@ -106,6 +110,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     ap.add_argument("--uavs", default="2,3")
     ap.add_argument("--steps", default="10,20,30")
     ap.add_argument("--seeds", default="0")
+    ap.add_argument("--sets", default="readme,files,runs", help="which windows (module docstring)")
     ap.add_argument("--nl", action="store_true",
                     help="also the .nl route's Ipopt and Bonmin on small windows")
     args = ap.parse_args(argv)
@@ -115,7 +120,8 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     print("## The polish planner against the heuristic alone\n")
     print(f"machine: {machine()}\n")
-    polish_table(windows(ints(args.uavs), ints(args.steps), ints(args.seeds)), args.rules.split(","))
+    polish_table(windows(ints(args.uavs), ints(args.steps), ints(args.seeds), args.sets.split(",")),
+                 args.rules.split(","))
     if args.nl:
         nl_table()
 

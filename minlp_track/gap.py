@@ -34,7 +34,8 @@ def bound_row(ib: BoundResult) -> MethodResult:
 def rule_text(window: Window) -> str:
     """The window's covariance rule in words (the tables' captions)."""
     if window.continuous:
-        return f"Kalman-Bucy rule ({window.integration_subintervals} sub-intervals per step)"
+        n = window.integration_subintervals
+        return f"Kalman-Bucy rule ({n} sub-interval{'' if n == 1 else 's'} per step)"
     return "discrete rule"
 
 

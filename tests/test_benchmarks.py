@@ -59,7 +59,7 @@ def test_planner_benchmark(capsys, monkeypatch):
                                            "--max-uavs", "2", "--quality", "1:10,2:10", "--starts", "2",
                                            "--evaluations", "40"], capsys, monkeypatch)
     evaluator, latency, quality = found
-    assert len(evaluator) == 1 + 3 and len(latency) == 1 + 2 * 2 and len(quality) == 1 + 2
+    assert len(evaluator) == 1 + 4 and len(latency) == 1 + 2 * 2 and len(quality) == 1 + 2
     assert [r[7] for r in latency[1:]] == ["1/1"] * 4  # the one seed's plan is feasible
 
 
@@ -168,3 +168,12 @@ def test_census_findings(tmp_path, capsys, monkeypatch):
     (table,) = found
     assert sum(len(v) for v in classes.values()) == 2
     assert sum(int(r[1]) for r in table[1:]) == 2
+
+
+def test_polish_benchmark(capsys, monkeypatch):
+    _, found = run_bench("bench_polish", ["--sets", "readme", "--rules", "discrete,kalman-bucy"], capsys,
+                         monkeypatch)
+    header, *rows = found[0]
+    assert header[0] == "window" and len(rows) == 2
+    for r in rows:  # the polish never returns a worse plan than the heuristic's
+        assert float(r[4]) <= float(r[2])

@@ -79,6 +79,41 @@ def test_flow_equals_scipy_hamiltonian_exponential(scale):
     np.testing.assert_allclose(out[1], ref2, rtol=1e-9, atol=1e-9 * np.abs(ref2).max())
 
 
+def test_flow_stays_exact_and_stable_at_huge_rates():
+    """A UAV right above a target gives an information rate up to the bound's cap (1e12 m⁻²):
+    there the Hamiltonian's exponential over a step overflows (a first version took 2^38 steps
+    and hung the information bound of a real window). The doubled flow map stays exact against
+    a stiff solve_ivp (Radau) at 1e6, and at 1e12 positive definite and below the 1e6 result."""
+    rng = np.random.default_rng(5)
+    p0, q, dt = _spd(rng, scale=20.0), 1.0, 1.0
+    phi_h, qd_h = cv_discrete(dt, q)
+    base = np.array([[0.3, 0.1], [0.1, 0.2]])
+    out = {}
+    for scale in (1e6, 1e12):
+        info = (base * scale)[None, None, None]
+        out[scale] = propagate_continuous_batch(p0[None], q, dt, 1, phi_h, qd_h, info)[0, 0, 0]
+    rate = np.zeros((4, 4))
+    rate[:2, :2] = base * 1e6 / dt
+    q_bar = cv_continuous_noise(q)
+    sol = scipy.integrate.solve_ivp(lambda t, y: kalman_bucy_rhs(y.reshape(4, 4), q_bar, rate).ravel(),
+                                    (0.0, dt), p0.ravel(), method="Radau", rtol=1e-11, atol=1e-14)
+    ref = sol.y[:, -1].reshape(4, 4)
+    np.testing.assert_allclose(out[1e6], ref, rtol=1e-7, atol=1e-9 * np.abs(ref).max())
+    assert np.linalg.eigvalsh(out[1e12]).min() > 0
+    assert np.linalg.eigvalsh(out[1e6] - out[1e12]).min() >= -1e-12
+
+
+def test_information_bound_of_a_window_that_can_fly_over_a_target():
+    """The window that hung (UAV 1 at step 5, H = 3, continuous rule): the bound comes back, below
+    every sampled plan."""
+    from minlp_track.simulation import window_at
+
+    options = LoopOptions(horizon_steps=3, integration="kalman-bucy", integration_subintervals=1)
+    w = window_at(default_scenario(), 1, 5, 0, options=options)
+    bound = information_bound(w).bound
+    assert 0.0 < bound <= evaluate(w, _plans(w, 200, seed=9)).objective.min()
+
+
 @settings(max_examples=40, deadline=None)
 @given(st.integers(0, 2**32 - 1))
 def test_flow_is_monotone_in_start_and_antitone_in_rate(seed):

@@ -30,7 +30,7 @@ def polish_row(window: Window, plan: np.ndarray, time_limit_s: float = 10.0) -> 
                         check.objective, None, False, r.wall_s, None, "Ipopt (bundled with CasADi)",
                         f"Ipopt {r.ipopt_status}, {r.iterations} iterations; plan from {r.accepted}; "
                         f"heuristic {r.start_objective:.9g} -> {r.objective:.9g}", r.controls,
-                        f"CasADi {ca.CasadiMeta.version()} (casadi.Opti, native)")
+                        f"CasADi {ca.CasadiMeta.version()} (native, SX graph via nlpsol)")
 
 
 @dataclass(frozen=True)

@@ -148,9 +148,6 @@ def objective_batch(cov: NDArray[np.float64], gamma: NDArray[np.float64], dt: fl
 #: (remainder below ``THETA**13 / 13!`` ≈ 1e-22 relative).
 THETA = 0.125
 TAYLOR_DEGREE = 12
-#: The exponential is squared while its argument's norm stays at most this; beyond, its power is
-#: applied as that many Möbius steps (each well conditioned) instead of squared further.
-MOBIUS_NORM = 4.0
 
 
 @inline
@@ -249,24 +246,53 @@ def _hamiltonian(a: NDArray[np.float64], s00: float, s01: float, s11: float, q: 
 
 
 @inline
-def _mobius(e: NDArray[np.float64], p: NDArray[np.float64], steps: int, work: NDArray[np.float64]) -> None:
-    """``p ← (E₁₁p + E₁₂)(E₂₁p + E₂₂)⁻¹``, ``steps`` times, symmetrised (``work`` as in
-    :func:`riccati_flow`)."""
-    x, y, lu, out = work[3, :4, :4], work[4, :4, :4], work[5, :4, :], work[2, :4, :4]
-    for _ in range(steps):
-        for r in range(4):
-            for c in range(4):
-                sx = e[r, 4 + c]
-                sy = e[4 + r, 4 + c]
-                for m in range(4):
-                    sx += e[r, m] * p[m, c]
-                    sy += e[4 + r, m] * p[m, c]
-                x[r, c] = sx
-                y[r, c] = sy
-        _solve4_right(y, x, out, lu)
-        for r in range(4):
-            for c in range(4):
-                p[r, c] = 0.5 * (out[r, c] + out[c, r])
+def _mm4(a: NDArray[np.float64], b: NDArray[np.float64], out: NDArray[np.float64], ta: bool,
+         tb: bool) -> None:
+    """``out ← op(a) op(b)`` for 4×4 arrays, op the transpose where ``ta``/``tb`` (no aliasing)."""
+    for r in range(4):
+        for c in range(4):
+            s = 0.0
+            for m in range(4):
+                s += (a[m, r] if ta else a[r, m]) * (b[c, m] if tb else b[m, c])
+            out[r, c] = s
+
+
+@inline
+def _inverse_of_shifted(x: NDArray[np.float64], eye: NDArray[np.float64], out: NDArray[np.float64],
+                        lu: NDArray[np.float64]) -> None:
+    """``out ← (I + x)⁻¹`` (``x`` is overwritten by ``I + x``; ``eye`` the identity)."""
+    for r in range(4):
+        x[r, r] += 1.0
+    _solve4_right(x, eye, out, lu)
+
+
+@inline
+def _double(a: NDArray[np.float64], g: NDArray[np.float64], q: NDArray[np.float64],
+            w: NDArray[np.float64], t1: NDArray[np.float64], t2: NDArray[np.float64],
+            t3: NDArray[np.float64], eye: NDArray[np.float64], lu: NDArray[np.float64]) -> None:
+    r"""One doubling of the flow map :math:`\Sigma \mapsto Q + A\Sigma(I + G\Sigma)^{-1}A^\top`
+    (the map over twice the time): with :math:`W = (I + QG)^{-1}`, :math:`A \leftarrow AWA`,
+    :math:`G \leftarrow G + A^\top G W A`, :math:`Q \leftarrow Q + AWQA^\top`."""
+    _mm4(q, g, t1, False, False)
+    _inverse_of_shifted(t1, eye, w, lu)
+    _mm4(w, a, t2, False, False)  # W A
+    _mm4(g, t2, t1, False, False)  # G W A
+    _mm4(a, t1, t3, True, False)  # Aᵀ G W A
+    for r in range(4):
+        for c in range(r, 4):  # symmetric: both halves from the old values
+            v = 0.5 * ((g[r, c] + t3[r, c]) + (g[c, r] + t3[c, r]))
+            g[r, c] = v
+            g[c, r] = v
+    _mm4(w, q, t1, False, False)  # W Q
+    _mm4(a, t1, t3, False, False)  # A W Q
+    _mm4(t3, a, t1, False, True)  # A W Q Aᵀ
+    for r in range(4):
+        for c in range(r, 4):
+            v = 0.5 * ((q[r, c] + t1[r, c]) + (q[c, r] + t1[c, r]))
+            q[r, c] = v
+            q[c, r] = v
+    _mm4(a, t2, t1, False, False)  # A W A
+    a[:, :] = t1
 
 
 @inline
@@ -279,28 +305,49 @@ def riccati_flow(p: NDArray[np.float64], s00: float, s01: float, s11: float, q: 
     entries ``s00, s01, s11``) and :math:`\bar Q = q\,\mathrm{diag}(0, 0, 1, 1)`.
 
     Exact (the Hamiltonian of :mod:`minlp_track.tracking`): with
-    :math:`E = \exp(h M)`, :math:`M = [[F, \bar Q], [H^\top\bar S H, -F^\top]]`,
-    :math:`\Sigma(h) = (E_{11}\Sigma + E_{12})(E_{21}\Sigma + E_{22})^{-1}`; without information
-    (:math:`\bar S = 0`) this is the prediction :math:`\Phi_h\Sigma\Phi_h^\top + Q_{d,h}` over
-    ``h`` (``phi_h, qd_h``), used then. ``work (6, 8, 8)`` is scratch."""
+    :math:`E = \exp(\tau M)`, :math:`M = [[F, \bar Q], [H^\top\bar S H, -F^\top]]`, the flow over
+    τ is :math:`\Sigma \mapsto (E_{11}\Sigma + E_{12})(E_{21}\Sigma + E_{22})^{-1} = Q + A\Sigma(I +
+    G\Sigma)^{-1}A^\top` with :math:`A = E_{22}^{-\top}`, :math:`G = E_{22}^{-1}E_{21}`,
+    :math:`Q = E_{12}E_{22}^{-1}` (symmetric, positive semi-definite). E is taken over
+    :math:`\tau = h/2^s` with :math:`\|\tau M\|_\infty \le` :data:`THETA` (Taylor), and the map
+    doubled s times (:func:`_double`: only inverses of :math:`I + QG`, eigenvalues ≥ 1) — stable
+    for any information rate, where the exponential over h itself would overflow (its growing
+    mode is :math:`e^{h (q\bar s)^{1/4}}`). Without information (:math:`\bar S = 0`) this is the
+    prediction :math:`\Phi_h\Sigma\Phi_h^\top + Q_{d,h}` over ``h`` (``phi_h, qd_h``), used then.
+    ``work (6, 8, 8)`` is scratch."""
     if s00 == 0.0 and s01 == 0.0 and s11 == 0.0:
         _predict(p, phi_h, qd_h, work[0, :4, :4])
         return
     a, e, term = work[0], work[1], work[2]
     norm = _hamiltonian(a, s00, s01, s11, q, h)
-    steps = 1  # Möbius steps of exp(h M / steps)
-    while norm / steps > MOBIUS_NORM:
-        steps *= 2
-    squarings = 0  # exp(h M / 2^s) squared down to exp(h M / steps)
-    n = norm
-    while n > THETA:
-        n *= 0.5
-        squarings += 1
-    drop = 0
-    while (1 << drop) < steps:
-        drop += 1
-    _expm8(a, norm, squarings - drop, e, term)
-    _mobius(e, p, steps, work)
+    halvings = 0
+    while norm * 0.5**halvings > THETA:
+        halvings += 1
+    _expm8(a, norm, 0, e, term)  # exp(h M / 2^s)
+    fa, fg, fq, w = work[3, :4, :4], work[3, :4, 4:], work[3, 4:, :4], work[3, 4:, 4:]
+    t1, t2, t3, eye = work[4, :4, :4], work[4, :4, 4:], work[4, 4:, :4], work[4, 4:, 4:]
+    lu = work[5, :4, :]
+    for r in range(4):
+        for c in range(4):
+            eye[r, c] = 1.0 if r == c else 0.0
+            t3[r, c] = e[4 + r, 4 + c]
+    _solve4_right(t3, eye, w, lu)  # E22⁻¹
+    _mm4(w, e[4:, :4], fg, False, False)  # G = E22⁻¹ E21
+    _mm4(e[:4, 4:], w, fq, False, False)  # Q = E12 E22⁻¹
+    for r in range(4):
+        for c in range(4):
+            fa[r, c] = w[c, r]  # A = E22⁻ᵀ
+    for _ in range(halvings):
+        _double(fa, fg, fq, w, t1, t2, t3, eye, lu)
+    _mm4(fg, p, t1, False, False)  # Σ ← Q + A Σ (I + G Σ)⁻¹ Aᵀ
+    for r in range(4):
+        t1[r, r] += 1.0
+    _solve4_right(t1, p, t2, lu)  # Σ (I + G Σ)⁻¹
+    _mm4(fa, t2, t3, False, False)
+    _mm4(t3, fa, t1, False, True)
+    for r in range(4):
+        for c in range(4):
+            p[r, c] = fq[r, c] + 0.5 * (t1[r, c] + t1[c, r])
 
 
 @inline
