@@ -367,3 +367,12 @@ def test_every_method_of_gap_reports_the_evaluator_s_value_under_the_rule(window
 def test_subintervals_without_the_continuous_rule_is_refused(capsys):
     assert main(["gap", "--subintervals", "3"]) == 2
     assert "--subintervals 3: read only by --integration kalman-bucy" in capsys.readouterr().err
+
+
+def test_the_tangent_bound_s_parts_are_refused_under_the_continuous_rule(window):
+    from minlp_track.exact.branch_bound import tangent_terms
+
+    w = _continuous(window, 2)
+    lo, hi = w.control_bounds()
+    with pytest.raises(ValueError, match="tangent bound is of the discrete integration rule"):
+        tangent_terms(BoxContext.of(w), lo[None], hi[None])

@@ -270,8 +270,12 @@ def tangent_terms(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float
     """The tangent bound's parts for boxes ``(N, U, H, 2)`` ("The tangent bound" in the module
     docstring): the reference objective ``(N,)``, the spread ``(N,)`` (the bound is their
     difference), the weights ``W (N, H, J, 2, 2)`` and which (UAV, step, target) may see
-    ``(N, U, H, J)`` (compiled: :func:`minlp_track.kernels.box.tangent_terms`)."""
+    ``(N, U, H, J)`` (compiled: :func:`minlp_track.kernels.box.tangent_terms`). Of the discrete
+    rule only."""
     w, sh = ctx.window, ctx.shadows
+    if w.continuous:
+        raise ValueError("tangent_terms: the tangent bound is of the discrete integration rule; this window "
+                         "has the Kalman-Bucy rule")
     return kbox.tangent_terms(_arg(lo), _arg(hi), float(w.dt_s), ctx.xy0, ctx.heading0, ctx.altitude,
                               ctx.targets, ctx.radar, ctx.range_max, bool(w.comm_limited), ctx.comm_r2,
                               ctx.dz_uav2, (sh.start, sh.wedge, sh.front), sh.triangles, ctx.kalman,

@@ -143,9 +143,9 @@ def objective_batch(cov: NDArray[np.float64], gamma: NDArray[np.float64], dt: fl
 # The continuous rule: Kalman–Bucy (12)–(14) over sub-intervals, solved exactly
 # ----------------------------------------------------------------------------------------------
 
-#: Scaling and squaring: the Hamiltonian times the interval is halved until its infinity norm is
-#: at most this, then its exponential is the Taylor polynomial of degree ``TAYLOR_DEGREE``
-#: (remainder below ``THETA**13 / 13!`` ≈ 1e-22 relative).
+#: The Hamiltonian times the interval is halved until its infinity norm is at most this; its
+#: exponential is then the Taylor polynomial of degree ``TAYLOR_DEGREE`` (remainder below
+#: ``THETA**13 / 13!`` ≈ 1e-22 relative), and the flow map doubled back (:func:`riccati_flow`).
 THETA = 0.125
 TAYLOR_DEGREE = 12
 
@@ -161,11 +161,10 @@ def _matmul8(a: NDArray[np.float64], b: NDArray[np.float64], out: NDArray[np.flo
 
 
 @inline
-def _expm8(a: NDArray[np.float64], norm: float, squarings: int, e: NDArray[np.float64],
-           term: NDArray[np.float64]) -> None:
-    """``e ← exp(a)`` of an 8×8 ``a`` whose infinity norm is ``norm``: Taylor (Horner) of
-    ``a / 2^s`` with ``2^-s norm <= THETA``, squared ``squarings`` times (``<= s``): the result is
-    ``exp(a / 2^(s - squarings))``. ``a`` is scaled in place."""
+def _expm8(a: NDArray[np.float64], norm: float, e: NDArray[np.float64], term: NDArray[np.float64]) -> int:
+    """``e ← exp(a / 2^s)`` of an 8×8 ``a`` whose infinity norm is ``norm``, s the least with
+    ``2^-s norm <= THETA`` (returned): the Taylor polynomial of degree :data:`TAYLOR_DEGREE`
+    (Horner). ``a`` is scaled in place."""
     s = 0
     while norm > THETA:
         norm *= 0.5
@@ -182,9 +181,7 @@ def _expm8(a: NDArray[np.float64], norm: float, squarings: int, e: NDArray[np.fl
         for r in range(8):
             for c in range(8):
                 e[r, c] = term[r, c] / m + (1.0 if r == c else 0.0)
-    for _ in range(min(squarings, s)):
-        _matmul8(e, e, term)
-        e[:, :] = term
+    return s
 
 
 @inline
@@ -319,11 +316,7 @@ def riccati_flow(p: NDArray[np.float64], s00: float, s01: float, s11: float, q: 
         _predict(p, phi_h, qd_h, work[0, :4, :4])
         return
     a, e, term = work[0], work[1], work[2]
-    norm = _hamiltonian(a, s00, s01, s11, q, h)
-    halvings = 0
-    while norm * 0.5**halvings > THETA:
-        halvings += 1
-    _expm8(a, norm, 0, e, term)  # exp(h M / 2^s)
+    halvings = _expm8(a, _hamiltonian(a, s00, s01, s11, q, h), e, term)  # exp(h M / 2^s)
     fa, fg, fq, w = work[3, :4, :4], work[3, :4, 4:], work[3, 4:, :4], work[3, 4:, 4:]
     t1, t2, t3, eye = work[4, :4, :4], work[4, :4, 4:], work[4, 4:, :4], work[4, 4:, 4:]
     lu = work[5, :4, :]
