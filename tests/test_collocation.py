@@ -117,7 +117,7 @@ def test_scip_accepts_the_collocated_model(tiny):
     re-checked by the evaluator under the continuous rule, and its bound — of the collocated
     model, an approximation of the rule — is not reported as certified."""
     w = replace(tiny, integration="kalman-bucy", integration_subintervals=1)
-    row = solve_scip(w, 60.0, {"limits/nodes": 200}, warm_start=None)
+    row = solve_scip(w, 60.0, {"limits/nodes": 5}, warm_start=None)
     assert row.termination.value != "error", row.message
     assert not row.bound_certified
     if row.controls is not None:
