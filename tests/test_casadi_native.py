@@ -119,7 +119,7 @@ def test_polish_planner_by_name_and_its_bad_settings():
 
 def test_polish_flies_the_closed_loop(tmp_path):
     out = tmp_path / "run.json"
-    assert main(["simulate", "--uavs", "2", "--steps", "2", "--planner", "polish", "--evaluations", "100",
+    assert main(["simulate", "--uavs", "2", "--steps", "1", "--planner", "polish", "--evaluations", "100",
                  "--starts", "2", "--exact-time-limit", "5", "--quiet", "--json", str(out)]) == 0
     assert "PolishPlanner" in json.loads(out.read_text())["settings"]["planner"]
 

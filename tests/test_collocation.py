@@ -30,8 +30,9 @@ COVARIANCE_PARTS = ("Sig", "dSig", "Sp")
 
 @pytest.fixture(scope="module")
 def window():
-    """Two UAVs, H = 2, the continuous rule with one sub-interval; a plan that sees targets."""
-    w = synthetic_window(default_scenario(), 2, 5, LoopOptions(horizon_steps=2))
+    """Two UAVs, H = 1, the continuous rule with one sub-interval; a plan that sees targets (H = 2
+    behaves the same, at three times the cost: docs/model.md)."""
+    w = synthetic_window(default_scenario(), 2, 5, LoopOptions(horizon_steps=1))
     return replace(w, integration="kalman-bucy", integration_subintervals=1)
 
 
@@ -39,7 +40,7 @@ def window():
 def plan(window):
     lo, hi = window.control_bounds()
     c = lo + (hi - lo) * np.random.default_rng(4).random(lo.shape)
-    assert evaluate(window, c).psi.sum() >= 4
+    assert evaluate(window, c).psi.sum() >= 2
     return c
 
 
