@@ -16,7 +16,7 @@ from .exact.branch_bound import branch_and_bound
 from .exact.casadi_local import CASADI_LABELS, CASADI_METHODS, solve_casadi
 from .exact.formulations.pyomo_literal import unsupported_reason
 from .exact.information_bound import BoundResult, information_bound
-from .exact.results import MethodResult, bound_contradicts, from_plan, relative_gap
+from .exact.results import MethodResult, bound_contradicts, from_plan, relative_gap, skipped
 from .exact.scip import solve_scip
 from .fileio import atomic_path
 from .objective import check_window_numbers, no_information_objective
@@ -37,12 +37,6 @@ def rule_text(window: Window) -> str:
         n = window.integration_subintervals
         return f"Kalman-Bucy rule ({n} sub-interval{'' if n == 1 else 's'} per step)"
     return "discrete rule"
-
-
-def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
-    """A report row for a method that did not run, and why."""
-    return MethodResult(name, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
-                        None, solver, reason)
 
 
 def _solver_label(m: MethodResult) -> str:

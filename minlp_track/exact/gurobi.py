@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 from ..errors import SolverMissingError
 from ..status import GUROBI_TERMINATION, SolutionStatus, TerminationCondition, termination_from
 from .deadline import run_bounded
-from .results import MethodResult, collocated_row, recheck
+from .results import MethodResult, collocated_row, recheck, skipped
 
 if TYPE_CHECKING:
     from ..window import Window
@@ -90,8 +90,7 @@ def gurobi_skip_reason(window: Window) -> str | None:
 
 def skipped_row(reason: str) -> MethodResult:
     """A report row for a Gurobi run that did not happen, and why."""
-    return MethodResult(NAME, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
-                        None, "Gurobi", reason)
+    return skipped(NAME, reason, "Gurobi")
 
 
 def solve_gurobi(window: Window, time_limit_s: float = 60.0, warm_start: NDArray[np.float64] | None = None,

@@ -112,6 +112,12 @@ class MethodResult:
                 "solver": self.solver, "interface": self.interface, "message": self.message}
 
 
+def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
+    """A report row for a method that did not run on this input, and why."""
+    return MethodResult(name, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
+                        None, solver, reason)
+
+
 def collocated_row(window: Window, row: MethodResult) -> MethodResult:
     """A global solver's row for ``window``: under the continuous rule its model is the collocated
     one (:func:`minlp_track.exact.formulations.pyomo_literal.build_model`), which approximates the
@@ -189,5 +195,6 @@ def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
 __all__ = [
     "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "CONTRADICTION_RTOL", "HEURISTIC_NAME", "IPOPT_TERMINATION",
     "SCIP_TERMINATION", "MethodResult", "Recheck", "SolutionStatus", "TerminationCondition",
-    "bound_contradicts", "from_plan", "recheck", "relative_gap", "termination_from",
+    "bound_contradicts", "collocated_row", "from_plan", "recheck", "relative_gap", "skipped",
+    "termination_from",
 ]
