@@ -31,6 +31,7 @@ its Hamiltonian: with :math:`\Sigma = X Y^{-1}`,
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 import scipy.linalg
@@ -82,12 +83,10 @@ def kf_update(
     return m_new, symmetrize(p_new)
 
 
-def kalman_bucy_rhs(
-    cov: NDArray[np.float64], q_bar: NDArray[np.float64], s_info: NDArray[np.float64],
-    f: NDArray[np.float64] = F_CONT,
-) -> NDArray[np.float64]:
+def kalman_bucy_rhs(cov: Any, q_bar: Any, s_info: Any, f: Any = F_CONT) -> Any:
     """Right-hand side of (13) with (14) substituted: :math:`F\\Sigma + \\Sigma F^\\top + \\bar Q -
-    \\Sigma S \\Sigma`, where :math:`S = H^\\top \\bar R^{-1} H` (zero without line of sight)."""
+    \\Sigma S \\Sigma`, where :math:`S = H^\\top \\bar R^{-1} H` (zero without line of sight).
+    Matrix arithmetic only: numpy arrays, or CasADi matrices (the native model's integrator)."""
     return f @ cov + cov @ f.T + q_bar - cov @ s_info @ cov
 
 

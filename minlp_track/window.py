@@ -251,7 +251,8 @@ class Window:
         n = self.integration_subintervals
 
         def split(controls: tuple[tuple[float, float], ...]) -> tuple[tuple[float, float], ...]:
-            return tuple((s, d / n) for s, d in controls for _ in range(n))
+            fine = self.sampling_plan(np.reshape(np.asarray(controls, dtype=float), (-1, 2)))
+            return tuple((float(a), float(b)) for a, b in fine)
 
         uavs = tuple(replace(u, heading_change_max_rad=u.heading_change_max_rad / n,
                              fixed_controls=split(u.fixed_controls),
@@ -259,6 +260,15 @@ class Window:
                      for u in self.uavs)
         return replace(self, dt_s=self.dt_s / n, horizon_steps=self.horizon_steps * n, uavs=uavs,
                        integration="discrete", meta={**self.meta, "sampling_window_of": n})
+
+    def sampling_plan(self, controls: Any) -> NDArray[np.float64]:
+        """Controls ``(..., H, 2)`` (a plan, or one UAV's rows) as those of :meth:`sampling_window`:
+        each step's control n times, its heading change divided by n — the same arcs, at the
+        measurement times at the sampling window's steps' ends (n = 1 under the discrete rule)."""
+        n = len(self.sample_fractions)
+        fine = np.repeat(np.asarray(controls, dtype=float), n, axis=-2)
+        fine[..., 1] /= n
+        return fine
 
     @cached_property
     def sample_xyz(self) -> NDArray[np.float64]:

@@ -51,11 +51,11 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..dynamics import arc_displacement, loiter_violation
+from ..dynamics import arc_displacement, loiter_centres, loiter_violation
 from ..geometry import Faces, building_faces
 from ..objective import evaluate
 from ..sensing import covariance_entries, radar_constants
-from ..tracking import cv_continuous_noise, cv_discrete
+from ..tracking import F_CONT, cv_continuous_noise, cv_discrete, kalman_bucy_rhs
 from ..window import Window
 from .deadline import silenced
 
@@ -70,6 +70,17 @@ def _sinc(u: Any) -> Any:
     import casadi as ca
 
     return ca.if_else(ca.fabs(u) < 1e-8, 1.0 - u * u / 6.0, ca.sin(u) / u)
+
+
+def _arc(x: Any, y: Any, heading: Any, speed: Any, dheading: Any, tau_s: float, f: float) -> tuple[Any, Any]:
+    """Position after the fraction ``f`` of an arc of ``tau_s`` seconds (speed S, heading change δ
+    over the whole arc): the chord :math:`S f\tau\\,\\mathrm{sinc}(f\\delta/2)` at heading
+    :math:`\theta + f\\delta/2` (symbolic :func:`minlp_track.kernels.dynamics.arc_offset`)."""
+    import casadi as ca
+
+    chord = speed * tau_s * f * _sinc(f * dheading / 2.0)
+    mid = heading + f * dheading / 2.0
+    return x + chord * ca.cos(mid), y + chord * ca.sin(mid)
 
 
 @dataclass(frozen=True)
@@ -95,21 +106,14 @@ class Trajectory:
             return self.start[a][k + 1]
         found = self.cache.get((a, k, f))
         if found is None:
-            import casadi as ca
-
-            s, d = self.control(a, k)
-            x, y = self.start[a][k]
-            chord = s * self.window.dt_s * f * _sinc(f * d / 2.0)
-            mid = self.heading[a][k] + f * d / 2.0
-            found = self.cache[a, k, f] = (x + chord * ca.cos(mid), y + chord * ca.sin(mid))
+            found = self.cache[a, k, f] = _arc(*self.start[a][k], self.heading[a][k], *self.control(a, k),
+                                               self.window.dt_s, f)
         return found
 
 
 def trajectory(window: Window, controls: Any) -> Trajectory:
     """The exact-arc rollout (2)–(4) of ``controls`` (MX ``(U H 2, 1)``, UAV-major, then step,
     then (S, δ)) from every UAV's start."""
-    import casadi as ca
-
     h = window.horizon_steps
     start, heading = [], []
     for a, u in enumerate(window.uavs):
@@ -117,8 +121,7 @@ def trajectory(window: Window, controls: Any) -> Trajectory:
         pos, hd = [(x, y)], [th]
         for k in range(h):
             s, d = controls[(a * h + k) * 2], controls[(a * h + k) * 2 + 1]
-            chord = s * window.dt_s * _sinc(d / 2.0)
-            x, y = x + chord * ca.cos(th + d / 2.0), y + chord * ca.sin(th + d / 2.0)
+            x, y = _arc(x, y, th, s, d, window.dt_s, 1.0)
             th = th + d
             pos.append((x, y))
             hd.append(th)
@@ -202,12 +205,10 @@ def riccati_integrator(window: Window, points: int = KB_POINTS, elements: int = 
 
     x = ca.SX.sym("sigma", 10)
     rate = ca.SX.sym("rate", 3)
-    p = _full(x)
-    f = ca.DM([[0, 0, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]])
-    q_bar = ca.DM(cv_continuous_noise(window.process_noise_psd))
     s_full = ca.SX.zeros(4, 4)
     s_full[0, 0], s_full[0, 1], s_full[1, 0], s_full[1, 1] = rate[0], rate[1], rate[1], rate[2]
-    rhs = ca.mtimes(f, p) + ca.mtimes(p, f.T) + q_bar - ca.mtimes([p, s_full, p])
+    rhs = kalman_bucy_rhs(_full(x), ca.DM(cv_continuous_noise(window.process_noise_psd)), s_full,
+                          ca.DM(F_CONT))
     h = window.dt_s / window.integration_subintervals
     return ca.integrator("kalman_bucy", "collocation", {"x": x, "p": rate, "ode": _upper(rhs)}, 0.0, h,
                          {"number_of_finite_elements": elements, "interpolation_order": points,
@@ -344,7 +345,7 @@ def _sight_constraints(window: Window, traj: Trajectory, psi: NDArray[np.bool_],
     return loose
 
 
-def _avoidance_constraints(window: Window, traj: Trajectory, plan: NDArray[np.float64],
+def _avoidance_constraints(window: Window, traj: Trajectory, plan: NDArray[np.float64], ev: Any,
                            rows: list[Any]) -> int:
     """Every chord end of the arc check (every sample, without it) outside a face of each building
     the UAV cannot fly over, grown by the arc margin. Returns the chords with no such face."""
@@ -352,7 +353,6 @@ def _avoidance_constraints(window: Window, traj: Trajectory, plan: NDArray[np.fl
     margin = window.arc_margin_m if chords > 0 else 0.0
     faces = building_faces(window.buildings, margin)
     fractions = [i / chords for i in range(1, chords + 1)] if chords > 0 else [1.0]
-    ev = evaluate(window, plan)
     loose = 0
     for a, u in enumerate(window.uavs):
         for b, bld in enumerate(window.buildings):
@@ -382,17 +382,16 @@ def _arc_point(window: Window, plan: NDArray[np.float64], ev: Any, a: int, k: in
     return np.asarray(ev.xy[0, a, k]) + arc_displacement(ev.heading[0, a, k], s, d, window.dt_s, f)
 
 
-def _loiter_constraints(window: Window, traj: Trajectory, plan: NDArray[np.float64],
-                        rows: list[Any]) -> int:
+def _loiter_constraints(window: Window, traj: Trajectory, ev: Any, rows: list[Any]) -> int:
     """With ``window.terminal_loiter``: the loiter circle (:func:`minlp_track.dynamics.loiter_centres`)
-    on the side that is clear at the plan stays clear — its centre at least its radius outside a
-    face of every building it cannot fly over (grown by the arc margin), and inside the area.
+    on the side that is clear at the plan (``ev``, its evaluation) stays clear — its centre at
+    least its radius outside a face of every building it cannot fly over (grown by the arc
+    margin), and inside the area.
     Returns the UAVs with no clear side or no such face."""
     import casadi as ca
 
     if not window.terminal_loiter:
         return 0
-    ev = evaluate(window, plan)
     h, margin = window.horizon_steps, window.arc_margin_m
     faces = building_faces(window.buildings, margin)
     loose = 0
@@ -403,12 +402,12 @@ def _loiter_constraints(window: Window, traj: Trajectory, plan: NDArray[np.float
         if sides.min() > 1e-9:
             loose += 1
             continue
-        sign = 1.0 if sides[0] <= sides[1] else -1.0
-        rho = u.speed_min_mps * window.dt_s / u.heading_change_max_rad
+        side = 0 if sides[0] <= sides[1] else 1  # left, right
+        centres, radius = loiter_centres(end, th, u.speed_min_mps, u.heading_change_max_rad, window.dt_s)
+        rho, sign = float(radius), 1.0 - 2.0 * side
         (x, y), t = traj.start[a][h], traj.heading[a][h]
-        cx, cy = x - sign * rho * ca.sin(t), y + sign * rho * ca.cos(t)
-        here = np.array([end[0] - sign * rho * math.sin(th), end[1] + sign * rho * math.cos(th),
-                         u.altitude_m])
+        cx, cy = x - sign * rho * ca.sin(t), y + sign * rho * ca.cos(t)  # the same centre, symbolic
+        here = np.array([*centres[side], u.altitude_m])
         for b, bld in enumerate(window.buildings):
             if bld.height_m + margin <= u.altitude_m:
                 continue
@@ -516,45 +515,22 @@ def piece(window: Window, plan: NDArray[np.float64]) -> tuple[NlpBuilder, int]:
     c = nlp.variable(window.n_controls, np.asarray(plan, dtype=float).reshape(-1), lo.reshape(-1),
                      hi.reshape(-1))
     traj = trajectory(window, c)
-    psi = _sample_sight(window, plan)
-    xy = _sample_positions(window, plan)
+    ev = evaluate(window, plan)  # its sight, positions and headings (measurement times: the steps' ends)
+    psi = ev.psi[0]
     nlp.f = objective(window, traj, psi)
     rows: list[Any] = []  # each >= 0
-    loose = _sight_constraints(window, traj, psi, xy, rows)
-    loose += _avoidance_constraints(window, traj, plan, rows)
-    loose += _loiter_constraints(window, traj, plan, rows)
+    loose = _sight_constraints(window, traj, psi, ev.xy[0, :, 1:], rows)
+    loose += _avoidance_constraints(window, traj, plan, ev, rows)
+    loose += _loiter_constraints(window, traj, ev, rows)
     _team_constraints(window, traj, rows)
     nlp.geq(rows)
     return nlp, loose
 
 
-def _sample_positions(window: Window, plan: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(U, n_samples, 2)`` positions of ``plan`` at the window's measurement times."""
-    ev = evaluate(window, plan)
-    out = np.empty((window.n_uavs, window.n_samples, 2))
-    for t in range(window.n_samples):
-        k, f = sample_time(window, t)
-        for a in range(window.n_uavs):
-            out[a, t] = _arc_point(window, plan, ev, a, k, f)
-    return out
-
-
-def _fine(window: Window, plan: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``plan`` as a plan of the sampling window: each control n times, the turn divided by n."""
-    n = len(window.sample_fractions)
-    fine = np.repeat(np.asarray(plan, dtype=float), n, axis=1)
-    fine[..., 1] /= n
-    return fine
-
-
 def _sample_sight(window: Window, plan: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """ψ ``(U, n_samples, J)`` of ``plan`` at the window's measurement times (the evaluator's)."""
-    from ..objective import sight_and_fused_information
-
-    g = window.sampling_window()
-    ev = evaluate(g, _fine(window, plan))
-    psi, _ = sight_and_fused_information(g, ev.xy)
-    return np.asarray(psi[0])
+    """ψ ``(U, n_samples, J)`` of ``plan`` at the window's measurement times (the evaluator's, on
+    the sampling window)."""
+    return np.asarray(evaluate(window.sampling_window(), window.sampling_plan(plan)).psi[0])
 
 
 def polish(window: Window, plan: NDArray[np.float64], max_iterations: int = 200,
