@@ -30,6 +30,7 @@ from .validation import (
     SIGMA_M,
     SPEED_MAX_MPS,
     SPEED_MPS,
+    TOUCH_M,
     VELOCITY_STD_MPS,
     Table,
 )
@@ -223,6 +224,7 @@ RUN_STEPS_MAX = 100_000
 #: plans holds every step's covariances), and 100,000 steps asked for 2.3 TiB. It is 40 times the
 #: paper's horizon.
 HORIZON_STEPS_MAX = 200
+HORIZON_WHY = "the evaluator's memory grows with the horizon"
 
 
 def read_radar(t: Table) -> Radar:
@@ -244,7 +246,7 @@ def read_radar(t: Table) -> Radar:
 
 def _read_uav(t: Table) -> Uav:
     uav = Uav(
-        name=t.string("name"),
+        name=t.name(),
         speed_min_mps=t.number("speed_min_mps", *SPEED_MPS),
         speed_max_mps=t.number("speed_max_mps", *SPEED_MAX_MPS),
         heading_change_max_deg=t.number(
@@ -278,7 +280,7 @@ def _read_uav(t: Table) -> Uav:
 
 
 def _read_target(t: Table, limits: TargetLimits) -> Target:
-    name = t.string("name")
+    name = t.name()
     waypoints = t.points("waypoints_m", 2)
     loop = t.boolean("loop", default=False)
     n_legs = len(waypoints) if loop else len(waypoints) - 1  # a loop adds the closing leg
@@ -324,7 +326,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     importance = read_importance(top.table("importance"))
     tracking = _read_tracking(top.table("tracking"))
     scenario = Scenario(
-        name=top.string("name"),
+        name=top.name(),
         description=top.string("description", default=""),
         world=world, time=time, team=team, buildings=tuple(buildings), target_limits=limits,
         targets=tuple(targets), uavs=tuple(uavs), importance=importance, tracking=tracking,
@@ -344,13 +346,9 @@ def _read_world(t: Table) -> World:
 
 def _read_time(t: Table) -> Time:
     """``[time]``: step ``dt_s`` (s) > 0, ``horizon_steps`` and ``run_steps`` >= 1."""
-    time = Time(t.number("dt_s", *DT_S), t.integer("horizon_steps", 1), t.integer("run_steps", 1))
-    if time.run_steps > RUN_STEPS_MAX:
-        raise t.fail("run_steps", time.run_steps, f"must be <= {RUN_STEPS_MAX} (a run's records grow "
-                     "with its steps)")
-    if time.horizon_steps > HORIZON_STEPS_MAX:
-        raise t.fail("horizon_steps", time.horizon_steps,
-                     f"must be <= {HORIZON_STEPS_MAX} (the evaluator's memory grows with the horizon)")
+    time = Time(t.number("dt_s", *DT_S),
+                t.integer("horizon_steps", 1, maximum=HORIZON_STEPS_MAX, why=HORIZON_WHY),
+                t.integer("run_steps", 1, maximum=RUN_STEPS_MAX, why="a run's records grow with its steps"))
     t.done()
     return time
 
@@ -369,7 +367,7 @@ def read_building(t: Table) -> Building:
     problem = geometry.footprint_problem(fp)
     if problem is not None:
         raise t.fail("footprint_m", [list(p) for p in fp], problem)
-    building = Building(t.string("name"), fp, t.number("height_m", *HEIGHT_M))
+    building = Building(t.name(), fp, t.number("height_m", *HEIGHT_M))
     t.done()
     return building
 
@@ -402,7 +400,8 @@ def _read_target_limits(t: Table) -> TargetLimits:
 def _read_targets(top: Table, limits: TargetLimits, world: World,
                   buildings: list[Building]) -> list[Target]:
     """``[[targets]]`` (at least one): unique names, waypoints inside the world, and no leg of a
-    route through a building."""
+    route through a building or touching one (a waypoint on a wall or corner, a leg along a
+    wall: within :data:`~minlp_track.validation.TOUCH_M`)."""
     targets = [_read_target(tt, limits) for tt in top.tables("targets", 1)]
     _check_unique(top, "targets", [t.name for t in targets])
     for i, tgt in enumerate(targets):
@@ -410,12 +409,16 @@ def _read_targets(top: Table, limits: TargetLimits, world: World,
         _check_inside_extent(top, key, tgt.waypoints_m, world)
         route = np.asarray(tgt.waypoints_m + ((tgt.waypoints_m[0],) if tgt.loop else ()))
         for b in buildings:
-            hits = geometry.segment_polygon_overlap(route[:-1], route[1:], b.footprint_m)
+            hits = geometry.segment_polygon_overlap(route[:-1], route[1:], b.footprint_m, TOUCH_M)
             if np.any(hits):
                 leg = int(np.argmax(hits))
+                through = geometry.segment_polygon_overlap(route[leg], route[leg + 1], b.footprint_m)
+                how = (f"passes through building {b.name!r}" if through else
+                       f"touches building {b.name!r} (a target on a wall or corner is seen or hidden "
+                       "only by rounding)")
                 raise ScenarioError(key, [list(p) for p in tgt.waypoints_m],
-                                    f"leg {leg} (waypoint {leg} to {leg + 1}) passes through "
-                                    f"building {b.name!r}", top.source)
+                                    f"leg {leg} (waypoint {leg} to {(leg + 1) % len(tgt.waypoints_m)}) "
+                                    f"{how}", top.source)
     return targets
 
 
@@ -437,7 +440,8 @@ def _read_uavs(top: Table, world: World, time: Time, team: Team,
 def _check_uav_start(top: Table, i: int, uavs: list[Uav], world: World, time: Time, team: Team,
                      buildings: list[Building]) -> None:
     """The start of ``uavs[i]``, if it has one, lies inside the world, outside every building (by
-    ``separation_min_m``/2 at its altitude), ``separation_min_m`` (m) from earlier UAVs' starts,
+    ``separation_min_m``/2 at its altitude, and off its walls and roof by
+    :data:`~minlp_track.validation.TOUCH_M`), ``separation_min_m`` (m) from earlier UAVs' starts,
     and — with a start heading too — has a loiter circle clear of the buildings."""
     u = uavs[i]
     if u.start_xy_m is None:
@@ -447,16 +451,17 @@ def _check_uav_start(top: Table, i: int, uavs: list[Uav], world: World, time: Ti
     _check_inside_extent(top, key, (u.start_xy_m,), world)
     start = np.array([*u.start_xy_m, u.altitude_m])
     for b in buildings:
-        if geometry.inside_buildings((b,), start, team.separation_min_m / 2):
+        if geometry.inside_buildings((b,), start, team.separation_min_m / 2 + TOUCH_M):
             raise ScenarioError(key, list(u.start_xy_m),
-                                f"starts inside building {b.name!r} (or within "
+                                f"starts inside building {b.name!r} (or on it, or within "
                                 f"separation_min_m/2 of it) at altitude {u.altitude_m} m",
                                 source)
     for j in range(i):
         other = uavs[j].start_xy_m
-        if other is not None and math.dist(other, u.start_xy_m) < team.separation_min_m:
+        if other is not None and math.dist(other, u.start_xy_m) < max(team.separation_min_m, TOUCH_M):
             raise ScenarioError(key, list(u.start_xy_m),
-                                f"closer than team.separation_min_m to uavs[{j}]", source)
+                                f"closer than team.separation_min_m = {team.separation_min_m} m to "
+                                f"uavs[{j}] (two UAVs cannot start at one point)", source)
     if u.has_fixed_start:
         from .dynamics import loiter_violation  # dynamics needs this module's types only for annotations
 
@@ -485,7 +490,8 @@ def _read_tracking(t: Table) -> Tracking:
     tracking = Tracking(
         process_noise_psd=t.number("process_noise_psd", *PROCESS_NOISE),
         initial_velocity_std_mps=t.number("initial_velocity_std_mps", *VELOCITY_STD_MPS),
-        drop_after_steps=t.integer("drop_after_steps", 0),
+        drop_after_steps=t.integer("drop_after_steps", 0, maximum=RUN_STEPS_MAX,
+                                   why="time.run_steps is at most that"),
         determinant=t.string("determinant", DETERMINANT_OF, default="position"),
         fusion=t.string("fusion", FUSION_RULES, default="information"),
     )

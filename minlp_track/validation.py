@@ -16,6 +16,10 @@ from .errors import ScenarioError
 Point = tuple[float, float]
 ErrorFactory = Callable[[str, Any, str, str], Exception]
 
+#: Integers (steps, counts) are at most this unless a field says less: beyond 2**53 they are no
+#: longer exact as the floats the models compute with.
+INTEGER_MAX = 2**53
+
 
 class Table:
     """Typed access to one table (a TOML table, a JSON object); remembers which keys were read
@@ -59,12 +63,18 @@ class Table:
             raise self.fail(name, value, rule)
         return float(value)
 
-    def integer(self, name: str, minimum: int, default: Any = ...) -> int:
+    def integer(self, name: str, minimum: int, default: Any = ..., maximum: int = INTEGER_MAX,
+                why: str = "") -> int:
+        """An integer in ``[minimum, maximum]``: a float (``1e18``, ``5.0``), a boolean or a
+        string is refused, as is a value beyond ``maximum`` (by default :data:`INTEGER_MAX`; the
+        refusal says ``why`` in brackets, if given)."""
         value = self.raw(name, default)
         if isinstance(value, bool) or not isinstance(value, int):
             raise self.fail(name, value, "must be an integer")
         if value < minimum:
             raise self.fail(name, value, f"must be >= {minimum}")
+        if value > maximum:
+            raise self.fail(name, value, f"must be <= {maximum}" + (f" ({why})" if why else ""))
         return int(value)
 
     def string(self, name: str, choices: tuple[str, ...] | None = None, default: Any = ...) -> str:
@@ -73,6 +83,14 @@ class Table:
             raise self.fail(name, value, "must be a string")
         if choices is not None and value not in choices:
             raise self.fail(name, value, f"must be one of {', '.join(choices)}")
+        return value
+
+    def name(self, name: str = "name") -> str:
+        """A name (of a UAV, a target, a building): see :func:`name_problem`."""
+        value = self.string(name)
+        problem = name_problem(value)
+        if problem is not None:
+            raise self.fail(name, value, problem)
         return value
 
     def boolean(self, name: str, default: Any = ...) -> bool:
@@ -140,6 +158,25 @@ def as_point(value: Any, fail: Callable[[str], Exception]) -> Point:
     return (float(value[0]), float(value[1]))
 
 
+#: Names are printed in one-line messages, tables, plot legends and NetCDF labels.
+NAME_LENGTH_MAX = 64
+
+
+def name_problem(name: str) -> str | None:
+    """What makes ``name`` unusable as the name of a UAV, a target or a building, or None: it
+    must be non-empty, printable (no newline or other control character), without leading or
+    trailing blanks, and at most :data:`NAME_LENGTH_MAX` characters."""
+    if not name.strip():
+        return "must not be empty or blank"
+    if name != name.strip():
+        return "must not begin or end with blanks"
+    if not name.isprintable():
+        return "must be printable (no newline, tab or other control character)"
+    if len(name) > NAME_LENGTH_MAX:
+        return f"must be at most {NAME_LENGTH_MAX} characters"
+    return None
+
+
 def _finite(value: int | float) -> bool:
     """Finite, and representable as a float (a 400-digit integer is neither)."""
     try:
@@ -154,6 +191,10 @@ NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
 #: Every coordinate (m) of a point lies within this distance of the origin: beyond it the
 #: squared distances the models form lose their digits.
 COORDINATE_MAX_M = 1e7
+#: A point this close to a building's wall or roof (m) is on it: a UAV or target there is
+#: neither inside nor outside in floating point (its line-of-sight and inside tests answer by
+#: rounding), so inputs that put one there are refused like one inside.
+TOUCH_M = 1e-6
 
 
 def between(lo: float, hi: float, unit: str, lo_open: bool = False) -> tuple[Callable[[float], bool], str]:

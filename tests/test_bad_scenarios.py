@@ -49,6 +49,32 @@ def _time(**changes: Any) -> Any:
     return mutate
 
 
+def _at(path: str, value: Any) -> Any:
+    """Set ``data[a][i][b]...`` (``path`` dotted, list indices as numbers) to ``value``."""
+    def mutate(d: dict[str, Any]) -> None:
+        *parents, last = path.split(".")
+        node: Any = d
+        for p in parents:
+            node = node[int(p)] if isinstance(node, list) else node[p]
+        node[int(last) if isinstance(node, list) else last] = value
+    return mutate
+
+
+def _both(*mutations: Any) -> Any:
+    def mutate(d: dict[str, Any]) -> None:
+        for m in mutations:
+            m(d)
+    return mutate
+
+
+def _route(waypoints: list[list[float]]) -> Any:
+    return _at("targets.0.waypoints_m", waypoints)
+
+
+#: The world with no separation, so that only the buildings' walls stand in a start's way.
+NO_SEPARATION = _at("team.separation_min_m", 0.0)
+
+# B1 is [60, 190] x [130, 290], 150 m tall; the UAVs fly at 100 m.
 BAD = [
     ("pentagram", _building(STAR), "buildings[0].footprint_m", "simple polygon"),
     ("sliver", _building([[100, 100], [300, 100], [200, 100.0000001]]), "buildings[0].footprint_m",
@@ -83,6 +109,54 @@ BAD = [
      "tracking.initial_velocity_std_mps", "must be in [0.001"),
     ("far world", _table("world", extent_m=[[-1e308, -1e308], [1e308, 1e308]]), "world.extent_m",
      "must lie within"),
+    # valid field by field, impossible as a whole (issue 23 section 5)
+    ("empty uav name", _uav0(name=""), "uavs[0].name", "must not be empty"),
+    ("blank target name", _at("targets.1.name", "  "), "targets[1].name", "must not be empty"),
+    ("padded building name", _at("buildings.0.name", " B1"), "buildings[0].name", "blanks"),
+    ("newline in a name", _at("targets.0.name", "T\n1"), "targets[0].name", "printable"),
+    ("long name", _uav0(name="U" * 65), "uavs[0].name", "at most 64"),
+    ("empty scenario name", _at("name", ""), "name", "must not be empty"),
+    ("two uavs one name", _at("uavs.1.name", "U1"), "uavs[1].name", "unique"),
+    ("two buildings one name", _at("buildings.1.name", "B1"), "buildings[1].name", "unique"),
+    ("two uavs one point", _both(NO_SEPARATION, _at("uavs.1.start_xy_m", [60.0, 40.0])),
+     "uavs[1].start_xy_m", "cannot start at one point"),
+    ("uav on a wall", _both(NO_SEPARATION, _uav0(start_xy_m=[190.0, 200.0])), "uavs[0].start_xy_m",
+     "inside building 'B1' (or on it"),
+    ("uav on a corner", _both(NO_SEPARATION, _uav0(start_xy_m=[190.0, 290.0])), "uavs[0].start_xy_m",
+     "inside building 'B1' (or on it"),
+    ("uav on a roof", _both(NO_SEPARATION, _uav0(start_xy_m=[100.0, 200.0], altitude_m=150.0)),
+     "uavs[0].start_xy_m", "inside building 'B1' (or on it"),
+    ("uav inside", _uav0(start_xy_m=[100.0, 200.0]), "uavs[0].start_xy_m", "inside building 'B1'"),
+    ("uav below ground", _uav0(altitude_m=-1.0), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("uav on the ground", _uav0(altitude_m=0.0), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("target route ends on a wall", _route([[100.0, 20.0], [100.0, 130.0]]), "targets[0].waypoints_m",
+     "touches building 'B1'"),
+    ("target route ends at a corner", _route([[20.0, 20.0], [60.0, 130.0]]), "targets[0].waypoints_m",
+     "touches building 'B1'"),
+    ("target route along a wall", _route([[60.0, 290.0], [190.0, 290.0]]), "targets[0].waypoints_m",
+     "touches building 'B1'"),
+    ("target route cuts a corner", _route([[20.0, 330.0], [100.0, 250.0]]), "targets[0].waypoints_m",
+     "passes through building 'B1'"),
+    ("target route grazes a corner", _route([[20.0, 250.0], [100.0, 330.0]]), "targets[0].waypoints_m",
+     "touches building 'B1'"),
+    ("target route 1 nm off a wall", _route([[100.0, 20.0], [100.0, 130.0 - 1e-9]]),
+     "targets[0].waypoints_m", "touches building 'B1'"),
+    ("target route through", _route([[100.0, 20.0], [100.0, 320.0]]), "targets[0].waypoints_m",
+     "passes through building 'B1'"),
+    ("float run steps", _time(run_steps=1e18), "time.run_steps", "must be an integer"),
+    ("whole float horizon", _time(horizon_steps=5.0), "time.horizon_steps", "must be an integer"),
+    ("boolean horizon", _time(horizon_steps=True), "time.horizon_steps", "must be an integer"),
+    ("negative run", _time(run_steps=-3), "time.run_steps", "must be >= 1"),
+    ("zero horizon", _time(horizon_steps=0), "time.horizon_steps", "must be >= 1"),
+    ("nan run steps", _time(run_steps=math.nan), "time.run_steps", "must be an integer"),
+    ("inf dt", _time(dt_s=math.inf), "time.dt_s", "must be finite"),
+    ("string dt", _time(dt_s="1"), "time.dt_s", "must be a number"),
+    ("boolean dt", _time(dt_s=True), "time.dt_s", "must be a number"),
+    ("huge drop", _table("tracking", drop_after_steps=10**30), "tracking.drop_after_steps",
+     "must be <= 100000"),
+    ("negative drop", _table("tracking", drop_after_steps=-1), "tracking.drop_after_steps", "must be >= 0"),
+    ("no targets", _at("targets", []), "targets", "at least 1"),
+    ("no uavs", _at("uavs", []), "uavs", "at least 1"),
 ]
 
 
