@@ -137,3 +137,66 @@ def test_tightened_model_admits_the_same_solutions_with_the_same_objective(scena
         for v in m.component_data_objects(pyo.Var):
             if v.value is not None and v.lb is not None:
                 assert v.value >= v.lb - 1e-6 * (1 + abs(v.lb)), v.name
+
+
+def _continuous_and_equalities(m):
+    """``(continuous columns once the controls are fixed, equality rows)`` of a Pyomo model."""
+    free = [v for v in m.component_data_objects(pyo.Var) if not v.fixed]
+    controls = {id(v) for comp in (m.S, m.delta) for v in comp.values()}
+    cont = [v for v in free if not (v.is_binary() or v.is_integer()) and id(v) not in controls]
+    eq = [c for c in m.component_data_objects(pyo.Constraint, active=True) if c.equality]
+    return len(cont), len(eq)
+
+
+@pytest.mark.parametrize("tight", [False, True])
+@pytest.mark.parametrize("covariance", ["inverse", "explicit"])
+@pytest.mark.parametrize(("n_uavs", "steps"), [(1, 1), (1, 3), (2, 2)])
+def test_each_symmetric_relation_is_written_once(small, covariance, tight, n_uavs, steps):
+    """With the controls fixed the continuous part is square or underdetermined (the full 4 x 4
+    products of symmetric matrices plus symmetry rows had 18 rows too many per target and step:
+    Ipopt refused SCIP's sub-NLPs, 'too few degrees of freedom')."""
+    w = synthetic_window(small, n_uavs, 4, LoopOptions(horizon_steps=steps))
+    m = build_model(w, FormulationOptions(covariance=covariance, tight=tight))
+    cont, eq = _continuous_and_equalities(m)
+    assert eq <= cont, (cont, eq)
+    assert not hasattr(m, "c13_symmetry")
+
+
+@pytest.mark.solver
+def test_the_nl_file_read_by_scip_has_no_more_equalities_than_continuous_columns(small, tmp_path):
+    """The same count on the written ``.nl``, as SCIP's own reader sees it (SCIP adds its objective
+    column and an inequality row for it)."""
+    pyscipopt = pytest.importorskip("pyscipopt")
+    w = synthetic_window(small, 1, 4, LoopOptions(horizon_steps=2))
+    m = build_model(w, FormulationOptions())
+    m.write(str(tmp_path / "w.nl"), format="nl")
+    s = pyscipopt.Model()
+    s.hideOutput()
+    s.readProblem(str(tmp_path / "w.nl"))
+    cont = sum(v.vtype() == "CONTINUOUS" for v in s.getVars()) - 2 * w.horizon_steps - 1  # controls, objvar
+    eq = sum(s.getLhs(c) == s.getRhs(c) for c in s.getConss())
+    assert 0 < eq <= cont, (cont, eq)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_upper_triangle_of_a_product_determines_the_symmetric_factor(seed):
+    """Why the upper entries of Σ Y = I suffice: as a linear map of the symmetric Y (Σ Y) their
+    determinant is the product of Σ's leading principal minors, and of X Σ (the unknown on the
+    left, as in the update) the product of its trailing ones — both positive for Σ ≻ 0."""
+    from minlp_track.exact.formulations.pyomo_literal import _UPPER
+
+    rng = np.random.default_rng(seed)
+    basis = []
+    for r, c in _UPPER:
+        e = np.zeros((4, 4))
+        e[r, c] = e[c, r] = 1.0
+        basis.append(e)
+    for _ in range(50):
+        b = rng.normal(size=(4, 4)) * np.exp(rng.normal(size=4))
+        sigma = b @ b.T + 1e-6 * np.eye(4)
+        right = np.array([[(sigma @ e)[r, c] for e in basis] for r, c in _UPPER])
+        left = np.array([[(e @ sigma)[r, c] for e in basis] for r, c in _UPPER])
+        leading = np.prod([np.linalg.det(sigma[:i, :i]) for i in range(1, 5)])
+        trailing = np.prod([np.linalg.det(sigma[i:, i:]) for i in range(4)])
+        assert np.linalg.det(right) == pytest.approx(leading, rel=1e-6)
+        assert np.linalg.det(left) == pytest.approx(trailing, rel=1e-6)

@@ -32,7 +32,10 @@ Fusion and covariances (10)–(14)
     :math:`\Sigma^- = \Phi\Sigma^+_{k-1}\Phi^\top + Q_d` (linear), :math:`\Sigma^- Y^- = I`,
     :math:`Y^+ = Y^- + H^\top\big(\sum_u \psi_u R_u^{-1}\big)H`, :math:`\Sigma^+ Y^+ = I`
     (bilinear), with :math:`R_u` the rational measurement covariance of
-    :func:`minlp_track.sensing.ground_covariance_entries`. Bounds that are valid by construction:
+    :func:`minlp_track.sensing.ground_covariance_entries`. Each symmetric matrix is written once:
+    its upper triangle is the variable and each matrix relation is written for its ten upper
+    entries only (the independent ones: the continuous part is as many equations as unknowns once
+    the controls are fixed, so SCIP's sub-NLPs are square). Bounds that are valid by construction:
     :math:`\Sigma^\pm \preceq` the no-information covariances and :math:`Y^- \preceq Q_d^{-1}`.
 Objective (1)
     :math:`\sum_k\sum_j \Delta t\,\gamma_{jk}\,(\Sigma^+_{xx}\Sigma^+_{yy} - (\Sigma^+_{xy})^2)`.
@@ -485,7 +488,7 @@ def _kalman_bucy_block(m: pyo.ConcreteModel, window: Window, opt: FormulationOpt
         (0.0, float(lim[k - 1, j, r])) if r == c else
         (-math.sqrt(lim[k - 1, j, r] * lim[k - 1, j, c]), math.sqrt(lim[k - 1, j, r] * lim[k - 1, j, c]))))
     m.dSig = DerivativeVar(m.Sig, wrt=m.tau)
-    m.Sp = pyo.Var(m.J, m.T1, m.A, m.A, bounds=_symmetric_bounds(post_max))
+    m.Sp = pyo.Var(m.J, m.T1, m.E, bounds=_symmetric_bounds(post_max))  # upper triangle: see sym()
     info = {(j, k): _fused_information(m, window, j, k) for j in m.J for k in m.T1}
 
     def sig(mdl: Any, j: int, k: int, r: int, c: int, t: float) -> Any:
@@ -510,8 +513,8 @@ def _kalman_bucy_block(m: pyo.ConcreteModel, window: Window, opt: FormulationOpt
         return mdl.Sig[j, k, r, c, 0.0] == before
 
     m.c13_start = pyo.Constraint(m.J, m.T1, m.E, rule=first)
-    m.c13_end = pyo.Constraint(m.J, m.T1, m.A, m.A, rule=lambda mdl, j, k, r, c: (
-        mdl.Sp[j, k, r, c] == mdl.Sig[j, k, min(r, c), max(r, c), 1.0]))
+    m.c13_end = pyo.Constraint(m.J, m.T1, m.E, rule=lambda mdl, j, k, r, c: (
+        mdl.Sp[j, k, r, c] == mdl.Sig[j, k, r, c, 1.0]))
     pyo.TransformationFactory("dae.collocation").apply_to(
         m, wrt=m.tau, nfe=opt.collocation_elements, ncp=opt.collocation_points, scheme="LAGRANGE-RADAU")
 
@@ -539,19 +542,14 @@ def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
     _, post_max = _no_information_covariances(window)
     idx = pyo.RangeSet(0, 3)
     m.A = idx
-    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(post_max))
-    m.c13_symmetry = pyo.ConstraintList()
-    for j in m.J:
-        for k in m.T1:
-            for r in range(4):
-                for c in range(r + 1, 4):
-                    m.c13_symmetry.add(m.Sp[j, k, r, c] == m.Sp[j, k, c, r])
+    m.E = pyo.Set(initialize=_UPPER, dimen=2)
+    m.Sp = pyo.Var(m.J, m.T1, m.E, bounds=_symmetric_bounds(post_max))  # upper triangle: see sym()
 
     def prior(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
         if k == 1:
             base = np.asarray(window.track_cov[j])
             return float((phi @ base @ phi.T + qd)[r, c])
-        return sum(float(phi[r, a] * phi[c, b]) * mdl.Sp[j, k - 1, a, b]
+        return sum(float(phi[r, a] * phi[c, b]) * sym(mdl.Sp, j, k - 1, a, b)
                    for a in range(4) for b in range(4) if phi[r, a] * phi[c, b] != 0.0) + float(qd[r, c])
 
     m.Sm_expr = pyo.Expression(m.J, m.T1, idx, idx, rule=prior)
@@ -597,8 +595,8 @@ def _explicit_covariance_block(m: pyo.ConcreteModel, window: Window) -> None:
         return (adj[r][0] * f[0][c] + adj[r][1] * f[1][c]) / mdl.K_den[j, k]
 
     m.K_expr = pyo.Expression(m.J, m.T1, two, two, rule=gain)
-    m.c10_14_explicit = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: (
-        pyo.Constraint.Skip if c < r else mdl.Sp[j, k, r, c] == mdl.Sm_expr[j, k, r, c] - sum(
+    m.c10_14_explicit = pyo.Constraint(m.J, m.T1, m.E, rule=lambda mdl, j, k, r, c: (
+        mdl.Sp[j, k, r, c] == mdl.Sm_expr[j, k, r, c] - sum(
             mdl.Sm_expr[j, k, r, a] * mdl.K_expr[j, k, a, b] * mdl.Sm_expr[j, k, b, c]
             for a in range(2) for b in range(2))))
 
@@ -630,45 +628,48 @@ def _symmetric_bounds(mat: np.ndarray) -> Any:
 
 
 def _covariance_variables_13(m: pyo.ConcreteModel, window: Window) -> None:
-    """The matrix variables of (13): ``Sm`` (Σ⁻), ``Sp`` (Σ⁺) and ``Ym`` (Y⁻ = (Σ⁻)⁻¹) over the
-    index ``A``, bounded by the no-information covariances and :math:`Q_d^{-1}`, with their
-    symmetry ``c13_symmetry``."""
+    """The matrix variables of (13): ``Sm`` (Σ⁻), ``Sp`` (Σ⁺) and ``Ym`` (Y⁻ = (Σ⁻)⁻¹), each
+    symmetric and so written once — over the upper triangle ``E`` (r ≤ c; read an entry through
+    :func:`sym`) — bounded by the no-information covariances and :math:`Q_d^{-1}`."""
     _, qd = window.transition
     prior_max, post_max = _no_information_covariances(window)
     yq = np.linalg.inv(qd)
-    idx = pyo.RangeSet(0, 3)
-    m.A = idx
-    m.Sm = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(prior_max))  # Σ⁻
-    m.Sp = pyo.Var(m.J, m.T1, idx, idx, bounds=_symmetric_bounds(post_max))  # Σ⁺ ⪯ no-information
-    m.Ym = pyo.Var(m.J, m.T1, idx, idx, bounds=lambda _, j, k, r, c: (
+    m.A = pyo.RangeSet(0, 3)
+    m.E = pyo.Set(initialize=_UPPER, dimen=2)
+    m.Sm = pyo.Var(m.J, m.T1, m.E, bounds=_symmetric_bounds(prior_max))  # Σ⁻
+    m.Sp = pyo.Var(m.J, m.T1, m.E, bounds=_symmetric_bounds(post_max))  # Σ⁺ ⪯ no-information
+    m.Ym = pyo.Var(m.J, m.T1, m.E, bounds=lambda _, j, k, r, c: (
         (0.0, yq[r, r]) if r == c else (-math.sqrt(yq[r, r] * yq[c, c]), math.sqrt(yq[r, r] * yq[c, c]))))
-    m.c13_symmetry = pyo.ConstraintList()
-    for j in m.J:
-        for k in m.T1:
-            for r in range(4):
-                for c in range(r + 1, 4):
-                    for v in (m.Sm, m.Sp, m.Ym):
-                        m.c13_symmetry.add(v[j, k, r, c] == v[j, k, c, r])
+
+
+def sym(var: Any, j: int, k: int, r: int, c: int) -> Any:
+    """Entry ``(r, c)`` of the symmetric matrix variable ``var`` of target ``j`` at sample ``k``
+    (stored over the upper triangle only)."""
+    return var[j, k, min(r, c), max(r, c)]
 
 
 def _prediction_13(m: pyo.ConcreteModel, window: Window) -> None:
     r"""(13) between measurements, exactly: the prediction ``c13_predict``
     :math:`\Sigma^-_k = \Phi\Sigma^+_{k-1}\Phi^\top + Q_d` and the prior inverse
-    ``c13_prior_inverse`` :math:`\Sigma^- Y^- = I` (bilinear)."""
+    ``c13_prior_inverse`` :math:`\Sigma^- Y^- = I` (bilinear), each over the upper triangle only
+    (both sides are symmetric). The ten upper entries of :math:`\Sigma^- Y^- = I` determine the
+    symmetric :math:`Y^-` uniquely: as a linear map of :math:`Y^-` their determinant is the product
+    of the leading principal minors of :math:`\Sigma^-`, positive for every positive definite
+    :math:`\Sigma^-` (a test checks it), so the rows are independent and as many as the unknowns."""
     phi, qd = window.transition
-    idx = m.A
 
     def prior(mdl: Any, j: int, k: int, r: int, c: int) -> Any:
         # Σ⁻_k = Φ Σ⁺_{k−1} Φᵀ + Q_d  (the exact solution of (13) without measurements)
         if k == 1:
             base = np.asarray(window.track_cov[j])
             return mdl.Sm[j, k, r, c] == float((phi @ base @ phi.T + qd)[r, c])
-        return mdl.Sm[j, k, r, c] == sum(phi[r, a] * mdl.Sp[j, k - 1, a, b] * phi[c, b]
-                                         for a in range(4) for b in range(4)) + float(qd[r, c])
+        return mdl.Sm[j, k, r, c] == sum(phi[r, a] * sym(mdl.Sp, j, k - 1, a, b) * phi[c, b]
+                                         for a in range(4) for b in range(4)
+                                         if phi[r, a] * phi[c, b] != 0.0) + float(qd[r, c])
 
-    m.c13_predict = pyo.Constraint(m.J, m.T1, idx, idx, rule=prior)
-    m.c13_prior_inverse = pyo.Constraint(m.J, m.T1, idx, idx, rule=lambda mdl, j, k, r, c: sum(
-        mdl.Sm[j, k, r, a] * mdl.Ym[j, k, a, c] for a in range(4)) == (1.0 if r == c else 0.0))
+    m.c13_predict = pyo.Constraint(m.J, m.T1, m.E, rule=prior)
+    m.c13_prior_inverse = pyo.Constraint(m.J, m.T1, m.E, rule=lambda mdl, j, k, r, c: sum(
+        sym(mdl.Sm, j, k, r, a) * sym(mdl.Ym, j, k, a, c) for a in range(4)) == (1.0 if r == c else 0.0))
 
 
 def _eccentricity(q: float, lp4: float, dz: float) -> float:
@@ -803,17 +804,20 @@ def _fused_information(m: pyo.ConcreteModel, window: Window, j: int, k: int) -> 
 
 def _update_10_14(m: pyo.ConcreteModel, window: Window) -> None:
     r"""The measurement update (10)–(14) as ``c10_14_update``: :math:`\Sigma^+ (Y^- + H^\top S H)
-    = I` (bilinear), with :math:`S` the fused information."""
+    = I` (bilinear), with :math:`S` the fused information, over the upper triangle only: as a
+    linear map of the symmetric :math:`\Sigma^+` the ten upper entries have the product of the
+    trailing principal minors of the (positive definite) posterior information as determinant, so
+    they fix :math:`\Sigma^+` and the other six follow."""
     m.c10_14_update = pyo.ConstraintList()
     for j in m.J:
         for k in m.T1:
             s = _fused_information(m, window, j, k)
-            for r in range(4):
-                for c in range(4):
-                    # Σ⁺ (Y⁻ + Hᵀ S H) = I
-                    expr = sum(m.Sp[j, k, r, a] * (m.Ym[j, k, a, c] + (s[a][c] if a < 2 and c < 2 else 0.0))
-                               for a in range(4))
-                    m.c10_14_update.add(expr == (1.0 if r == c else 0.0))
+            for r, c in _UPPER:
+                # Σ⁺ (Y⁻ + Hᵀ S H) = I
+                expr = sum(sym(m.Sp, j, k, r, a)
+                           * (sym(m.Ym, j, k, a, c) + (s[a][c] if a < 2 and c < 2 else 0.0))
+                           for a in range(4))
+                m.c10_14_update.add(expr == (1.0 if r == c else 0.0))
 
 
 def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
@@ -945,12 +949,11 @@ def _assign_covariances(m: pyo.ConcreteModel, window: Window, ev: Evaluation) ->
         for k in m.T1:
             prior = phi @ prev @ phi.T + qd
             ym = np.linalg.inv(prior)
-            for r in range(4):
-                for cc in range(4):
-                    if hasattr(m, "Sm"):  # the inverse form (the explicit one has expressions)
-                        _set(m.Sm[j, k, r, cc], prior[r, cc])
-                        _set(m.Ym[j, k, r, cc], ym[r, cc])
-                    _set(m.Sp[j, k, r, cc], cov[k - 1, j, r, cc])
+            for r, cc in _UPPER:  # symmetric matrices: the upper triangle is the variable
+                if hasattr(m, "Sm"):  # the inverse form (the explicit one has expressions)
+                    _set(m.Sm[j, k, r, cc], prior[r, cc])
+                    _set(m.Ym[j, k, r, cc], ym[r, cc])
+                _set(m.Sp[j, k, r, cc], cov[k - 1, j, r, cc])
             prev = cov[k - 1, j]
     if hasattr(m, "D"):
         for j in m.J:
