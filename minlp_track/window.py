@@ -53,6 +53,8 @@ from .importance import gamma
 from .scenario import (
     DETERMINANT_OF,
     HORIZON_STEPS_MAX,
+    HORIZON_WHY,
+    RUN_STEPS_MAX,
     Building,
     Importance,
     Radar,
@@ -72,12 +74,14 @@ from .validation import (
     SEPARATION_M,
     SPEED_MAX_MPS,
     SPEED_MPS,
+    TOUCH_M,
     Table,
     as_point,
+    name_problem,
 )
 
 __all__ = ["INTEGRATION_RULES", "SUBINTERVALS_MAX", "WINDOW_FORMAT", "Window", "WindowFieldError",
-           "WindowFileError", "WindowUav", "load_window", "window_from_dict"]
+           "WindowFileError", "WindowUav", "check_plannable", "load_window", "window_from_dict"]
 
 WINDOW_FORMAT = "minlp-track-window/1"
 #: The integration rules of the covariances (12)–(14) (:attr:`Window.integration`).
@@ -177,10 +181,15 @@ class Window:
         cov.setflags(write=False)
         object.__setattr__(self, "track_mean", mean)
         object.__setattr__(self, "track_cov", cov)
+        if isinstance(self.step, bool) or not isinstance(self.step, (int, np.integer)) or self.step < 0:
+            raise ValueError(f"step = {self.step!r}: must be an integer >= 0")
         if self.horizon_steps < 1:
             raise ValueError(f"horizon_steps = {self.horizon_steps!r}: must be >= 1")
         if not self.uavs:
             raise ValueError("uavs = (): a window needs its planning UAV")
+        for what, names in (("uavs", [u.name for u in self.uavs]), ("target_names", self.target_names)):
+            if len(set(names)) != len(names):
+                raise ValueError(f"{what}: names {list(names)!r} must be unique")
         if self.integration not in INTEGRATION_RULES:
             raise ValueError(f"integration = {self.integration!r}: must be one of "
                              f"{', '.join(INTEGRATION_RULES)}")
@@ -355,13 +364,13 @@ def window_from_dict(d: Any, source: str = "<dict>") -> Window:
     fmt = top.raw("format")
     if fmt != WINDOW_FORMAT:
         raise top.fail("format", fmt, f"expected {WINDOW_FORMAT!r}")
-    step = top.integer("step", 0)
+    step = top.integer("step", 0, maximum=RUN_STEPS_MAX, why="a window is at a step of a run")
     dt_s = top.number("dt_s", *DT_S)
-    horizon = top.integer("horizon_steps", 1)
-    if horizon > HORIZON_STEPS_MAX:
-        raise top.fail("horizon_steps", horizon, f"must be <= {HORIZON_STEPS_MAX} (the evaluator's "
-                       "memory grows with the horizon)")
+    horizon = top.integer("horizon_steps", 1, maximum=HORIZON_STEPS_MAX, why=HORIZON_WHY)
     uavs = tuple(_read_uav(t, horizon) for t in top.tables("uavs", 1))
+    for i, u in enumerate(uavs):
+        if u.name in [v.name for v in uavs[:i]]:
+            raise top.fail(f"uavs[{i}].name", u.name, "names must be unique")
     names = _read_names(top)
     mean = _read_array(top, "track_mean", (len(names), 4))
     if len(mean) and (np.abs(mean[:, :2]).max() > COORDINATE_MAX_M
@@ -434,7 +443,7 @@ def _read_uav(t: Table, horizon: int) -> WindowUav:
     if speed > speed_max * (1 + 1e-9):
         raise t.fail("speed_mps", speed, f"must be <= speed_max_mps = {speed_max}")
     u = WindowUav(
-        name=t.string("name"), xy_m=t.point("xy_m"), heading_rad=t.number("heading_rad", *HEADING_RAD),
+        name=t.name(), xy_m=t.point("xy_m"), heading_rad=t.number("heading_rad", *HEADING_RAD),
         speed_mps=speed, speed_min_mps=speed_min, speed_max_mps=speed_max,
         heading_change_max_rad=turn, altitude_m=t.number("altitude_m", *HEIGHT_M),
         comm_radius_m=t.number("comm_radius_m", *LENGTH_M), radar=read_radar(t.table("radar")),
@@ -471,8 +480,12 @@ def _read_names(top: Table) -> tuple[str, ...]:
     names = top.raw("target_names")
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         raise top.fail("target_names", names, "must be a list of strings")
-    if len(set(names)) != len(names):
-        raise top.fail("target_names", names, "names must be unique")
+    for i, n in enumerate(names):
+        problem = name_problem(n)
+        if problem is not None:
+            raise top.fail(f"target_names[{i}]", n, problem)
+        if n in names[:i]:
+            raise top.fail(f"target_names[{i}]", n, "names must be unique")
     return tuple(names)
 
 
@@ -524,20 +537,67 @@ def _read_meta(top: Table) -> dict[str, Any]:
 
 
 def _check_uav_positions(top: Table, w: Window) -> None:
-    """Every UAV starts outside the buildings it cannot fly over and inside the area."""
+    """Every UAV starts outside the buildings it cannot fly over (a wall, corner or roof within
+    :data:`~minlp_track.validation.TOUCH_M` counts as inside), inside the area, and not at the
+    point of another UAV (the separation (7) is between planar positions)."""
     from .geometry import inside_buildings
 
     for i, u in enumerate(w.uavs):
+        for j, other in enumerate(w.uavs[:i]):
+            if np.hypot(u.xy_m[0] - other.xy_m[0], u.xy_m[1] - other.xy_m[1]) < TOUCH_M:
+                raise WindowFieldError(f"uavs[{i}].xy_m", list(u.xy_m),
+                                       f"at the point of uavs[{j}] {other.name!r}: two UAVs cannot be "
+                                       "at one point", top.source)
         p = np.array([*u.xy_m, u.altitude_m])
         for b in w.buildings:
-            if inside_buildings((b,), p, 0.0):
+            if inside_buildings((b,), p, TOUCH_M):
                 raise WindowFieldError(f"uavs[{i}].xy_m", list(u.xy_m),
-                                       f"inside building {b.name!r} at altitude {u.altitude_m} m", top.source)
+                                       f"inside building {b.name!r} (or on a wall, corner or roof of it) "
+                                       f"at altitude {u.altitude_m} m", top.source)
         if w.area_m is not None:
             (x0, y0), (x1, y1) = w.area_m
             if not (x0 <= u.xy_m[0] <= x1 and y0 <= u.xy_m[1] <= y1):
                 raise WindowFieldError(f"uavs[{i}].xy_m", list(u.xy_m),
                                        f"outside area_m {[list(q) for q in w.area_m]}", top.source)
+
+
+def check_plannable(w: Window, source: str = "<window>") -> None:
+    """Refuse a window that is valid field by field but has nothing true to plan.
+
+    - No targets: every plan's objective is 0, so there is nothing to plan (and a gap would be
+      0/0).
+    - A target whose track over the window — the straight line of its predicted positions from
+      time 0 to step H — passes through a building or touches one (within
+      :data:`~minlp_track.validation.TOUCH_M`): no UAV sees it inside, so every plan scores alike
+      there, while the bounds do not know it (a "certified gap" of 53 % was printed on a window
+      where every plan is optimal); on a wall it is seen or hidden only by rounding.
+
+    The closed loop can build such windows (a UAV that has lost every target; an estimate
+    extrapolated through a corner: 49 of 3,600 windows of 20 runs of the default scenario with 3
+    UAVs from random starts), so :class:`Window` and :func:`window_from_dict` (which census files
+    are read back with) accept them; :func:`load_window`, the reader of ``--window`` files, calls
+    this.
+
+    Raises
+    ------
+    WindowFieldError
+        Naming ``target_names`` or ``track_mean[j]``, the value and the building.
+    """
+    from .geometry import segment_polygon_overlap
+
+    if w.n_targets == 0:
+        raise WindowFieldError("target_names", [], "no targets: nothing to plan (every plan's objective "
+                               "is 0)", source)
+    start, end = w.predicted_mean[:, 0, :2], w.predicted_mean[:, -1, :2]
+    for b in w.buildings:
+        hits = segment_polygon_overlap(start, end, b.footprint_m, TOUCH_M)
+        if hits.any():
+            j = int(np.argmax(hits))
+            raise WindowFieldError(
+                f"track_mean[{j}]", w.track_mean[j].tolist(),
+                f"target {w.target_names[j]!r}: its track from {start[j].round(3).tolist()} (time 0) to "
+                f"{end[j].round(3).tolist()} (step {w.horizon_steps}) passes through or touches building "
+                f"{b.name!r}: no UAV can see it there, and the bounds do not know it", source)
 
 
 class _DuplicateKeyError(json.JSONDecodeError):
@@ -555,7 +615,8 @@ def _no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 
 
 def load_window(path: str | Path) -> Window:
-    """Read a window written by :meth:`Window.save`."""
+    """Read a window written by :meth:`Window.save`: validated by :func:`window_from_dict`, then
+    refused if it has nothing true to plan (:func:`check_plannable`)."""
     p = Path(path)
     try:
         data = json.loads(p.read_text(encoding="utf-8"), object_pairs_hook=_no_duplicate_keys)
@@ -567,4 +628,6 @@ def load_window(path: str | Path) -> Window:
         raise WindowFileError(f"{p}: not valid JSON: {exc}") from None
     except RecursionError:
         raise WindowFileError(f"{p}: not a window: nested too deeply") from None
-    return window_from_dict(data, str(p))
+    w = window_from_dict(data, str(p))
+    check_plannable(w, str(p))
+    return w

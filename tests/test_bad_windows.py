@@ -28,9 +28,25 @@ def _set(path: str, value: Any) -> Any:
     return mutate
 
 
+def _both(*mutations: Any) -> Any:
+    def mutate(d: Any) -> None:
+        for m in mutations:
+            m(d)
+    return mutate
+
+
 def _cov(j: int, i: int, k: int, value: float) -> Any:
     def mutate(d: Any) -> None:
         d["track_cov"][j][i][k] = value
+    return mutate
+
+
+def _second_uav(**changes: Any) -> Any:
+    """A second UAV: a copy of the first, 100 m east, with ``changes``."""
+    def mutate(d: Any) -> None:
+        u = json.loads(json.dumps(d["uavs"][0]))
+        u.update({"name": "U9", "xy_m": [u["xy_m"][0] + 100.0, u["xy_m"][1]], **changes})
+        d["uavs"].append(u)
     return mutate
 
 
@@ -65,6 +81,47 @@ BAD = [
      "must hold 1 to horizon_steps"),
     ("empty prior plan", _set("uavs.0.prior_controls", []), "uavs[0].prior_controls", "must hold 1"),
     ("too fast now", _set("uavs.0.speed_mps", 500.0), "uavs[0].speed_mps", "must be <= speed_max_mps"),
+    # valid field by field, impossible as a whole (issue 23 section 5); building B is [0, 10]^2, 150 m
+    ("uav on a wall", _set("uavs.0.xy_m", [10.0, 5.0]), "uavs[0].xy_m", "(or on a wall, corner or roof"),
+    ("uav at a corner", _set("uavs.0.xy_m", [0.0, 0.0]), "uavs[0].xy_m", "(or on a wall, corner or roof"),
+    ("uav 1 nm off a wall", _set("uavs.0.xy_m", [10.0 + 1e-9, 5.0]), "uavs[0].xy_m", "or on a wall"),
+    ("uav on the roof", _both(_set("uavs.0.xy_m", [5.0, 5.0]), _set("uavs.0.altitude_m", 150.0)),
+     "uavs[0].xy_m", "or on a wall, corner or roof"),
+    ("uav below ground", _set("uavs.0.altitude_m", -1.0), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("uav on the ground", _set("uavs.0.altitude_m", 0.0), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("uav in orbit", _set("uavs.0.altitude_m", 4e5), "uavs[0].altitude_m", "must be in (0, 10000] m"),
+    ("two uavs one name", _second_uav(name="U1"), "uavs[1].name", "names must be unique"),
+    ("two uavs one point", _second_uav(xy_m=[50.0, 300.0]), "uavs[1].xy_m",
+     "two UAVs cannot be at one point"),
+    ("two uavs one point in xy", _second_uav(xy_m=[50.0, 300.0], altitude_m=120.0), "uavs[1].xy_m",
+     "at one point"),
+    ("empty uav name", _set("uavs.0.name", ""), "uavs[0].name", "must not be empty"),
+    ("blank uav name", _set("uavs.0.name", "   "), "uavs[0].name", "must not be empty"),
+    ("two-line uav name", _set("uavs.0.name", "U\n1"), "uavs[0].name", "printable"),
+    ("padded target name", _set("target_names", ["T1 "]), "target_names[0]", "blanks"),
+    ("empty target name", _set("target_names", [""]), "target_names[0]", "must not be empty"),
+    ("two targets one name", _set("target_names", ["T1", "T1"]), "target_names[1]", "names must be unique"),
+    ("empty building name", _set("buildings.0.name", ""), "buildings[0].name", "must not be empty"),
+    ("float step 1e18", _set("step", 1e18), "step", "must be an integer"),
+    ("integer step 1e18", _set("step", 10**18), "step", "must be <= 100000"),
+    ("negative step", _set("step", -1), "step", "must be >= 0"),
+    ("whole float step", _set("step", 5.0), "step", "must be an integer"),
+    ("boolean step", _set("step", True), "step", "must be an integer"),
+    ("nan step", _set("step", math.nan), "step", "must be an integer"),
+    ("null step", _set("step", None), "step", "must be an integer"),
+    ("float horizon", _set("horizon_steps", 1.5), "horizon_steps", "must be an integer"),
+    ("boolean horizon", _set("horizon_steps", True), "horizon_steps", "must be an integer"),
+    ("zero horizon", _set("horizon_steps", 0), "horizon_steps", "must be >= 1"),
+    ("boolean arc check", _set("arc_substeps", False), "arc_substeps", "must be an integer"),
+    ("huge sub-intervals", _set("integration_subintervals", 10**30), "integration_subintervals",
+     "must be <="),
+    ("float sub-intervals", _set("integration_subintervals", 4.0), "integration_subintervals",
+     "must be an integer"),
+    ("infinite dt", _set("dt_s", math.inf), "dt_s", "must be finite"),
+    ("nan dt", _set("dt_s", math.nan), "dt_s", "must be finite"),
+    ("boolean dt", _set("dt_s", True), "dt_s", "must be a number"),
+    ("string dt", _set("dt_s", "1"), "dt_s", "must be a number"),
+    ("infinite separation", _set("separation_min_m", -math.inf), "separation_min_m", "must be finite"),
 ]
 
 
@@ -123,3 +180,88 @@ def test_a_key_given_twice_is_refused_not_silently_the_last(tmp_path):
     path.write_text('{"format": "minlp-track-window/1", "step": 1, "step": 2}')
     with pytest.raises(WindowFileError, match="'step' appears twice"):
         load_window(path)
+
+
+def _track(x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> Any:
+    return _set("track_mean", [[x, y, vx, vy]])
+
+
+def _no_targets(d: Any) -> None:
+    d.update(target_names=[], track_mean=[], track_cov=[])
+
+
+# Windows the closed loop can build (an estimate extrapolated through a corner, a UAV that lost
+# every target): the constructor and window_from_dict (census files) take them, the --window
+# reader refuses them. The one-step window's target is at (44, 100) now.
+UNPLANNABLE = [
+    ("target inside a building", _track(5.0, 5.0), "track_mean[0]", "passes through or touches building 'B'"),
+    ("target on a wall", _track(10.0, 5.0), "track_mean[0]", "building 'B'"),
+    ("target at a corner", _track(10.0, 10.0), "track_mean[0]", "building 'B'"),
+    ("target 1 nm off a wall", _track(10.0 + 1e-9, 5.0), "track_mean[0]", "building 'B'"),
+    ("target drives into a building", _track(14.0, 5.0, -8.0, 0.0), "track_mean[0]", "building 'B'"),
+    ("target drives through between samples", _track(-3.0, 5.0, 16.0, 0.0), "track_mean[0]", "building 'B'"),
+    ("target grazes a corner", _track(-2.0, 8.0, 8.0, 8.0), "track_mean[0]", "building 'B'"),
+    ("no targets", _no_targets, "target_names", "no targets: nothing to plan"),
+]
+
+
+@pytest.mark.parametrize(("mutate", "key", "rule"), [b[1:] for b in UNPLANNABLE],
+                         ids=[b[0] for b in UNPLANNABLE])
+def test_a_window_with_nothing_true_to_plan_is_refused_by_the_file_reader(
+        window_dict, tmp_path, capsys, mutate, key, rule):
+    d = json.loads(json.dumps(window_dict))
+    mutate(d)
+    window_from_dict(d)  # the loop can build it: accepted as data
+    path = tmp_path / "w.json"
+    path.write_text(json.dumps(d))
+    with pytest.raises(WindowFieldError) as exc_info:
+        load_window(path)
+    assert exc_info.value.key == key and rule in exc_info.value.rule
+    assert main(["gap", "--window", str(path), "--no-branch-bound"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and key in err and rule in err, err
+    assert "running" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("xy", [[10.0 + 1e-3, 5.0], [-1e-3, -1e-3]], ids=["beside a wall", "beside a corner"])
+def test_a_target_just_off_a_building_is_plannable(window_dict, tmp_path, xy):
+    d = json.loads(json.dumps(window_dict))
+    _track(*xy, 0.0, 1.0)(d)
+    path = tmp_path / "w.json"
+    path.write_text(json.dumps(d))
+    assert load_window(path).n_targets == 1
+
+
+def test_a_uav_over_a_roof_is_fine(window_dict):
+    d = json.loads(json.dumps(window_dict))
+    _both(_set("uavs.0.xy_m", [5.0, 5.0]), _set("uavs.0.altitude_m", 150.5))(d)
+    assert window_from_dict(d).uavs[0].altitude_m == 150.5
+
+
+def test_the_constructor_refuses_duplicate_names_and_bad_steps(tiny):
+    from dataclasses import replace
+
+    two = replace(tiny.uavs[0], xy_m=(0.0, 400.0))
+    for changes, what in (({"uavs": (tiny.uavs[0], two)}, "uavs: names"),
+                          ({"step": -1}, "step = -1"), ({"step": 2.5}, "step = 2.5"),
+                          ({"target_names": ("T", "T"), "track_mean": [tiny.track_mean[0]] * 2,
+                            "track_cov": [tiny.track_cov[0]] * 2}, "target_names: names")):
+        with pytest.raises(ValueError, match=what.replace("(", "\\(")):
+            replace(tiny, **changes)
+
+
+def test_every_window_the_closed_loop_builds_reads_back(scenario):
+    """What the census stores (window_from_dict of the loop's windows) is never refused."""
+    from minlp_track.planners import make_planner
+    from minlp_track.simulation import simulate
+
+    seen: list[int] = []
+
+    def check(k: int, i: int, w: Any) -> None:
+        seen.append(k)
+        assert window_from_dict(json.loads(json.dumps(w.to_dict()))).to_dict() == json.loads(
+            json.dumps(w.to_dict()))
+
+    simulate(scenario, 3, 12, 3, make_planner("heuristic", starts=1, evaluations=20), on_window=check,
+             random_starts=True)
+    assert len(seen) == 36
