@@ -11,11 +11,16 @@ its metadata (who gave each bound, with which settings, in what time) are kept.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import datetime as dt
 import io
 import math
+import os
 import re
+import signal
+import threading
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -26,7 +31,8 @@ from .exact.branch_bound import branch_and_bound
 from .exact.formulations.pyomo_literal import FormulationOptions, build_model
 from .exact.information_bound import information_bound
 from .exact.results import bound_contradicts
-from .fileio import atomic_files, atomic_path
+from .fileio import atomic_path
+from .objective import evaluate
 from .planning import NelderMeadPlanner
 from .status import TerminationCondition
 from .window import Window
@@ -43,9 +49,17 @@ CERTIFIERS = ("bnb", "scip", "maingo")
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
                   time_limit_s: float = 60.0, gap_tol: float = 1e-4,
                   solvers: tuple[str, ...] = ()) -> dict[str, str]:
-    """Write ``name.nl`` (with its ``.row``/``.col`` labels), ``name.gms``, ``name.window.json``,
-    the primal point ``name.plan.json`` and the metadata ``name.meta.json`` into ``out_dir``, and
-    update its ``bounds.csv`` row and ``instances.solu`` (:func:`solu_text`). Returns the table row.
+    """Write instance ``name`` of ``window`` into ``out_dir`` (:data:`INSTANCE_FILES`: ``name.nl``
+    with its ``.row``/``.col`` names, ``name.gms``, the window and its relaxation, the primal point
+    ``name.plan.json`` and ``name.sol``, the metadata ``name.meta.json``) and update its
+    ``bounds.csv`` row and ``instances.solu`` (:func:`solu_text`). Returns the table row.
+
+    Nothing is written into ``out_dir`` before the solvers are done: every file is written into a
+    temporary folder inside it and then moved in, the table and the summary last, with the stop
+    signals held off for those moves (:func:`_commit`); a process killed even then leaves the
+    folder ``.commit-name``, whose moves the next export finishes first
+    (:func:`finish_interrupted_exports`). So an export killed at any moment leaves a library whose
+    every instance is whole and agrees with its table.
 
     A better known bound is never replaced by a worse one: when the table already has a row for
     the same instance (the same window, compared through its JSON), the row keeps the lower
@@ -60,68 +74,232 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     unknown = [s for s in solvers if s not in CERTIFIERS[1:]]
     if unknown:
         raise ValueError(f"solvers: {unknown!r}; the export runs {', '.join(CERTIFIERS[1:])}")
-    import pyomo.environ as pyo
-
     out = Path(out_dir)
     if not out.is_dir():
         raise FileNotFoundError(f"{out}: directory does not exist")
     check_instance_name(name)
     check_table(out)
-    window_file = out / f"{name}.window.json"
+    finish_interrupted_exports(out)
+    window_file = out / f"{name}{WINDOW_SUFFIX}"
     same_instance = window_file.is_file() and _window_text(window_file) == _window_text(window)
-    model = build_model(window, FormulationOptions(los=window.los_mode))
-    with atomic_files(out) as tmp:  # the .nl writer adds .row/.col label files beside it
-        for suffix, fmt in (("nl", "nl"), ("gms", "gams")):
-            model.write(str(tmp / f"{name}.{suffix}"), format=fmt,
-                        io_options={"symbolic_solver_labels": True})
-    window.save(window_file)
+    opt = FormulationOptions(los=window.los_mode)
+    model = build_model(window, opt)
     found = _best_known(window, seed, time_limit_s, gap_tol, solvers)
-    primal, primal_source, point = found.primal, found.primal_source, found.point
-    dual, dual_source, dual_meta, bb = found.dual, found.dual_source, found.dual_meta, found.bb
+    row = _table_row(window, name, model, found)
+    rows = _read_rows(out / TABLE)
+    old = next((r for r in rows if r.get("instance") == name), None)
+    new_meta = _metadata(window, name, row, found.point, found.dual_meta, found.duals)
+    meta, plan = new_meta, None
+    if found.primal is not None:
+        plan = {"instance": name, "objective": found.primal, **found.point, "evaluated_on": RELAXATION}
+    if old is not None and same_instance:
+        old_plan = _read_json(out / f"{name}{PLAN_SUFFIX}")
+        if old_plan is None:
+            old = {**old, "primal": ""}  # a primal without its point cannot be re-checked: not kept
+        row = merge_rows(old, row)
+        meta = _merge_metadata(_read_json(out / f"{name}{META_SUFFIX}"), new_meta, row, old.get("date", ""))
+        if row["primal"] != new_meta["primal"]["value"]:  # the old point is the better one
+            plan = old_plan
+    rows = sorted([r for r in rows if r.get("instance") != name] + [row], key=lambda r: r["instance"])
+    with _staging(out) as stage:
+        _write_instance(stage, name, window, model, opt, plan, meta)
+        _write_table(stage, rows)
+        _commit(stage, out, name)
+    if found.bb.termination is TerminationCondition.INTERRUPTED:  # the row holds a valid bound; stop here
+        raise KeyboardInterrupt
+    return row
+
+
+def _table_row(window: Window, name: str, model: Any, found: _Found) -> dict[str, str]:
+    """The table row of one export's findings (before merging with a recorded row)."""
+    import pyomo.environ as pyo
+
     free = [v for v in model.component_data_objects(pyo.Var) if not v.fixed]
-    row = {
+    return {
         "instance": name, "sense": "min", "uavs": str(window.n_uavs), "targets": str(window.n_targets),
         "horizon_steps": str(window.horizon_steps),
         "binaries": str(sum(v.is_binary() for v in free)), "variables": str(len(free)),
         "constraints": str(sum(1 for _ in model.component_data_objects(pyo.Constraint, active=True))),
-        "primal": "" if primal is None else f"{primal:.10g}", "primal_source": primal_source,
-        "dual": f"{dual:.10g}", "dual_source": dual_source,
+        "primal": "" if found.primal is None else f"{found.primal:.10g}",
+        "primal_source": found.primal_source,
+        "dual": f"{found.dual:.10g}", "dual_source": found.dual_source,
         **{f"dual_{c}": "" if found.duals.get(c) is None else f"{found.duals[c]['value']:.10g}"
            for c in CERTIFIERS},
         "date": dt.date.today().isoformat(),
     }
-    table = out / TABLE
-    rows: list[dict[str, str]] = []
-    if table.exists():
-        with table.open(newline="", encoding="utf-8") as fh:
-            rows = list(csv.DictReader(fh))
-    old = next((r for r in rows if r.get("instance") == name), None)
-    new_meta = _metadata(window, name, row, point, dual_meta, found.duals)
-    meta = new_meta
-    if old is not None and same_instance:
-        old_meta = _read_json(out / f"{name}{META_SUFFIX}")
-        if not (out / f"{name}{PLAN_SUFFIX}").is_file():
-            old = {**old, "primal": ""}  # a primal without its point cannot be re-checked: not kept
-        row = merge_rows(old, row)
-        meta = _merge_metadata(old_meta, new_meta, row, old.get("date", ""))
-    if row["primal"] == new_meta["primal"]["value"] and primal is not None:
-        _write_json(out / f"{name}{PLAN_SUFFIX}", {"instance": name, "objective": primal, **point,
-                                                   "evaluated_on": RELAXATION})
-    _write_json(out / f"{name}{META_SUFFIX}", meta)
-    rows = [r for r in rows if r.get("instance") != name]
-    rows.append(row)
-    rows.sort(key=lambda r: r["instance"])
+
+
+def _read_rows(table: Path) -> list[dict[str, str]]:
+    if not table.exists():
+        return []
+    with table.open(newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _write_instance(stage: Path, name: str, window: Window, model: Any, opt: FormulationOptions,
+                    plan: dict[str, Any] | None, meta: dict[str, Any]) -> None:
+    """Every file of instance ``name`` into the folder ``stage``: the model (:func:`write_model`),
+    the window and its relaxation, and — with a primal ``plan`` — the plan and its full point
+    ``name.sol`` (:func:`write_solution`), then the metadata."""
+    write_model(model, stage, name)
+    window.save(stage / f"{name}{WINDOW_SUFFIX}")
+    relaxation = exported_relaxation(window)
+    relaxation.save(stage / f"{name}{RELAXATION_SUFFIX}")
+    if plan is not None:
+        controls = np.asarray(plan["controls"], dtype=float)
+        stricter = evaluate(window, controls)
+        plan = {**plan, "feasible_in_window_json": bool(stricter.feasible[0])}
+        _write_json(stage / f"{name}{PLAN_SUFFIX}", plan)
+        write_solution(model, relaxation, controls, opt, stage / name, float(plan["objective"]))
+        meta = {**meta, "primal": {**meta["primal"], "feasible_in_window_json": bool(stricter.feasible[0]),
+                                   "violations_in_window_json": {
+                                       k: float(v[0]) for k, v in stricter.violations.items() if v[0] > 0}}}
+    _write_json(stage / f"{name}{META_SUFFIX}", meta)
+
+
+def _write_table(stage: Path, rows: list[dict[str, str]]) -> None:
+    """``bounds.csv`` and ``instances.solu`` of ``rows`` into ``stage``."""
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=COLUMNS)
     writer.writeheader()
     writer.writerows(rows)
-    with atomic_path(table) as tmp:
-        tmp.write_text(buf.getvalue(), encoding="utf-8")
-    with atomic_path(out / SOLU) as tmp:
-        tmp.write_text(solu_text(rows), encoding="utf-8")
-    if bb.termination is TerminationCondition.INTERRUPTED:  # the row holds a valid bound; stop here
-        raise KeyboardInterrupt
-    return row
+    (stage / TABLE).write_text(buf.getvalue(), encoding="utf-8")
+    (stage / SOLU).write_text(solu_text(rows), encoding="utf-8")
+
+
+#: The files of an instance ``NAME`` (suffixes); the table and the summary come last.
+WINDOW_SUFFIX, RELAXATION_SUFFIX, SOL_SUFFIX = ".window.json", ".relaxation.window.json", ".sol"
+INSTANCE_FILES = (".nl", ".row", ".col", ".gms", WINDOW_SUFFIX, RELAXATION_SUFFIX, ".plan.json", SOL_SUFFIX,
+                  ".meta.json")
+_COMMIT_PREFIX = ".commit-"
+
+
+def _commit(stage: Path, out: Path, name: str) -> None:
+    """Move the staged files of instance ``name`` into ``out``: the folder is first renamed
+    ``.commit-name`` (one atomic step: from then on the export is decided, and
+    :func:`finish_interrupted_exports` completes it if this process dies), then each file is moved
+    (each move atomic) with SIGINT, SIGTERM and SIGHUP held off, the instance's files first, the
+    table and the summary last; an instance file the new export does not have (a point no longer
+    kept) is removed."""
+    pending = out / f"{_COMMIT_PREFIX}{name}"
+    if pending.exists():
+        finish_interrupted_exports(out)
+    with _signals_held():
+        stage.rename(pending)
+        for suffix in INSTANCE_FILES:
+            if not (pending / f"{name}{suffix}").exists():
+                (out / f"{name}{suffix}").unlink(missing_ok=True)
+        _move_all(pending, out)
+
+
+@contextlib.contextmanager
+def _staging(out: Path) -> Iterator[Path]:
+    """A new temporary folder in ``out`` (``.partial-…``), removed with what is left in it."""
+    import shutil
+    import tempfile
+
+    stage = Path(tempfile.mkdtemp(prefix=".partial-", dir=out))
+    try:
+        yield stage
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+
+
+def _move_all(pending: Path, out: Path) -> None:
+    """Move every file of ``pending`` into ``out`` (the table and the summary last) and remove it."""
+    order = {TABLE: 1, SOLU: 2}
+    for f in sorted(pending.iterdir(), key=lambda f: (order.get(f.name, 0), f.name)):
+        _move(f, out / f.name)
+    pending.rmdir()
+
+
+_move = os.replace  # (a test replaces it to kill an export midway)
+
+
+def finish_interrupted_exports(out_dir: str | Path) -> list[str]:
+    """Finish the moves of exports killed while they moved their files (``.commit-NAME`` folders
+    in ``out_dir``: each holds the rest of one decided export). Returns the instance names."""
+    out = Path(out_dir)
+    done = []
+    for pending in sorted(out.glob(f"{_COMMIT_PREFIX}*")):
+        if pending.is_dir():
+            with _signals_held():
+                _move_all(pending, out)
+            done.append(pending.name[len(_COMMIT_PREFIX):])
+    return done
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP held off: one that arrives within the block is raised again,
+    to the handler it would have met, when the block ends (in the main thread; elsewhere Python
+    runs no handler)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    saved: dict[int, Any] = {}
+    for s in (signal.SIGINT, getattr(signal, "SIGTERM", None), getattr(signal, "SIGHUP", None)):
+        if s is None:
+            continue
+        before = signal.getsignal(s)
+        if before in (signal.SIG_IGN, None):
+            continue
+        saved[s] = before
+        signal.signal(s, lambda signum, _frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        for s, before in saved.items():
+            signal.signal(s, before)
+        if caught:
+            signal.raise_signal(caught[0])
+
+
+def write_model(model: Any, folder: Path, name: str) -> None:
+    """``name.nl`` with ``name.row``/``name.col`` (the names, in the ``.nl``'s order) and
+    ``name.gms`` of ``model`` into ``folder``. The ``.nl`` holds no comments (Pyomo's symbolic
+    labels are comments, at which CasADi's ``.nl`` reader stops): the names are in ``.row`` and
+    ``.col`` only. The ``.gms`` is a plain scalar model ending with its SOLVE statement (Pyomo's
+    reporting code after it is dropped: parsers other than GAMS reject it)."""
+    for suffix, fmt in (("nl", "nl"), ("gms", "gams")):
+        model.write(str(folder / f"{name}.{suffix}"), format=fmt, io_options={"symbolic_solver_labels": True})
+    nl = folder / f"{name}.nl"
+    lines = nl.read_text(encoding="utf-8").splitlines()
+    nl.write_text("".join(line.split("#", 1)[0].rstrip() + "\n" for line in lines), encoding="utf-8")
+    gms = folder / f"{name}.gms"
+    text = gms.read_text(encoding="utf-8")
+    solve = re.search(r"^SOLVE [^\n]*;[ \t]*$", text, flags=re.MULTILINE | re.IGNORECASE)
+    if solve is None:
+        raise RuntimeError(f"{gms}: Pyomo's GAMS writer wrote no SOLVE statement")
+    gms.write_text(text[:solve.end()] + "\n", encoding="utf-8")
+
+
+def write_solution(model: Any, window: Window, controls: np.ndarray, opt: FormulationOptions,
+                   stem: Path, objective: float) -> None:
+    """``stem.sol``: the full primal point of ``model`` (the exported model of ``window``'s
+    relaxation) at ``controls`` — every column of ``stem.nl``, in its order, one ``name value``
+    line each, names as in ``stem.col`` — set by the formulation's own
+    :func:`~minlp_track.exact.formulations.pyomo_literal.assign_solution`, after checking that the
+    model accepts it (relative violation below 1e-7) with ``objective``."""
+    import pyomo.environ as pyo
+
+    from .exact.formulations.pyomo_literal import assign_solution, max_violation
+
+    assign_solution(model, window, controls, opt)
+    worst, where = max_violation(model)
+    value = pyo.value(model.obj)
+    if worst > 1e-7 or not math.isclose(value, objective, rel_tol=1e-7):
+        raise RuntimeError(f"{stem.name}: the primal point violates {where} by {worst:.3g} or its objective "
+                           f"{value!r} is not the recorded {objective!r}")
+    by_name = {v.name: v for v in model.component_data_objects(pyo.Var)}
+    names = Path(f"{stem}.col").read_text(encoding="utf-8").split()
+    lines = []
+    for n in names:
+        v = by_name[n]
+        x = float(v.value)
+        lines.append(f"{n} {round(x) if v.is_binary() or v.is_integer() else x!r}")
+    Path(f"{stem}{SOL_SUFFIX}").write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
 @dataclass(frozen=True)
@@ -145,8 +323,8 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
     relaxation."""
     planner = NelderMeadPlanner()
     plan = planner.plan(window, np.random.default_rng(seed))
-    bound = information_bound(window)
     as_exported = exported_relaxation(window)
+    bound = information_bound(as_exported)
     start = plan.controls if plan.feasible else None
     bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, start)
     rows = [("minlp-track branch and bound", "bnb", bb,
@@ -172,13 +350,15 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
              if r.bound_certified and r.bound is not None and math.isfinite(r.bound)
              and (primal is None or not bound_contradicts(r.bound, primal))}
     dual, dual_source = bound.bound, "minlp-track information bound (certified)"
-    dual_meta = {"solver": "minlp-track information bound", "settings": "", "time_s": round(bound.wall_s, 3)}
+    dual_meta = {"solver": "minlp-track information bound", "settings": "", "time_s": round(bound.wall_s, 3),
+                 "model": BOUND_MODELS["information"]}
     for c, rec in duals.items():
         if float(rec["value"]) > dual:
             dual = float(rec["value"])
             who = "minlp-track branch and bound on the controls" if c == "bnb" else rec["solver"]
             dual_source = f"{who} (certified; {rec['termination']} after {rec['time_s']:.0f} s)"
-            dual_meta = {"solver": who, "settings": rec["settings"], "time_s": rec["time_s"]}
+            dual_meta = {"solver": who, "settings": rec["settings"], "time_s": rec["time_s"],
+                         "model": BOUND_MODELS[c]}
     return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb, duals)
 
 
@@ -206,8 +386,25 @@ SOLU = "instances.solu"
 #: gap tolerance of the branch and bound).
 OPT_GAP = 1e-4
 #: What the primal points are evaluated on: the exported model (module docstring).
-RELAXATION = ("the window without its closed-loop additions: arc_substeps 0, area_m None, "
+RELAXATION = ("NAME.relaxation.window.json, the window without its closed-loop additions: "
+              "arc_substeps 0, area_m None, "
               "terminal_loiter false (minlp_track.export.exported_relaxation)")
+
+
+#: On which model each certifier's bound (``dual_<name>``) and the information bound were computed:
+#: all are bounds of the relaxation's problem (the optimum of ``NAME.nl``), none was computed on the
+#: ``.nl`` file itself.
+BOUND_MODELS = {
+    "information": "NAME.relaxation.window.json: the information bound on the evaluator's "
+                   "covariances (minlp_track.exact.information_bound), no MINLP",
+    "bnb": "NAME.relaxation.window.json through the window's evaluator: minlp-track's branch and "
+           "bound on the controls (minlp_track.exact.branch_bound), no MINLP",
+    "scip": "the tightened MINLP of NAME.relaxation.window.json (pyomo_literal tight=True: NAME.nl's "
+            "model plus the reach cuts, hidden measurements fixed to 0 and the objective's "
+            "determinants bounded below by the information bound; same optimum), not NAME.nl",
+    "maingo": "the tightened MINLP of NAME.relaxation.window.json with the explicit covariance "
+              "update in reduced space (minlp_track.exact.maingo; same optimum), not NAME.nl",
+}
 
 
 def exported_relaxation(window: Window) -> Window:
@@ -254,7 +451,7 @@ def _metadata(window: Window, name: str, row: dict[str, str], point: dict[str, A
         "primal": {"value": row["primal"], "source": row["primal_source"], "date": row["date"],
                    **{k: point[k] for k in ("solver", "settings", "time_s")}},
         "dual": {"value": row["dual"], "source": row["dual_source"], "date": row["date"], **dual},
-        "duals": {c: {**rec, "value": row[f"dual_{c}"], "date": row["date"]}
+        "duals": {c: {**rec, "value": row[f"dual_{c}"], "date": row["date"], "model": BOUND_MODELS[c]}
                   for c, rec in (duals or {}).items()},
         "evaluated_on": RELAXATION,
     }
@@ -272,6 +469,7 @@ def _merge_metadata(old: dict[str, Any] | None, new: dict[str, Any], row: dict[s
             kept = (old or {}).get("duals", {}).get(c)
             duals[c] = kept if kept is not None and kept.get("value") == value else {
                 "value": value, "date": old_date}
+            duals[c] = {**duals[c], "model": duals[c].get("model", BOUND_MODELS[c])}
         elif not value:
             duals.pop(c, None)
     out["duals"] = duals
@@ -281,7 +479,17 @@ def _merge_metadata(old: dict[str, Any] | None, new: dict[str, Any], row: dict[s
             out[side] = old[side]
         elif kept_old:  # kept from a table row without metadata
             out[side] = {"value": row[side], "source": row[f"{side}_source"], "date": old_date}
+    if "model" not in out["dual"]:  # recorded before the metadata named the models
+        out["dual"] = {**out["dual"], "model": _model_of(out["dual"].get("source", ""))}
     return out
+
+
+def _model_of(source: str) -> str:
+    """The model a recorded dual bound was computed on, from its source's wording."""
+    for key, word in (("scip", "SCIP"), ("maingo", "MAiNGO"), ("bnb", "branch and bound")):
+        if word in source:
+            return BOUND_MODELS[key]
+    return BOUND_MODELS["information"] if "information bound" in source else "not recorded"
 
 
 def _read_json(path: Path) -> dict[str, Any] | None:

@@ -69,3 +69,94 @@ def test_names_and_foreign_tables_are_refused_before_writing(tmp_path):
     (tmp_path / "bounds.csv").write_bytes(b"\xb4\x00\xff")
     with pytest.raises(ValueError, match=r"bounds\.csv: not a bounds table"):
         check_table(tmp_path)
+
+
+def _library(folder):
+    """Every file of an export folder with its bytes (temporary folders included, by name)."""
+    return {p.name: (p.read_bytes() if p.is_file() else None) for p in folder.iterdir()}
+
+
+def _whole(folder):
+    """The library in ``folder`` agrees with its table: every instance's point has the table's
+    primal and every instance file of the table is there; nothing half-written is left."""
+    import json
+
+    from minlp_track.export import INSTANCE_FILES, SOLU, solu_text
+
+    rows = _rows(folder / "bounds.csv")
+    assert (folder / SOLU).read_text(encoding="utf-8") == solu_text(list(rows.values()))
+    for name, row in rows.items():
+        for suffix in INSTANCE_FILES:
+            assert (folder / f"{name}{suffix}").is_file(), (name, suffix)
+        plan = json.loads((folder / f"{name}.plan.json").read_text(encoding="utf-8"))
+        meta = json.loads((folder / f"{name}.meta.json").read_text(encoding="utf-8"))
+        assert f"{plan['objective']:.10g}" == row["primal"] == meta["primal"]["value"]
+    assert not [p for p in folder.iterdir() if p.name.startswith(".")]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("where", ["_best_known", "write_solution", "_write_table"])
+def test_an_export_stopped_before_its_moves_leaves_the_library_as_it_was(tiny, tmp_path, monkeypatch, where):
+    import minlp_track.export as export
+
+    export_window(tiny, "t", tmp_path, time_limit_s=0.3)
+    before = _library(tmp_path)
+
+    def stop(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(export, where, stop)
+    with pytest.raises(KeyboardInterrupt):
+        export_window(tiny, "u", tmp_path, seed=3, time_limit_s=0.3)
+    assert _library(tmp_path) == before
+    _whole(tmp_path)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("moves", [0, 1, 5, 10])
+def test_an_export_killed_during_its_moves_is_finished_by_the_next(tiny, tmp_path, monkeypatch, moves):
+    """A process that dies after ``moves`` of its file moves (SystemExit stands for the kill: no
+    clean-up of the export runs after it) leaves ``.commit-u``, whose moves the next export
+    finishes before its own."""
+    import os
+
+    import minlp_track.export as export
+
+    export_window(tiny, "t", tmp_path, time_limit_s=0.3)
+    done = []
+
+    def dying_replace(src, dst):
+        if len(done) == moves:
+            raise SystemExit("killed")
+        done.append(dst)
+        os.replace(src, dst)
+
+    monkeypatch.setattr(export, "_move", dying_replace)
+    with pytest.raises(SystemExit):
+        export_window(tiny, "u", tmp_path, seed=3, time_limit_s=0.3)
+    monkeypatch.undo()
+    assert (tmp_path / ".commit-u").is_dir()
+    assert export.finish_interrupted_exports(tmp_path) == ["u"]
+    _whole(tmp_path)
+    assert set(_rows(tmp_path / "bounds.csv")) == {"t", "u"}
+
+
+@pytest.mark.slow
+def test_a_signal_during_the_moves_is_raised_after_them(tiny, tmp_path, monkeypatch):
+    import os
+    import signal
+
+    import minlp_track.export as export
+
+    real = os.replace
+
+    def signalled_replace(src, dst):
+        os.kill(os.getpid(), signal.SIGINT)  # held off until the moves are done
+        real(src, dst)
+
+    monkeypatch.setattr(export, "_move", signalled_replace)
+    with pytest.raises(KeyboardInterrupt):
+        export_window(tiny, "u", tmp_path, time_limit_s=0.3)
+    monkeypatch.undo()
+    _whole(tmp_path)
+    assert set(_rows(tmp_path / "bounds.csv")) == {"u"}
