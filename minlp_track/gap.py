@@ -6,7 +6,7 @@ import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from functools import cached_property
+from functools import cached_property, partial
 from pathlib import Path
 from typing import Any
 
@@ -16,7 +16,14 @@ from .exact.branch_bound import branch_and_bound
 from .exact.casadi_local import CASADI_LABELS, CASADI_METHODS, solve_casadi
 from .exact.formulations.pyomo_literal import unsupported_reason
 from .exact.information_bound import BoundResult, information_bound
-from .exact.results import MethodResult, bound_contradicts, from_plan, relative_gap, skipped
+from .exact.results import (
+    MethodResult,
+    bound_contradicts,
+    from_plan,
+    relative_gap,
+    row_or_failure,
+    skipped,
+)
 from .exact.scip import solve_scip
 from .fileio import atomic_path
 from .objective import check_window_numbers, no_information_objective
@@ -204,39 +211,76 @@ def _branch_and_bound_row(window: Window, time_limit_s: float, gap_tol: float,
     return branch_and_bound(window, time_limit_s, gap_tol, start, max_nodes=node_limit, progress=report)[0]
 
 
+#: The global solvers of ``gap`` and ``export``: option name → label.
+GLOBAL_SOLVERS = {"scip": "SCIP", "maingo": "MAiNGO", "gurobi": "Gurobi"}
+
+
+def settings_text(settings: dict[str, Any] | None, limit: int = 6) -> str:
+    """``"settings: a = 1, b = 'x'"``: what a solver ran with, for a failed row (``""``: none)."""
+    if not settings:
+        return ""
+    items = [f"{k} = {v!r}" for k, v in settings.items()]
+    more = f", ... ({len(items) - limit} more)" if len(items) > limit else ""
+    return "settings: " + ", ".join(items[:limit]) + more
+
+
+def _global_solver_call(name: str, window: Window, time_limit_s: float, start: np.ndarray | None,
+                        settings: Any, beat: Callable[[float], None]) -> Callable[[], MethodResult]:
+    """The call that runs global solver ``name`` (a key of :data:`GLOBAL_SOLVERS`) on ``window``."""
+    if name == "scip":
+        return lambda: solve_scip(window, time_limit_s, settings, warm_start=start, heartbeat=beat)
+    if name == "maingo":
+        from .exact.maingo import solve_maingo
+
+        return lambda: solve_maingo(window, time_limit_s, settings, warm_start=start, heartbeat=beat)
+    from .exact.gurobi import solve_gurobi
+
+    return lambda: solve_gurobi(window, time_limit_s, warm_start=start, heartbeat=beat)
+
+
+def global_solver_row(name: str, window: Window, time_limit_s: float, start: np.ndarray | None,
+                      settings: Any = None, beat: Callable[[float], None] | None = None) -> MethodResult:
+    """Global solver ``name``'s row for ``window``: its answer, a ``skipped`` row where the exact
+    formulations do not take the window, or the ``error`` (``interrupted``) row of a solver that
+    failed (:func:`~minlp_track.exact.results.row_or_failure`): never an exception."""
+    label = GLOBAL_SOLVERS[name]
+    reason = unsupported_reason(window)
+    if reason is not None:
+        return skipped(f"{label} (tightened MINLP)", reason, label)
+    call = _global_solver_call(name, window, time_limit_s, start, settings, beat or (lambda _: None))
+    return row_or_failure(f"{label} (tightened MINLP)", label, call, settings_text(settings))
+
+
+def _stopped(rows: list[MethodResult]) -> bool:
+    return any(m.termination is TerminationCondition.INTERRUPTED for m in rows)
+
+
 def _global_solver_rows(window: Window, time_limit_s: float, start: np.ndarray | None,
                         solvers: dict[str, Any], say: Callable[[str], None]) -> list[MethodResult]:
-    """SCIP, MAiNGO and Gurobi, those of ``solvers`` (name → settings, or None for the defaults)."""
-    rows = []
-    reason = unsupported_reason(window)
+    """SCIP, MAiNGO and Gurobi, those of ``solvers`` (name → settings, or None for the defaults);
+    after an interrupt the rest are not started."""
+    rows: list[MethodResult] = []
     for name, settings in solvers.items():
-        label = {"scip": "SCIP", "maingo": "MAiNGO", "gurobi": "Gurobi"}[name]
-        if reason is not None:
-            rows.append(skipped(f"{label} (tightened MINLP)", reason, label))
-            continue
-        say(f"{label} (time limit {time_limit_s:g} s, started at the heuristic's plan)")
+        if _stopped(rows):
+            break
+        label = GLOBAL_SOLVERS[name]
+        if unsupported_reason(window) is None:
+            say(f"{label} (time limit {time_limit_s:g} s, started at the heuristic's plan)")
 
         def beat(t: float, who: str = label) -> None:
             say(f"  {who}: {t:.0f} s of {time_limit_s:g} s")
 
-        if name == "scip":
-            rows.append(solve_scip(window, time_limit_s, settings, warm_start=start, heartbeat=beat))
-        elif name == "maingo":
-            from .exact.maingo import solve_maingo
-
-            rows.append(solve_maingo(window, time_limit_s, settings, warm_start=start, heartbeat=beat))
-        else:
-            from .exact.gurobi import solve_gurobi
-
-            rows.append(solve_gurobi(window, time_limit_s, warm_start=start, heartbeat=beat))
+        rows.append(global_solver_row(name, window, time_limit_s, start, settings, beat))
     return rows
 
 
 def _casadi_rows(window: Window, time_limit_s: float, say: Callable[[str], None]) -> list[MethodResult]:
     """Ipopt and Bonmin through CasADi (local values, never bounds), at most 30 s each."""
-    rows = []
+    rows: list[MethodResult] = []
     reason = unsupported_reason(window)
     for method in CASADI_METHODS:
+        if _stopped(rows):
+            break
         if reason is not None:
             rows.append(skipped(CASADI_LABELS[method], reason, "CasADi"))
             continue
@@ -246,7 +290,8 @@ def _casadi_rows(window: Window, time_limit_s: float, say: Callable[[str], None]
         def beat(t: float, m: str = method, lim: float = limit) -> None:
             say(f"  {m}: {t:.0f} s of {lim:g} s")
 
-        rows.append(solve_casadi(window, method, limit, heartbeat=beat))
+        rows.append(row_or_failure(CASADI_LABELS[method], "CasADi",
+                                   partial(solve_casadi, window, method, limit, heartbeat=beat)))
     return rows
 
 
@@ -292,6 +337,8 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
                                                           ("maingo", maingo, maingo_settings),
                                                           ("gurobi", gurobi, None)) if run}
     rows += _global_solver_rows(window, time_limit_s, start, solvers, say)
-    if casadi:
+    if casadi and not _stopped(rows):
         rows += _casadi_rows(window, time_limit_s, say)
+    if _stopped(rows):
+        say("  interrupted: the remaining methods are skipped")
     return GapReport(window, refute_contradicted(tuple(rows)))

@@ -7,7 +7,7 @@ import time
 import pytest
 
 from minlp_track.exact import deadline
-from minlp_track.exact.deadline import call_with_deadline, hard_limit_s
+from minlp_track.exact.deadline import SolverFailure, call_with_deadline, hard_limit_s
 from minlp_track.status import SolutionStatus, TerminationCondition
 
 
@@ -18,7 +18,8 @@ def _boom() -> None:
 def test_a_call_returns_its_value_or_its_exception():
     assert call_with_deadline(sum, 30.0, [1, 2, 3]) == ("ok", 6)
     kind, exc = call_with_deadline(_boom, 30.0)
-    assert kind == "raised" and isinstance(exc, ValueError) and "inside the solver" in str(exc)
+    assert kind == "raised" and isinstance(exc, SolverFailure) and isinstance(exc.__cause__, ValueError)
+    assert exc.reason == "ValueError: bad input inside the solver"
 
 
 def test_a_call_that_outlives_its_limit_is_killed():

@@ -22,6 +22,8 @@ How the result records relate
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -118,6 +120,40 @@ def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
                         None, solver, reason)
 
 
+def failed_row(name: str, solver: str, exc: BaseException, wall_s: float = 0.0,
+               context: str = "") -> MethodResult:
+    """A report row for a method whose solver failed (``error``: no plan, no bound), quoting the
+    failure — a :class:`~minlp_track.exact.deadline.SolverFailure` names the exception or the
+    signal that killed the solver's process and what the solver wrote — and ``context`` (e.g.
+    the settings it ran with)."""
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    message = f"failed: {text}" + (f" ({context})" if context else "")
+    return MethodResult(name, TerminationCondition.ERROR, SolutionStatus.NONE, None, None, False, wall_s,
+                        None, solver, message)
+
+
+def interrupted_row(name: str, solver: str, wall_s: float) -> MethodResult:
+    """A report row for a method stopped by an interrupt before it gave an answer."""
+    return MethodResult(name, TerminationCondition.INTERRUPTED, SolutionStatus.NONE, None, None, False,
+                        wall_s, None, solver, "interrupted before the solver answered (its process was "
+                                              "stopped); no plan, no bound")
+
+
+def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult],
+                   context: str = "") -> MethodResult:
+    """``call()``'s row — or, when it raises, :func:`failed_row` for an error and
+    :func:`interrupted_row` for an interrupt (Ctrl-C, or a signal the command line turns into
+    one): the one place where a solver failure becomes a report row, so that a failing solver
+    never ends a report (``minlp-track gap``, ``export``)."""
+    t0 = time.perf_counter()
+    try:
+        return call()
+    except KeyboardInterrupt:
+        return interrupted_row(name, solver, time.perf_counter() - t0)
+    except Exception as exc:  # any failure of a solver is reported, never raised
+        return failed_row(name, solver, exc, time.perf_counter() - t0, context)
+
+
 def collocated_row(window: Window, row: MethodResult) -> MethodResult:
     """A global solver's row for ``window``: under the continuous rule its model is the collocated
     one (:func:`minlp_track.exact.formulations.pyomo_literal.build_model`), which approximates the
@@ -195,6 +231,7 @@ def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
 __all__ = [
     "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "CONTRADICTION_RTOL", "HEURISTIC_NAME", "IPOPT_TERMINATION",
     "SCIP_TERMINATION", "MethodResult", "Recheck", "SolutionStatus", "TerminationCondition",
-    "bound_contradicts", "collocated_row", "from_plan", "recheck", "relative_gap", "skipped",
+    "bound_contradicts", "collocated_row", "failed_row", "from_plan", "interrupted_row", "recheck",
+    "relative_gap", "row_or_failure", "skipped",
     "termination_from",
 ]
