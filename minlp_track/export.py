@@ -536,10 +536,20 @@ def check_table(out_dir: str | Path) -> None:
 
 
 def _window_text(source: Window | Path) -> str:
-    """A window's canonical JSON text (to tell whether two exports are the same instance)."""
+    """A window's canonical JSON text (to tell whether two exports are the same instance): a file
+    as the window it loads as (a file written before a field existed has that field's default),
+    or as its raw JSON if it does not load."""
     import json
 
-    data = source.to_dict() if isinstance(source, Window) else json.loads(source.read_text(encoding="utf-8"))
+    from .window import load_window
+
+    if isinstance(source, Window):
+        data = source.to_dict()
+    else:
+        try:
+            data = load_window(source).to_dict()
+        except (OSError, ValueError, KeyError, TypeError):
+            data = json.loads(source.read_text(encoding="utf-8"))
     return json.dumps(data, sort_keys=True)
 
 
