@@ -181,6 +181,10 @@ def _check_solvers(scip: bool, scip_settings: dict[str, Any] | None, maingo: boo
         raise ValueError("scip_settings: set SCIP, which runs only with scip=True")
     if maingo_settings is not None and not maingo:
         raise ValueError("maingo_settings: set MAiNGO, which runs only with maingo=True")
+    if scip_settings is not None:
+        from .exact.options import check_scip_settings
+
+        check_scip_settings(scip_settings)
     if maingo:
         from .exact.maingo import check_maingo_settings, require_maingo
 

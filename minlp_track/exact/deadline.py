@@ -120,6 +120,7 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
             _die_with_parent(parent)
             sys.stderr.flush()
             os.dup2(err.fileno(), 2)  # the solver's error lines, for the parent to quote
+            sys.stderr = open(2, "w", encoding="utf-8", errors="replace", buffering=1, closefd=False)
             try:
                 outcome: tuple[str, Any] = ("ok", fn(*args, **kwargs))
             except BaseException as exc:  # everything goes back to the parent
@@ -275,13 +276,19 @@ def _tail(err: IO[bytes]) -> str:
 
 #: Lines of SCIP's error trail that only pass an error code up the call stack.
 _TRAIL = re.compile(r"Error <-?\d+> in function call|cannot call method <SCIPfree>")
+#: A source location with its build's folders: ``[/__w/.../src/scip/visual.c:148]``.
+_WHERE = re.compile(r"\[(?:[^\]]*/)?([^/\]]+:\d+)\]")
 
 
 def quoted_errors(text: str) -> str:
     """The first :data:`QUOTE_LINES` error lines of a solver's stderr ``text`` (lines saying
-    "error" that are not SCIP's bare call-stack trail; else its last lines), joined by ``" | "``."""
-    lines = [" ".join(line.split()) for line in text.splitlines() if line.strip()]
-    errors = [line for line in lines if "error" in line.lower() and not _TRAIL.search(line)]
+    "error", and a line an error line ends by announcing with ``:``, but not SCIP's bare
+    call-stack trail; else its last lines), joined by ``" | "``."""
+    lines = [_WHERE.sub(r"[\1]", " ".join(line.split())) for line in text.splitlines() if line.strip()]
+    errors = [line for i, line in enumerate(lines)
+              if ("error" in line.lower() or (i > 0 and lines[i - 1].endswith(":")
+                                              and "error" in lines[i - 1].lower()))
+              and not _TRAIL.search(line)]
     chosen = errors[:QUOTE_LINES] if errors else lines[-QUOTE_LINES:]
     quote = " | ".join(chosen)
     return quote if len(quote) <= QUOTE_CHARS else quote[: QUOTE_CHARS - 3] + "..."

@@ -6,11 +6,13 @@ The packaged defaults live in ``minlp_track/data/`` so that they exist after a p
 
 from __future__ import annotations
 
+import functools
+import os
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from .deadline import silenced
+from .deadline import SolverFailure, call_with_deadline, can_fork, silenced
 
 
 def _option_file(path: str | Path | None, packaged: str) -> list[tuple[str, int, str]]:
@@ -87,3 +89,117 @@ def check_scip_settings(settings: dict[str, Any], source: str = "<settings>") ->
                 reason = reason or type(exc).__name__
         if reason is not None:
             raise ValueError(f"{source}: {name} = {value!r}: SCIP refuses it ({reason})")
+    _check_scip_files(settings, source)
+    _check_nlp_solver(settings, source)
+    probe_scip_settings(settings, source)
+
+
+#: SCIP parameters naming a file SCIP writes (its folder must exist and be writable) ...
+SCIP_OUTPUT_FILES = ("visual/vbcfilename", "visual/bakfilename", "heuristics/alns/rewardfilename")
+#: ... and a file SCIP reads (it must exist). Any other ``.../...filename`` is taken as written.
+SCIP_INPUT_FILES = ("estimation/regforestfilename", "heuristics/repair/filename", "nlpi/ipopt/optfile",
+                    "solvingphases/feassetname", "solvingphases/improvesetname", "solvingphases/proofsetname")
+#: The value that means "no file" (SCIP's default), beside the empty string.
+NO_FILE = "-"
+
+
+def _file_problem(name: str, value: str) -> str | None:
+    """Why SCIP could not use ``value`` as the file of parameter ``name`` (None: it can)."""
+    path = Path(value)
+    if name in SCIP_INPUT_FILES:
+        if not path.is_file() or not os.access(path, os.R_OK):
+            return "no such readable file (SCIP reads it)"
+        return None
+    folder = path.parent
+    if not folder.is_dir():
+        return f"the folder {str(folder)!r} does not exist (SCIP writes the file)"
+    if path.is_dir() or not os.access(folder, os.W_OK):
+        return "SCIP cannot write it (a folder, or a folder not writable)"
+    return None
+
+
+def _check_scip_files(settings: dict[str, Any], source: str) -> None:
+    """Refuse file parameters SCIP would fail on at solve time (a missing folder or input file)."""
+    for name, value in settings.items():
+        is_file = name in SCIP_INPUT_FILES or name in SCIP_OUTPUT_FILES or name.endswith("filename")
+        if not is_file or not isinstance(value, str) or value in ("", NO_FILE):
+            continue
+        problem = _file_problem(name, value)
+        if problem is not None:
+            raise ValueError(f"{source}: {name} = {value!r}: {problem}")
+
+
+def scip_nlp_solvers() -> tuple[str, ...]:
+    """The NLP solvers (NLPIs) this SCIP has (each has a parameter ``nlpi/<name>/priority``)."""
+    import pyscipopt
+
+    params = pyscipopt.Model().getParams()
+    return tuple(sorted({k.split("/")[1] for k in params
+                         if k.startswith("nlpi/") and k.endswith("/priority")}))
+
+
+def _check_nlp_solver(settings: dict[str, Any], source: str) -> None:
+    value = settings.get("nlp/solver")
+    if value is None or value == "":
+        return
+    known = scip_nlp_solvers()
+    if value not in known:
+        raise ValueError(f"{source}: nlp/solver = {value!r}: this SCIP has no such NLP solver "
+                         f"(it has: {', '.join(known) or 'none'}; '' chooses by priority)")
+
+
+#: A probe solve's limits: SCIP's time limit, and the wall time after which the probe is killed.
+PROBE_TIME_LIMIT_S, PROBE_WALL_S = 2.0, 20.0
+
+
+def _probe_solve(settings: tuple[tuple[str, Any], ...]) -> str:
+    """SCIP with ``settings`` on a two-variable nonconvex MINLP (its NLP solver, heuristics and
+    output files all start): its status, or the exception it raises."""
+    import pyscipopt
+
+    m = pyscipopt.Model()
+    m.hideOutput()
+    x, y = m.addVar("x", lb=-2, ub=3), m.addVar("y", lb=-2, ub=3)
+    z = m.addVar("z", vtype="B")
+    m.addCons(x * x + y * y <= 4 + z)
+    m.addCons(x * y >= 0.5)
+    m.setObjective(-x - y + z)
+    for name, value in settings:
+        m.setParam(name, value)
+    m.setParam("limits/time", PROBE_TIME_LIMIT_S)
+    m.setParam("display/verblevel", 0)
+    m.optimize()
+    return str(m.getStatus())
+
+
+@functools.lru_cache(maxsize=64)
+def _probe_failure(settings: tuple[tuple[str, Any], ...]) -> str | None:
+    """What SCIP says when a probe solve with ``settings`` fails (None: it does not)."""
+    kind, payload = call_with_deadline(_probe_solve, PROBE_WALL_S, settings)
+    if kind == "raised" and isinstance(payload, SolverFailure):
+        return str(payload)
+    return None  # a probe that hangs proves nothing: the solve's row will say what happens
+
+
+def probe_scip_settings(settings: dict[str, Any], source: str = "<settings>") -> None:
+    """Refuse, before any work, settings SCIP accepts one by one but fails on when it solves (an
+    NLP solver's linear solver that is not installed, ...): SCIP solves a tiny MINLP with them in
+    a child process, and on a failure the setting that fails alone is named. Skipped where a
+    child cannot be started (:func:`~minlp_track.exact.deadline.can_fork`)."""
+    if not settings or not can_fork():
+        return
+    try:
+        items = tuple(sorted(settings.items()))
+        hash(items)
+    except TypeError:
+        return
+    said = _probe_failure(items)
+    if said is None:
+        return
+    for name, value in items:
+        alone = _probe_failure(((name, value),))
+        if alone is not None:
+            raise ValueError(f"{source}: {name} = {value!r}: SCIP accepts it but fails when it solves "
+                             f"({alone})")
+    raise ValueError(f"{source}: SCIP accepts these settings one by one but fails when it solves with "
+                     f"them together ({said})")
