@@ -242,13 +242,22 @@ def _global_solver_call(name: str, window: Window, time_limit_s: float, start: n
     return lambda: solve_gurobi(window, time_limit_s, warm_start=start, heartbeat=beat)
 
 
+def _skip_reason(name: str, window: Window) -> str | None:
+    """Why global solver ``name`` does not run on ``window`` (None: it runs)."""
+    if name == "maingo":
+        from .exact.maingo import maingo_skip_reason
+
+        return maingo_skip_reason(window)
+    return unsupported_reason(window)
+
+
 def global_solver_row(name: str, window: Window, time_limit_s: float, start: np.ndarray | None,
                       settings: Any = None, beat: Callable[[float], None] | None = None) -> MethodResult:
     """Global solver ``name``'s row for ``window``: its answer, a ``skipped`` row where the exact
     formulations do not take the window, or the ``error`` (``interrupted``) row of a solver that
     failed (:func:`~minlp_track.exact.results.row_or_failure`): never an exception."""
     label = GLOBAL_SOLVERS[name]
-    reason = unsupported_reason(window)
+    reason = _skip_reason(name, window)
     if reason is not None:
         return skipped(f"{label} (tightened MINLP)", reason, label)
     call = _global_solver_call(name, window, time_limit_s, start, settings, beat or (lambda _: None))
@@ -268,7 +277,7 @@ def _global_solver_rows(window: Window, time_limit_s: float, start: np.ndarray |
         if _stopped(rows):
             break
         label = GLOBAL_SOLVERS[name]
-        if unsupported_reason(window) is None:
+        if _skip_reason(name, window) is None:
             say(f"{label} (time limit {time_limit_s:g} s, started at the heuristic's plan)")
 
         def beat(t: float, who: str = label) -> None:

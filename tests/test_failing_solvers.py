@@ -16,6 +16,7 @@ import subprocess
 import sys
 import textwrap
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -300,3 +301,82 @@ def test_an_interrupted_solver_is_a_row_and_the_rest_are_not_started(tiny, tmp_p
     assert _rows(data)["SCIP"]["termination"] == "interrupted"
     assert not any(m["name"].startswith(("Ipopt", "Bonmin")) for m in data["methods"])
 
+
+
+# --------------------------------------------------------------------------------------------
+# a licence Gurobi refuses, a window MAiNGO cannot take, a stray bonmin.opt
+
+
+@pytest.mark.parametrize(("content", "said"), [(None, "no such readable file"),
+                                               ("bogus\n", "Gurobi refuses it"),
+                                               ("HOSTID=00000000\nTYPE=NODE\nEXPIRATION=2001-01-01\n",
+                                                "Gurobi refuses it")])
+def test_a_stale_gurobi_licence_is_a_skipped_row_with_the_reason(content, said, tiny, tmp_path, capsys,
+                                                                monkeypatch):
+    pytest.importorskip("gurobipy")
+    licence = tmp_path / "gurobi.lic"
+    if content is not None:
+        licence.write_text(content)
+    monkeypatch.setenv("GRB_LICENSE_FILE", str(licence))
+    rc, data, _ = _gap(tmp_path, tiny, "--gurobi")
+    out = capsys.readouterr()
+    assert rc == 0
+    _assert_report_whole(data, out.out)
+    row = _rows(data)["Gurobi"]
+    assert row["termination"] == "skipped" and "GRB_LICENSE_FILE" in row["message"] and said in row["message"]
+    assert str(licence) in row["message"]
+
+
+def test_a_gurobi_failure_past_the_licence_check_is_an_error_row(tiny, tmp_path, capsys, monkeypatch):
+    """A licence that passes the check but fails in the solve (expired meanwhile): an error row."""
+    gurobi = pytest.importorskip("minlp_track.exact.gurobi")
+    pytest.importorskip("gurobipy")
+    monkeypatch.setenv("GRB_LICENSE_FILE", str(tmp_path / "gone.lic"))
+    monkeypatch.setattr(gurobi, "gurobi_skip_reason", lambda w: None)
+    rc, data, _ = _gap(tmp_path, tiny, "--gurobi")
+    out = capsys.readouterr()
+    assert rc == 0
+    _assert_report_whole(data, out.out)
+    row = _rows(data)["Gurobi"]
+    assert row["termination"] == "error" and "GurobiError" in row["message"] and "gone.lic" in row["message"]
+
+
+@pytest.mark.parametrize("subintervals", [1, 4])
+def test_maingo_on_a_kalman_bucy_window_is_skipped_with_the_reason(subintervals, tiny, tmp_path, capsys):
+    pytest.importorskip("maingopy")
+    window = replace(tiny, integration="kalman-bucy", integration_subintervals=subintervals)
+    rc, data, _ = _gap(tmp_path, window, "--maingo")
+    out = capsys.readouterr()
+    assert rc == 0
+    _assert_report_whole(data, out.out)
+    row = _rows(data)["MAiNGO"]
+    assert row["termination"] == "skipped" and row["message"]
+    assert ("finite box" if subintervals == 1 else "integration_subintervals = 1") in row["message"]
+    from minlp_track.exact.maingo import solve_maingo
+
+    assert solve_maingo(window, 2.0).termination is TerminationCondition.SKIPPED  # the driver says it too
+
+
+#: Files that tell Bonmin to stop at once: read, they make its row a time limit without a plan.
+STRAY_BONMIN = "bonmin.time_limit 0\n"
+STRAY_IPOPT = "max_iter 0\nlinear_solver ma57\n"
+
+
+@pytest.mark.parametrize("in_child", [True, False])
+def test_stray_option_files_in_the_working_directory_are_ignored_or_named(in_child, tiny, tmp_path,
+                                                                        monkeypatch):
+    import minlp_track.exact.casadi_local as cl
+
+    (tmp_path / "bonmin.opt").write_text(STRAY_BONMIN)
+    (tmp_path / "ipopt.opt").write_text(STRAY_IPOPT)
+    monkeypatch.chdir(tmp_path)
+    if not in_child:
+        monkeypatch.setattr(deadline, "can_fork", lambda: False)
+    bonmin = cl.solve_casadi(tiny, "bonmin", 5.0)
+    ipopt = cl.solve_casadi(tiny, "ipopt", 5.0)
+    assert ipopt.termination is TerminationCondition.CONVERGED and "working directory" not in ipopt.message
+    if in_child:  # ignored: Bonmin solves as without the files
+        assert bonmin.termination is TerminationCondition.CONVERGED and bonmin.has_plan
+        assert "bonmin.opt" not in bonmin.message
+    else:  # read (nothing can stop it in-process): named in the row
+        assert "./bonmin.opt" in bonmin.message and str(tmp_path) in bonmin.message

@@ -8,10 +8,12 @@ The model is the tightened Pyomo MINLP, written as AMPL ``.nl`` and imported wit
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -19,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..window import Window
-from .deadline import run_bounded, silenced
+from .deadline import in_solver_child, run_bounded, silenced
 from .options import read_ipopt_options
 from .results import (
     BONMIN_TERMINATION,
@@ -65,13 +67,40 @@ def _nlpsol(method: str, nl: Any, time_limit_s: float) -> Any:
     prob = {"x": ca.vertcat(*nl.x), "f": nl.f, "g": ca.vertcat(*nl.g)}
     if method == "ipopt":
         ipopt_opts = {f"ipopt.{k}": v for k, v in read_ipopt_options().items()}
-        return ca.nlpsol("relax", "ipopt", prob, {
-            **ipopt_opts, "print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
+        return ca.nlpsol("relax", "ipopt", prob, {  # option_file_name "": no ./ipopt.opt
+            **ipopt_opts, "ipopt.option_file_name": "", "print_time": 0, "ipopt.print_level": 0,
+            "ipopt.sb": "yes",
             "ipopt.max_cpu_time": time_limit_s, "ipopt.max_wall_time": time_limit_s})
     return ca.nlpsol("minlp", "bonmin", prob, {
         "print_time": 0, "discrete": nl.discrete, "bonmin.time_limit": time_limit_s,
         "bonmin.honor_original_bounds": "yes", "bonmin.bb_log_level": 0,
         "bonmin.nlp_log_level": 0})
+
+
+#: Option files Bonmin reads from the working directory whatever it is told (no option turns
+#: them off): Bonmin's own, and Ipopt's for its sub-problems.
+STRAY_OPTION_FILES = ("bonmin.opt", "ipopt.opt")
+
+
+@contextlib.contextmanager
+def away_from_option_files() -> Iterator[str]:
+    """Run Bonmin where no stray option file is read: in the solver's child process
+    (:func:`~minlp_track.exact.deadline.in_solver_child`) the block runs in an empty folder. In
+    this process itself (where no child can be started) the working directory is everyone's and
+    is left alone: a stray file found there is named — yields the note for the row, ``""`` when
+    there is none."""
+    if in_solver_child():
+        with tempfile.TemporaryDirectory() as empty:
+            back = os.getcwd()
+            os.chdir(empty)
+            try:
+                yield ""
+            finally:
+                os.chdir(back)
+        return
+    found = [name for name in STRAY_OPTION_FILES if Path(name).is_file()]
+    yield (f"; read {', '.join('./' + f for f in found)} from the working directory {os.getcwd()} "
+           "(Bonmin reads it whatever the driver sets: its options apply)") if found else ""
 
 
 def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30.0,
@@ -124,7 +153,6 @@ def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
     if warm_start is not None:
         assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
     nl, names = _import_nl(model)
-    solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
     label = CASADI_LABELS[method]
     version, iface = _solver_name(method), _interface()
 
@@ -132,15 +160,21 @@ def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
             objective: float | None = None, value: float | None = None,
             controls: NDArray[np.float64] | None = None) -> MethodResult:
         return MethodResult(label, termination, solution, objective, value, False,
-                            time.perf_counter() - t0, None, version, message, controls, iface)
+                            time.perf_counter() - t0, None, version, message + stray, controls, iface)
+
+    stray = ""
 
     try:
-        value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
-                                                  "lbg": nl.g_lb, "ubg": nl.g_ub})
+        with away_from_option_files() as stray:
+            solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
+            value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
+                                                      "lbg": nl.g_lb, "ubg": nl.g_ub})
     except RuntimeError as exc:
         text = str(exc).strip()
         return row(TerminationCondition.ERROR, SolutionStatus.NONE,
                    f"solver error: {text.splitlines()[-1] if text else repr(exc)}")
+    if method == "ipopt":
+        stray = ""  # Ipopt itself is told not to read ./ipopt.opt
     termination = termination_from(IPOPT_TERMINATION if method == "ipopt" else BONMIN_TERMINATION, word)
     by_name = dict(zip(names, xs, strict=False))
     try:

@@ -15,6 +15,7 @@ Gurobi's global bound and is marked certified (and refuted by
 from __future__ import annotations
 
 import math
+import os
 import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING
@@ -24,7 +25,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..status import GUROBI_TERMINATION, SolutionStatus, TerminationCondition, termination_from
-from .deadline import run_bounded
+from .deadline import SolverFailure, call_with_deadline, run_bounded
 from .results import MethodResult, collocated_row, recheck, skipped
 
 if TYPE_CHECKING:
@@ -71,20 +72,47 @@ def _size(window: Window) -> tuple[int, int]:
 
 
 def gurobi_skip_reason(window: Window) -> str | None:
-    """Why Gurobi cannot run on ``window`` here (not installed; too large for the pip licence), or
-    None. A full licence is recognised by the environment variable ``GRB_LICENSE_FILE``."""
-    import os
-
+    """Why Gurobi cannot run on ``window`` here (not installed; too large for the pip licence; the
+    licence ``GRB_LICENSE_FILE`` names missing or refused: :func:`licence_problem`), or None. A
+    full licence is recognised by the environment variable ``GRB_LICENSE_FILE``."""
     if not gurobi_available():
         return "Gurobi is not installed: pip install gurobipy (12 or later)"
-    if os.environ.get("GRB_LICENSE_FILE"):
-        return None
+    licence = os.environ.get("GRB_LICENSE_FILE")
+    if licence:
+        return licence_problem(licence)
     n_var, n_con = _size(window)
     if n_var > SIZE_LIMITED_VARIABLES or n_con > SIZE_LIMITED_CONSTRAINTS:
         return (f"skipped: the window's model has {n_var} variables and {n_con} constraints; the "
                 f"pip licence of Gurobi allows {SIZE_LIMITED_VARIABLES} and "
                 f"{SIZE_LIMITED_CONSTRAINTS} with nonlinear constraints (set GRB_LICENSE_FILE for a "
                 "full licence)")
+    return None
+
+
+#: How long opening a Gurobi environment with the licence may take (a token server answers).
+LICENCE_CHECK_S = 30.0
+
+
+def _open_environment() -> None:
+    import gurobipy
+
+    env = gurobipy.Env(empty=True)
+    env.setParam("OutputFlag", 0)
+    env.start()
+    env.dispose()
+
+
+def licence_problem(path: str) -> str | None:
+    """Why the licence that ``GRB_LICENSE_FILE`` names cannot run Gurobi (None: it can): no such
+    file, or Gurobi refuses it (expired, another machine's, not a licence) — checked by opening
+    an environment in a child process, before any model is built."""
+    what = f"skipped: GRB_LICENSE_FILE = {path!r}"
+    fallback = "; unset it to run under the pip package's size-limited licence"
+    if not os.path.isfile(path) or not os.access(path, os.R_OK):
+        return f"{what}: no such readable file{fallback}"
+    kind, payload = call_with_deadline(_open_environment, LICENCE_CHECK_S)
+    if kind == "raised" and isinstance(payload, SolverFailure):
+        return f"{what}: Gurobi refuses it ({payload.reason}){fallback}"
     return None
 
 

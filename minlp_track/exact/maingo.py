@@ -62,7 +62,7 @@ from numpy.typing import NDArray
 from ..errors import SolverMissingError
 from ..status import MAINGO_TERMINATION, SolutionStatus, TerminationCondition, termination_from
 from .deadline import run_bounded
-from .results import MethodResult, collocated_row, recheck
+from .results import MethodResult, collocated_row, recheck, skipped
 
 if TYPE_CHECKING:
     from ..window import Window
@@ -495,6 +495,21 @@ def _name(tight: bool, covariance: str, reduced: bool = True) -> str:
     return f"MAiNGO ({form} MINLP, {covariance} update{', reduced space' if reduced else ''})"
 
 
+def maingo_skip_reason(window: Window) -> str | None:
+    """Why MAiNGO cannot take ``window`` (None: it can). MAiNGO needs a finite box for every
+    variable, and under the Kalman-Bucy rule the collocation's states and derivatives (``Sig``,
+    ``dSig``) have none that is valid by construction; the exact formulations' own limits
+    (:func:`~minlp_track.exact.formulations.pyomo_literal.unsupported_reason`) come first."""
+    from .formulations.pyomo_literal import unsupported_reason
+
+    reason = unsupported_reason(window)
+    if reason is None and window.continuous:
+        reason = ("MAiNGO needs a finite box for every variable, and the Kalman-Bucy rule's collocation "
+                  "variables (Sig, dSig) have none valid by construction: MAiNGO takes windows of the "
+                  "discrete rule only")
+    return reason
+
+
 def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str, Any] | None = None,
                  warm_start: NDArray[np.float64] | None = None, tight: bool = True,
                  node_limit: int | None = None, covariance: str = "explicit", reduced: bool = True,
@@ -510,13 +525,17 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
     are MAiNGO options over :data:`DEFAULT_MAINGO_SETTINGS`; ``node_limit`` sets
     ``BAB_maxIterations`` (nodes processed; MAiNGO's ``BAB_maxNodes`` limits the nodes held in
     memory). ``time_limit_s`` covers building, translating and solving; the call runs in
-    a child process killed after :func:`~minlp_track.exact.deadline.hard_limit_s`.
+    a child process killed after :func:`~minlp_track.exact.deadline.hard_limit_s`. A window
+    MAiNGO cannot take (:func:`maingo_skip_reason`) returns a ``skipped`` row with the reason.
     """
     require_maingo()
     if settings is not None:
         check_maingo_settings(settings)
     if node_limit is not None and node_limit < 1:
         raise ValueError(f"node_limit: {node_limit!r}, must be at least 1")
+    reason = maingo_skip_reason(window)
+    if reason is not None:
+        return skipped(_name(tight, covariance, reduced), reason, maingo_version())
 
     def killed(wall_s: float, hard_s: float) -> MethodResult:
         return MethodResult(_name(tight, covariance, reduced), TerminationCondition.TIME_LIMIT,
