@@ -364,17 +364,24 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
 
 def _certifier_rows(window: Window, time_limit_s: float, start: np.ndarray | None,
                     solvers: tuple[str, ...]) -> list[tuple[str, Any]]:
-    """``(name, MethodResult)`` of each of ``solvers`` on ``window``."""
+    """``(name, MethodResult)`` of each of ``solvers`` on ``window``; a solver that fails is its
+    ``error`` row (:func:`~minlp_track.exact.results.row_or_failure`), never the end of the export."""
+    from functools import partial
+
+    from .exact.results import row_or_failure
+
     out: list[tuple[str, Any]] = []
     for c in solvers:
         if c == "scip":
             from .exact.scip import solve_scip
 
-            out.append((c, solve_scip(window, time_limit_s, warm_start=start)))
+            out.append((c, row_or_failure("SCIP (tightened MINLP)", "SCIP",
+                                          partial(solve_scip, window, time_limit_s, warm_start=start))))
         else:
             from .exact.maingo import solve_maingo
 
-            out.append((c, solve_maingo(window, time_limit_s, warm_start=start)))
+            out.append((c, row_or_failure("MAiNGO (tightened MINLP)", "MAiNGO",
+                                          partial(solve_maingo, window, time_limit_s, warm_start=start))))
     return out
 
 
