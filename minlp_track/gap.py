@@ -255,13 +255,15 @@ def global_solver_row(name: str, window: Window, time_limit_s: float, start: np.
                       settings: Any = None, beat: Callable[[float], None] | None = None) -> MethodResult:
     """Global solver ``name``'s row for ``window``: its answer, a ``skipped`` row where the exact
     formulations do not take the window, or the ``error`` (``interrupted``) row of a solver that
-    failed (:func:`~minlp_track.exact.results.row_or_failure`): never an exception."""
+    failed (:func:`~minlp_track.exact.results.row_or_failure`): never an exception (an interrupt
+    is an ``interrupted`` row: :func:`run_gap` then stops and reports)."""
     label = GLOBAL_SOLVERS[name]
     reason = _skip_reason(name, window)
     if reason is not None:
         return skipped(f"{label} (tightened MINLP)", reason, label)
     call = _global_solver_call(name, window, time_limit_s, start, settings, beat or (lambda _: None))
-    return row_or_failure(f"{label} (tightened MINLP)", label, call, settings_text(settings))
+    return row_or_failure(f"{label} (tightened MINLP)", label, call, settings_text(settings),
+                          interrupt_row=True)
 
 
 def _stopped(rows: list[MethodResult]) -> bool:
@@ -304,7 +306,8 @@ def _casadi_rows(window: Window, time_limit_s: float, say: Callable[[str], None]
             say(f"  {m}: {t:.0f} s of {lim:g} s")
 
         rows.append(row_or_failure(CASADI_LABELS[method], "CasADi",
-                                   partial(solve_casadi, window, method, limit, heartbeat=beat)))
+                                   partial(solve_casadi, window, method, limit, heartbeat=beat),
+                                   interrupt_row=True))
     return rows
 
 

@@ -185,7 +185,10 @@ def test_row_or_failure_turns_an_exception_or_an_interrupt_into_a_row():
 
     assert row_or_failure("X", "x", boom).termination is TerminationCondition.ERROR
     assert "no licence" in row_or_failure("X", "x", boom).message
-    assert row_or_failure("X", "x", interrupted).termination is TerminationCondition.INTERRUPTED
+    stopped = row_or_failure("X", "x", interrupted, interrupt_row=True)
+    assert stopped.termination is TerminationCondition.INTERRUPTED
+    with pytest.raises(KeyboardInterrupt):  # where the caller would go on (export): the interrupt goes up
+        row_or_failure("X", "x", interrupted)
 
 
 def test_in_process_a_failure_is_a_solver_failure_too(monkeypatch):

@@ -139,16 +139,19 @@ def interrupted_row(name: str, solver: str, wall_s: float) -> MethodResult:
                                               "stopped); no plan, no bound")
 
 
-def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult],
-                   context: str = "") -> MethodResult:
-    """``call()``'s row — or, when it raises, :func:`failed_row` for an error and
-    :func:`interrupted_row` for an interrupt (Ctrl-C, or a signal the command line turns into
-    one): the one place where a solver failure becomes a report row, so that a failing solver
-    never ends a report (``minlp-track gap``, ``export``)."""
+def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], context: str = "",
+                   interrupt_row: bool = False) -> MethodResult:
+    """``call()``'s row — or, when it raises, :func:`failed_row`: the one place where a solver
+    failure becomes a report row, so that a failing solver never ends a report (``minlp-track
+    gap``, ``export``). With ``interrupt_row`` an interrupt (Ctrl-C, or a signal the command line
+    turns into one) becomes :func:`interrupted_row` too (the caller then stops and reports);
+    otherwise it goes on up."""
     t0 = time.perf_counter()
     try:
         return call()
     except KeyboardInterrupt:
+        if not interrupt_row:
+            raise
         return interrupted_row(name, solver, time.perf_counter() - t0)
     except Exception as exc:  # any failure of a solver is reported, never raised
         return failed_row(name, solver, exc, time.perf_counter() - t0, context)
