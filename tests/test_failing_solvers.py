@@ -383,3 +383,15 @@ def test_stray_option_files_in_the_working_directory_are_ignored_or_named(in_chi
         assert "bonmin.opt" not in bonmin.message
     else:  # read (nothing can stop it in-process): named in the row
         assert "./bonmin.opt" in bonmin.message and str(tmp_path) in bonmin.message
+
+
+def test_a_certifier_that_fails_is_a_row_of_the_export_not_its_end(tiny, tmp_path, monkeypatch):
+    from minlp_track.export import _certifier_rows, export_window
+
+    monkeypatch.setattr(scip_driver, "_solve_scip_here", _segfault)
+    [(name, row)] = _certifier_rows(tiny, 2.0, None, ("scip",))
+    assert name == "scip" and row.termination is TerminationCondition.ERROR
+    assert "killed by signal SIGSEGV" in row.message and not row.bound_certified
+    table = export_window(tiny, "t1", tmp_path, time_limit_s=2.0, solvers=("scip",))
+    assert table["dual_scip"] == "" and table["dual_bnb"] != "" and table["primal"] != ""
+    assert (tmp_path / "t1.nl").exists() and (tmp_path / "t1.meta.json").exists()
