@@ -44,8 +44,10 @@ HARD_LIMIT_SLACK_REL = 0.1
 INTERRUPT_ECHO_S = 0.5
 #: ... and how long it then waits for the child's interrupted answer before it kills the child.
 INTERRUPT_GRACE_S = 3.0
-#: Seconds between two calls of a heartbeat while the child works.
+#: Seconds between two calls of a heartbeat while the child works ...
 HEARTBEAT_S = 10.0
+#: ... and the longest single wait for its answer (an interrupt is raised between two waits).
+POLL_S = 0.25
 #: How much of the child's captured stderr is read back (its tail), and quoted in a failure.
 STDERR_TAIL_BYTES = 65536
 QUOTE_LINES, QUOTE_CHARS = 3, 400
@@ -158,11 +160,20 @@ def _watch(receive: Any, proc: Any, wall_limit_s: float,
         return answer
 
 
+def _answered(receive: Any, wait_s: float) -> bool:
+    """Whether the child answers within ``wait_s`` (waited in slices, as :func:`_wait`)."""
+    end = time.perf_counter() + wait_s
+    while not receive.poll(max(0.0, min(POLL_S, end - time.perf_counter()))):
+        if time.perf_counter() >= end:
+            return False
+    return True
+
+
 def _interrupted_answer(receive: Any, proc: Any) -> tuple[str, Any] | None:
-    if not receive.poll(INTERRUPT_ECHO_S):  # the terminal's Ctrl-C did not reach the child
+    if not _answered(receive, INTERRUPT_ECHO_S):  # the terminal's Ctrl-C did not reach the child
         with contextlib.suppress(ProcessLookupError):
             os.kill(proc.pid, signal.SIGINT)
-        if not receive.poll(INTERRUPT_GRACE_S):
+        if not _answered(receive, INTERRUPT_GRACE_S):
             return None
     kind, payload = _recv(receive, proc)
     return None if isinstance(payload, _Died) else (kind, payload)
@@ -211,15 +222,22 @@ def run_bounded(fn: Callable[..., R], time_limit_s: float, killed: Callable[[flo
 
 def _wait(receive: Any, proc: Any, wall_limit_s: float,
           heartbeat: Callable[[float], None] | None) -> tuple[str, Any]:
+    """Wait in slices of :data:`POLL_S`: a stop signal whose handler raises at the next Python
+    call (:mod:`minlp_track.signals`) is then raised within a slice, not after a whole wait."""
     t0 = time.perf_counter()
+    beat = t0
     while True:
-        left = wall_limit_s - (time.perf_counter() - t0)
+        now = time.perf_counter()
+        left = wall_limit_s - (now - t0)
         if left <= 0:
             return "killed", None
-        if receive.poll(min(left, HEARTBEAT_S)):
+        if receive.poll(min(left, POLL_S, max(0.0, beat + HEARTBEAT_S - now))):
             return _recv(receive, proc)
-        if heartbeat is not None and time.perf_counter() - t0 < wall_limit_s:
-            heartbeat(time.perf_counter() - t0)
+        now = time.perf_counter()
+        if now - beat >= HEARTBEAT_S:
+            beat = now
+            if heartbeat is not None and now - t0 < wall_limit_s:
+                heartbeat(now - t0)
 
 
 class _Died(SolverFailure):
