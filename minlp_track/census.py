@@ -56,6 +56,7 @@ from .experiment import spawn_run_seeds
 from .fileio import atomic_path, remove_stale_temporaries
 from .planners import PLANNER_NAMES, make_planner
 from .planning import PlanResult
+from .results_files import check_layout, file_scenario_and_spec
 from .scenario import Scenario, scenario_from_dict
 
 #: Attributes every census file carries.
@@ -347,10 +348,23 @@ def _save(ds: Any, path: Path) -> None:
 
 
 def open_census(path: str | Path) -> Any:
-    """A census file, loaded; a ValueError naming the file if it is none."""
+    """A census file, loaded; a ValueError naming the file if it is none, or if it carries the
+    census's attributes but not the layout its spec and scenario give
+    (:func:`~minlp_track.results_files.check_layout`: a variable missing, a dimension cut, ...)."""
+    p = Path(path)
+    ds = _load_census(p)
+    scenario, spec = file_scenario_and_spec(ds, p, "a census file", "census_spec", census_spec_from_json)
+    check_layout(ds, p, "a census file", lambda: _sizes(scenario, spec),
+                 lambda: _empty_dataset(scenario, ds.attrs["scenario_toml"], spec))
+    for name in ("error", "termination", "window_json"):
+        ds[name] = ds[name].astype(object)
+    return ds
+
+
+def _load_census(p: Path) -> Any:
+    """The NetCDF file at ``p``, loaded, if it carries the census's attributes (else a ValueError)."""
     import xarray as xr
 
-    p = Path(path)
     try:
         with xr.open_dataset(p, engine="scipy") as src:
             ds = src.load()
@@ -362,15 +376,22 @@ def open_census(path: str | Path) -> Any:
     if missing:
         raise ValueError(f"{p}: a NetCDF file, but not one of minlp-track census (no "
                          f"{', '.join(missing)} attribute)")
-    for name in ("error", "termination", "window_json"):
-        ds[name] = ds[name].astype(object)
     return ds
 
 
+def _sizes(scenario: Scenario, spec: CensusSpec) -> dict[str, int]:
+    """The dimensions of :func:`_empty_dataset` for ``spec`` (cheap: no arrays are made)."""
+    slots = max(spec.uav_counts)
+    return {"horizon": len(spec.horizons), "uavs": len(spec.uav_counts), "run": spec.runs,
+            "step": len(spec.sampled_steps), "owner": slots, "planner": len(spec.planners),
+            "slot": slots, "h": max(spec.horizons), "control": 2}
+
+
 def is_census_file(path: str | Path) -> bool:
-    """Whether ``path`` is a NetCDF file with the census's attributes (else: not, or unreadable)."""
+    """Whether ``path`` is a NetCDF file with the census's attributes (else: not, or unreadable);
+    whether it is a whole one, :func:`open_census` says."""
     try:
-        open_census(path)
+        _load_census(Path(path))
     except ValueError:
         return False
     return True

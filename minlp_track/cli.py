@@ -634,17 +634,21 @@ def cmd_census(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from .census import is_census_file
-    from .experiment import check_results_file
+    from .census import is_census_file, open_census
+    from .experiment import check_results_file, is_results_file
     from .plots import save_experiment_figures
 
     src = _input_file(args.results, "results")
     census = is_census_file(src)
-    if not census:
-        try:
-            check_results_file(src)
-        except ValueError as exc:
-            raise CliError(f"{exc} (nor a census file)") from None
+    try:  # the whole file is checked (its layout) before any figure is drawn
+        ds = open_census(src) if census else check_results_file(src)
+    except ValueError as exc:
+        raise CliError(str(exc) if census or is_results_file(src) else f"{exc} (nor a census file)") from None
+    if not (ds["done"].values == 1).any():
+        failed = int((ds["error"].values.astype(str) != "").sum())
+        what = "window" if census else "run"
+        raise CliError(f"{src}: no finished {what} yet ({failed} failed): nothing to plot (the "
+                       f"{'census' if census else 'experiment'} command that wrote it resumes it)")
     out = _make_output_dir(_output_dir(args.out, "--out"), "--out")
     if census:
         from .census_plots import save_census_figures

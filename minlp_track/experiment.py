@@ -41,6 +41,7 @@ from .dist import dask_client
 from .fileio import atomic_path, remove_stale_temporaries
 from .metrics import gospa, ospa
 from .planners import PLANNER_NAMES, make_planner
+from .results_files import check_layout, file_scenario_and_spec
 from .scenario import Scenario, scenario_from_dict
 from .status import SolutionStatus
 
@@ -213,7 +214,19 @@ RESULTS_ATTRS = ("spec", "scenario_toml")
 
 
 def _open_results(path: Path) -> Any:
-    """An experiment's results file, loaded; a ValueError naming the file if it is none."""
+    """An experiment's results file, loaded; a ValueError naming the file if it is none, or if it
+    carries the experiment's attributes but not the layout its spec and scenario give
+    (:func:`~minlp_track.results_files.check_layout`: a variable missing, a dimension cut, ...)."""
+    ds = _load_results(path)
+    scenario, spec = file_scenario_and_spec(ds, path, "an experiment results file", "spec", spec_from_json)
+    check_layout(ds, path, "an experiment results file", lambda: _sizes(scenario, spec),
+                 lambda: _empty_dataset(scenario, ds.attrs["scenario_toml"], spec))
+    return ds
+
+
+def _load_results(path: Path) -> Any:
+    """The NetCDF file at ``path``, loaded, if it carries the experiment's attributes (else a
+    ValueError); a file written before GOSPA was recorded gets a NaN ``gospa_m``."""
     import xarray as xr
 
     try:
@@ -232,14 +245,31 @@ def _open_results(path: Path) -> Any:
     return ds
 
 
+def _sizes(scenario: Scenario, spec: ExperimentSpec) -> dict[str, int]:
+    """The dimensions of :func:`_empty_dataset` for ``spec`` (cheap: no arrays are made)."""
+    return {"uavs": len(spec.uav_counts), "run": spec.runs, "target": len(scenario.targets),
+            "step": spec.steps + 1, "uav": max(spec.uav_counts), "xy": 2, "xy2": 2}
+
+
 def xr_like_nan(template: Any) -> Any:
     """A NaN-filled variable of ``template``'s dims and shape."""
     return template.copy(data=np.full(template.shape, np.nan))
 
 
-def check_results_file(path: str | Path) -> None:
-    """Raise a ValueError naming ``path`` unless it is an experiment's results file."""
-    _open_results(Path(path))
+def check_results_file(path: str | Path) -> Any:
+    """The experiment's results file at ``path``, loaded; a ValueError naming ``path`` unless it is
+    one, whole: the layout its spec and scenario give (:mod:`minlp_track.results_files`)."""
+    return _open_results(Path(path))
+
+
+def is_results_file(path: str | Path) -> bool:
+    """Whether ``path`` is a NetCDF file with the experiment's attributes (else: not, or
+    unreadable); whether it is a whole one, :func:`check_results_file` says."""
+    try:
+        _load_results(Path(path))
+    except ValueError:
+        return False
+    return True
 
 
 def run_experiment(
