@@ -1,12 +1,15 @@
 """Export windows as standard MINLP files (``.nl``, ``.gms``) with a table of best known bounds.
 
 So that any MINLP solver (BARON, Couenne, SCIP, Octeract, …) can be run on exactly our
-problems: each instance is the literal model of :mod:`minlp_track.exact.formulations.pyomo_literal`,
-written by Pyomo with symbolic names (equation numbers in the constraint names), beside the
-window's JSON. ``bounds.csv`` lists, MINLPLib-style, the best known primal value (a plan
+problems: each instance is the literal model of :mod:`minlp_track.exact.formulations.pyomo_literal`
+of the window's relaxation (:func:`exported_relaxation`, saved beside it), written by Pyomo with
+the names (equation numbers in the constraint names) in ``.row``/``.col`` files, beside the
+stricter window's JSON. ``bounds.csv`` lists, MINLPLib-style, the best known primal value (a plan
 re-checked by the evaluator) and the best known certified dual bound, each with its source;
-``instances.solu`` sums it up in MINLPLib's form, and beside each instance its primal point and
-its metadata (who gave each bound, with which settings, in what time) are kept.
+``instances.solu`` sums it up in MINLPLib's form, and beside each instance its primal point (the
+controls, and the full point of every ``.nl`` column, ``NAME.sol``, which SCIP's ``checkSol``
+accepts on the ``.nl`` alone) and its metadata (who gave each bound, with which settings, in what
+time, on which model) are kept.
 """
 
 from __future__ import annotations

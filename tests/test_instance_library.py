@@ -13,12 +13,16 @@ import pytest
 
 from minlp_track.exact.results import bound_contradicts
 from minlp_track.export import (
+    BOUND_MODELS,
     CERTIFIERS,
     META_SUFFIX,
     OPT_GAP,
     PLAN_SUFFIX,
+    RELAXATION_SUFFIX,
+    SOL_SUFFIX,
     SOLU,
     TABLE,
+    WINDOW_SUFFIX,
     export_window,
     exported_relaxation,
     solu_text,
@@ -39,13 +43,85 @@ ROWS = _rows(LIBRARY)
 
 @pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
 def test_every_recorded_primal_is_a_point_the_evaluator_accepts(row):
+    """On the relaxation's window (the problem the ``.nl`` is); whether it also satisfies the
+    stricter ``.window.json`` is recorded, and true."""
     name = row["instance"]
-    window = exported_relaxation(load_window(LIBRARY / f"{name}.window.json"))
+    stricter = load_window(LIBRARY / f"{name}{WINDOW_SUFFIX}")
+    window = load_window(LIBRARY / f"{name}{RELAXATION_SUFFIX}")
+    assert window.to_dict() == exported_relaxation(stricter).to_dict()
     point = json.loads((LIBRARY / f"{name}{PLAN_SUFFIX}").read_text(encoding="utf-8"))
     ev = evaluate(window, np.array(point["controls"]))
     assert bool(ev.feasible[0]), f"{name}: the recorded primal point violates {ev.violations}"
     assert float(ev.objective[0]) == pytest.approx(float(row["primal"]), rel=1e-9)
     assert point["objective"] == pytest.approx(float(row["primal"]), rel=1e-9)
+    strict = evaluate(stricter, np.array(point["controls"]))
+    assert point["feasible_in_window_json"] == bool(strict.feasible[0]), strict.violations
+
+
+def _solu(name: str) -> float:
+    for line in (LIBRARY / SOLU).read_text(encoding="utf-8").splitlines():
+        parts = line.split()
+        if len(parts) == 3 and parts[0] in ("=opt=", "=best=") and parts[1] == name:
+            return float(parts[2])
+    raise AssertionError(f"{name}: no primal in {SOLU}")
+
+
+def _scip_model(name: str):
+    pyscipopt = pytest.importorskip("pyscipopt")
+    m = pyscipopt.Model()
+    m.hideOutput()
+    m.readProblem(str(LIBRARY / f"{name}.nl"))  # SCIP's own reader (it reads the .col/.row names)
+    return m
+
+
+@pytest.mark.solver
+@pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
+def test_scip_reading_the_nl_accepts_the_full_primal_point_with_the_solu_objective(row):
+    """``NAME.sol`` has every column of ``NAME.nl`` in ``.col`` order, and SCIP's checkSol (all
+    rows, bounds, integrality) accepts it with the ``.solu`` objective on SCIP's objective column
+    (the one column SCIP adds: the ``.nl`` objective is nonlinear) — and refuses it 0.1 % lower."""
+    name = row["instance"]
+    columns = (LIBRARY / f"{name}.col").read_text(encoding="utf-8").split()
+    text = (LIBRARY / f"{name}{SOL_SUFFIX}").read_text(encoding="utf-8")
+    lines = [line.split() for line in text.splitlines()]
+    assert [n for n, _ in lines] == columns
+    m = _scip_model(name)
+    extra = [v for v in m.getVars() if v.name not in set(columns)]
+    assert len(extra) == 1 and len(m.getVars()) == len(columns) + 1
+    objective = _solu(name)
+    sol = m.readSolFile(str(LIBRARY / f"{name}{SOL_SUFFIX}"))
+    checks = {"completely": True, "checkbounds": True, "checkintegrality": True, "checklprows": True,
+              "original": True}
+    m.setSolVal(sol, extra[0], objective)
+    assert m.checkSol(sol, **checks)
+    m.setSolVal(sol, extra[0], objective * (1 - 1e-3))
+    assert not m.checkSol(sol, **checks)
+
+
+@pytest.mark.solver
+@pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
+def test_the_nl_has_no_more_equalities_than_continuous_columns(row):
+    """Read by SCIP: with the controls fixed the continuous part is square or underdetermined."""
+    m = _scip_model(row["instance"])
+    controls = 2 * int(row["uavs"]) * int(row["horizon_steps"])
+    cont = sum(v.vtype() == "CONTINUOUS" for v in m.getVars()) - controls - 1  # SCIP's objective column
+    eq = sum(m.getLhs(c) == m.getRhs(c) for c in m.getConss())
+    assert 0 < eq <= cont, (cont, eq)
+
+
+@pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
+def test_the_files_are_plain(row):
+    """No comments in the ``.nl`` (CasADi's reader stops at them; names are in ``.row``/``.col``),
+    which CasADi reads whole; the ``.gms`` ends with its SOLVE statement (no reporting code)."""
+    name = row["instance"]
+    nl = (LIBRARY / f"{name}.nl").read_text(encoding="utf-8")
+    assert "#" not in nl
+    gms = (LIBRARY / f"{name}.gms").read_text(encoding="utf-8").rstrip().splitlines()
+    assert gms[-1].upper().startswith("SOLVE ") and sum(line.upper().startswith("SOLVE") for line in gms) == 1
+    casadi = pytest.importorskip("casadi")
+    builder = casadi.NlpBuilder()
+    builder.import_nl(str(LIBRARY / f"{name}.nl"), {"verbose": False})
+    assert len(builder.x) == int(row["variables"]) and len(builder.g) == int(row["constraints"])
 
 
 @pytest.mark.parametrize("row", ROWS, ids=[r["instance"] for r in ROWS])
@@ -70,6 +146,8 @@ def test_the_solu_summary_and_the_metadata_agree_with_the_table():
         assert set(meta.get("duals", {})) == recorded
         for c in recorded:
             assert meta["duals"][c]["value"] == row[f"dual_{c}"] and meta["duals"][c]["date"]
+            assert meta["duals"][c]["model"] == BOUND_MODELS[c]  # which model the bound was computed on
+        assert meta["dual"]["model"] in BOUND_MODELS.values()
 
 
 def test_solu_lines_follow_minlplib():
