@@ -23,6 +23,7 @@ from typing import Any
 import pytest
 
 from minlp_track.cli import main
+from minlp_track.errors import SolverMissingError
 from minlp_track.exact import deadline, options
 from minlp_track.exact import scip as scip_driver
 from minlp_track.exact.deadline import SolverFailure, call_with_deadline, quoted_errors
@@ -189,6 +190,12 @@ def test_row_or_failure_turns_an_exception_or_an_interrupt_into_a_row():
     assert stopped.termination is TerminationCondition.INTERRUPTED
     with pytest.raises(KeyboardInterrupt):  # where the caller would go on (export): the interrupt goes up
         row_or_failure("X", "x", interrupted)
+
+    def missing() -> Any:
+        raise SolverMissingError("X is not available: pip install x")
+
+    with pytest.raises(SolverMissingError):  # not a failure of a run: the one-line install hint
+        row_or_failure("X", "x", missing)
 
 
 def test_in_process_a_failure_is_a_solver_failure_too(monkeypatch):

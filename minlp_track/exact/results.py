@@ -145,7 +145,11 @@ def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], con
     failure becomes a report row, so that a failing solver never ends a report (``minlp-track
     gap``, ``export``). With ``interrupt_row`` an interrupt (Ctrl-C, or a signal the command line
     turns into one) becomes :func:`interrupted_row` too (the caller then stops and reports);
-    otherwise it goes on up."""
+    otherwise it goes on up. A solver that is not installed
+    (:class:`~minlp_track.errors.SolverMissingError`) is no failure of a run: it goes on up, for
+    the caller's one-line error with the install hint."""
+    from ..errors import SolverMissingError
+
     t0 = time.perf_counter()
     try:
         return call()
@@ -153,6 +157,8 @@ def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], con
         if not interrupt_row:
             raise
         return interrupted_row(name, solver, time.perf_counter() - t0)
+    except SolverMissingError:
+        raise
     except Exception as exc:  # any failure of a solver is reported, never raised
         return failed_row(name, solver, exc, time.perf_counter() - t0, context)
 
