@@ -174,7 +174,7 @@ def _write_table(stage: Path, rows: list[dict[str, str]]) -> None:
 WINDOW_SUFFIX, RELAXATION_SUFFIX, SOL_SUFFIX = ".window.json", ".relaxation.window.json", ".sol"
 INSTANCE_FILES = (".nl", ".row", ".col", ".gms", WINDOW_SUFFIX, RELAXATION_SUFFIX, ".plan.json", SOL_SUFFIX,
                   ".meta.json")
-_COMMIT_PREFIX = ".commit-"
+_COMMIT_PREFIX, _STAGE_PREFIX = ".commit-", ".partial-"
 
 
 def _commit(stage: Path, out: Path, name: str) -> None:
@@ -197,11 +197,12 @@ def _commit(stage: Path, out: Path, name: str) -> None:
 
 @contextlib.contextmanager
 def _staging(out: Path) -> Iterator[Path]:
-    """A new temporary folder in ``out`` (``.partial-…``), removed with what is left in it."""
+    """A new temporary folder in ``out`` (``.partial-PID-…``), removed with what is left in it (by
+    :func:`finish_interrupted_exports` if process PID was killed first)."""
     import shutil
     import tempfile
 
-    stage = Path(tempfile.mkdtemp(prefix=".partial-", dir=out))
+    stage = Path(tempfile.mkdtemp(prefix=f"{_STAGE_PREFIX}{os.getpid()}-", dir=out))
     try:
         yield stage
     finally:
@@ -221,7 +222,11 @@ _move = os.replace  # (a test replaces it to kill an export midway)
 
 def finish_interrupted_exports(out_dir: str | Path) -> list[str]:
     """Finish the moves of exports killed while they moved their files (``.commit-NAME`` folders
-    in ``out_dir``: each holds the rest of one decided export). Returns the instance names."""
+    in ``out_dir``: each holds the rest of one decided export), and remove the staging folders of
+    exports killed before (``.partial-PID-…`` of a process that no longer runs: nothing of them
+    had reached the library). Returns the names of the instances finished."""
+    import shutil
+
     out = Path(out_dir)
     done = []
     for pending in sorted(out.glob(f"{_COMMIT_PREFIX}*")):
@@ -229,7 +234,24 @@ def finish_interrupted_exports(out_dir: str | Path) -> list[str]:
             with _signals_held():
                 _move_all(pending, out)
             done.append(pending.name[len(_COMMIT_PREFIX):])
+    for stage in out.glob(f"{_STAGE_PREFIX}*-*"):
+        pid = stage.name[len(_STAGE_PREFIX):].split("-", 1)[0]
+        if stage.is_dir() and pid.isdigit() and not _running(int(pid)):
+            shutil.rmtree(stage, ignore_errors=True)
     return done
+
+
+def _running(pid: int) -> bool:
+    """Whether a process ``pid`` exists (this one does)."""
+    if pid == os.getpid() or os.name == "nt":  # (on Windows signal 0 would be CTRL_C_EVENT)
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True  # exists (another user's), or cannot tell: keep its folder
+    return True
 
 
 @contextlib.contextmanager

@@ -160,3 +160,17 @@ def test_a_signal_during_the_moves_is_raised_after_them(tiny, tmp_path, monkeypa
     monkeypatch.undo()
     _whole(tmp_path)
     assert set(_rows(tmp_path / "bounds.csv")) == {"u"}
+
+
+def test_staging_folders_of_dead_exports_are_removed_and_live_ones_kept(tmp_path):
+    import os
+
+    from minlp_track.export import finish_interrupted_exports
+
+    dead, live, other = (tmp_path / ".partial-999999999-abc", tmp_path / f".partial-{os.getpid()}-abc",
+                         tmp_path / ".partial-xyz")
+    for d in (dead, live, other):
+        d.mkdir()
+        (d / "t.nl").write_text("g3\n", encoding="utf-8")
+    assert finish_interrupted_exports(tmp_path) == []
+    assert not dead.exists() and live.is_dir() and other.is_dir()  # other: not an export's name
