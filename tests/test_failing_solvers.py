@@ -48,6 +48,21 @@ SCIP_SOLVE_TIME_FAILURES = [
 ]
 
 
+#: Cousins refused up front too: other file parameters, a folder where a file goes, a relative
+#: missing folder, a solver name in the wrong case, linear solvers Ipopt refuses (SCIP then goes on
+#: without them: the setting would be ignored in silence) or cannot load.
+SCIP_UP_FRONT_COUSINS = [
+    ("heuristics/repair/filename", f"{MISSING}/start.sol", "no such readable file"),
+    ("nlpi/ipopt/optfile", f"{MISSING}/ipopt.opt", "no such readable file"),
+    ("visual/vbcfilename", "/", "cannot write it"),
+    ("visual/vbcfilename", "no-such-subfolder/a.vbc", "does not exist"),
+    ("nlp/solver", "IPOPT", "no such NLP solver"),
+    ("nlpi/ipopt/linear_solver", "spral", "goes on without it"),
+    ("nlpi/ipopt/linear_solver", "nosuch", "goes on without it"),
+    ("nlpi/ipopt/linear_solver", "ma27", "libhsl"),
+]
+
+
 def _gap(tmp_path: Path, window: Any, *extra: str, name: str = "gap") -> tuple[int, dict[str, Any], str]:
     """``minlp-track gap`` on ``window`` (tiny limits): its code, its JSON and its stdout+stderr."""
     wfile, out = tmp_path / f"{name}.window.json", tmp_path / f"{name}.json"
@@ -76,7 +91,7 @@ def _assert_report_whole(data: dict[str, Any], out: str) -> None:
     assert "Traceback" not in out
 
 
-@pytest.mark.parametrize(("name", "value", "said"), SCIP_SOLVE_TIME_FAILURES)
+@pytest.mark.parametrize(("name", "value", "said"), SCIP_SOLVE_TIME_FAILURES + SCIP_UP_FRONT_COUSINS)
 def test_a_scip_setting_that_fails_at_solve_time_is_refused_before_any_work(name, value, said, tiny,
                                                                             tmp_path, capsys):
     settings = tmp_path / "bad.set"
@@ -87,6 +102,12 @@ def test_a_scip_setting_that_fails_at_solve_time_is_refused_before_any_work(name
     [line] = [x for x in err.splitlines() if x.startswith("minlp-track: error")]
     assert f"{name} = {value!r}" in line and said in line
     assert "running heuristic" not in err  # refused before any work
+
+
+def test_good_scip_settings_pass_the_probe_and_print_nothing(capfd):
+    options.check_scip_settings({**options.read_scip_settings(), "nlpi/ipopt/linear_solver": "mumps",
+                                 "nlp/solver": "ipopt", "visual/vbcfilename": "-"})
+    assert capfd.readouterr().err == ""
 
 
 @pytest.mark.parametrize(("name", "value", "said"), SCIP_SOLVE_TIME_FAILURES)

@@ -298,16 +298,17 @@ _TRAIL = re.compile(r"Error <-?\d+> in function call|cannot call method <SCIPfre
 _WHERE = re.compile(r"\[(?:[^\]]*/)?([^/\]]+:\d+)\]")
 
 
-def quoted_errors(text: str) -> str:
+def quoted_errors(text: str, fallback: bool = True) -> str:
     """The first :data:`QUOTE_LINES` error lines of a solver's stderr ``text`` (lines saying
     "error", and a line an error line ends by announcing with ``:``, but not SCIP's bare
-    call-stack trail; else its last lines), joined by ``" | "``."""
+    call-stack trail; else, with ``fallback``, its last lines), joined by ``" | "``."""
     lines = [_WHERE.sub(r"[\1]", " ".join(line.split())) for line in text.splitlines() if line.strip()]
     errors = [line for i, line in enumerate(lines)
               if ("error" in line.lower() or (i > 0 and lines[i - 1].endswith(":")
                                               and "error" in lines[i - 1].lower()))
               and not _TRAIL.search(line)]
-    chosen = errors[:QUOTE_LINES] if errors else lines[-QUOTE_LINES:]
+    errors = list(dict.fromkeys(errors))  # a line repeated once per attempt, quoted once
+    chosen = errors[:QUOTE_LINES] if errors else lines[-QUOTE_LINES:] if fallback else []
     quote = " | ".join(chosen)
     return quote if len(quote) <= QUOTE_CHARS else quote[: QUOTE_CHARS - 3] + "..."
 

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import functools
 import os
+import sys
+import tempfile
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from .deadline import SolverFailure, call_with_deadline, can_fork, silenced
+from .deadline import SolverFailure, call_with_deadline, can_fork, quoted_errors, silenced
 
 
 def _option_file(path: str | Path | None, packaged: str) -> list[tuple[str, int, str]]:
@@ -154,7 +156,9 @@ PROBE_TIME_LIMIT_S, PROBE_WALL_S = 2.0, 20.0
 
 def _probe_solve(settings: tuple[tuple[str, Any], ...]) -> str:
     """SCIP with ``settings`` on a two-variable nonconvex MINLP (its NLP solver, heuristics and
-    output files all start): its status, or the exception it raises."""
+    output files all start): the error lines SCIP wrote while it solved anyway (an option value
+    its NLP solver refused, and went on without), or the exception it raises (its error lines
+    left on stderr, for :func:`~minlp_track.exact.deadline.call_with_deadline` to quote)."""
     import pyscipopt
 
     m = pyscipopt.Model()
@@ -168,8 +172,22 @@ def _probe_solve(settings: tuple[tuple[str, Any], ...]) -> str:
         m.setParam(name, value)
     m.setParam("limits/time", PROBE_TIME_LIMIT_S)
     m.setParam("display/verblevel", 0)
-    m.optimize()
-    return str(m.getStatus())
+    with tempfile.TemporaryFile() as log:
+        sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(log.fileno(), 2)
+        try:
+            m.optimize()
+        except BaseException:
+            os.dup2(saved, 2)
+            log.seek(0)
+            os.write(2, log.read())
+            raise
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        log.seek(0)
+        return quoted_errors(log.read().decode("utf-8", "replace"), fallback=False)
 
 
 @functools.lru_cache(maxsize=64)
@@ -177,7 +195,9 @@ def _probe_failure(settings: tuple[tuple[str, Any], ...]) -> str | None:
     """What SCIP says when a probe solve with ``settings`` fails (None: it does not)."""
     kind, payload = call_with_deadline(_probe_solve, PROBE_WALL_S, settings)
     if kind == "raised" and isinstance(payload, SolverFailure):
-        return str(payload)
+        return f"SCIP accepts it but fails when it solves ({payload})"
+    if kind == "ok" and payload:
+        return f"SCIP accepts it but reports an error when it solves and goes on without it ({payload})"
     return None  # a probe that hangs proves nothing: the solve's row will say what happens
 
 
@@ -199,7 +219,5 @@ def probe_scip_settings(settings: dict[str, Any], source: str = "<settings>") ->
     for name, value in items:
         alone = _probe_failure(((name, value),))
         if alone is not None:
-            raise ValueError(f"{source}: {name} = {value!r}: SCIP accepts it but fails when it solves "
-                             f"({alone})")
-    raise ValueError(f"{source}: SCIP accepts these settings one by one but fails when it solves with "
-                     f"them together ({said})")
+            raise ValueError(f"{source}: {name} = {value!r}: {alone}")
+    raise ValueError(f"{source}: these settings together: {said}")
