@@ -555,9 +555,12 @@ def branch_and_bound(
         bound, so that the one-time compilation of the box bound's kernels on a fresh machine —
         tens of seconds, announced on stderr — does not eat into it; the result's ``wall_s``
         includes everything), after ``max_nodes`` branched boxes (node limit: a bound that does not
-        depend on the machine's speed), with ``max_open`` boxes open (memory limit: about 300
-        bytes a box, 1.2 GB at the default), or on Ctrl-C (interrupted); whatever it had is
-        returned.
+        depend on the machine's speed), with ``max_open`` boxes open (memory limit; the store
+        keeps 3 D + 2 numbers, 24 D + 16 bytes, for every box ever stored, D the number of
+        controls, and a branched box's row is not reused, so about two stored boxes per open one;
+        with the store's doubling and the copy it makes as it grows, measured 540 bytes an open box
+        at rest and 690 at the peak for D = 10, one UAV at H = 5: about 2.8 GB at the default), or
+        on Ctrl-C (interrupted); whatever it had is returned.
     warm_start:
         A plan ``(U, H, 2)`` to start from (kept as incumbent if the evaluator accepts it).
     batch:
