@@ -423,3 +423,15 @@ def test_a_certifier_that_fails_is_a_row_of_the_export_not_its_end(tiny, tmp_pat
     table = export_window(tiny, "t1", tmp_path, time_limit_s=2.0, solvers=("scip",))
     assert table["dual_scip"] == "" and table["dual_bnb"] != "" and table["primal"] != ""
     assert (tmp_path / "t1.nl").exists() and (tmp_path / "t1.meta.json").exists()
+
+
+def test_without_room_for_the_childs_stderr_the_call_still_runs_and_fails_as_a_row(monkeypatch):
+    import errno
+
+    def full(*args: Any, **kwargs: Any) -> Any:
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(deadline.tempfile, "TemporaryFile", full)
+    assert call_with_deadline(sum, 30.0, [1, 2]) == ("ok", 3)
+    kind, exc = call_with_deadline(_segfault, 30.0)
+    assert kind == "raised" and "SIGSEGV" in exc.reason and exc.said == ""

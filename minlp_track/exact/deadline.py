@@ -113,28 +113,8 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
             return "raised", _failure(exc, "")
     ctx = multiprocessing.get_context("fork")
     receive, send = ctx.Pipe(duplex=False)
-    parent = os.getpid()
-    with tempfile.TemporaryFile() as err:
-
-        def child() -> None:
-            global _in_child
-            _in_child = True
-            _die_with_parent(parent)
-            sys.stderr.flush()
-            os.dup2(err.fileno(), 2)  # the solver's error lines, for the parent to quote
-            sys.stderr = open(2, "w", encoding="utf-8", errors="replace", buffering=1, closefd=False)
-            try:
-                outcome: tuple[str, Any] = ("ok", fn(*args, **kwargs))
-            except BaseException as exc:  # everything goes back to the parent
-                outcome = ("raised", exc)
-            signal.signal(signal.SIGINT, signal.SIG_IGN)  # an answer is on its way: keep it whole
-            sys.stderr.flush()
-            try:
-                send.send(outcome)
-            except Exception as exc:  # an unpicklable value or exception: its text at least
-                send.send(("raised", RuntimeError(f"{type(outcome[1]).__name__}: {outcome[1]} ({exc})")))
-
-        proc = ctx.Process(target=child, daemon=True)
+    with _stderr_file() as err:
+        proc = ctx.Process(target=_child, args=(fn, args, kwargs, send, os.getpid(), err), daemon=True)
         proc.start()
         send.close()
         try:
@@ -145,6 +125,42 @@ def call_with_deadline(fn: Callable[..., Any], wall_limit_s: float, *args: Any,
             proc.join()
             receive.close()
         return _with_stderr(kind, payload, _tail(err))
+
+
+@contextlib.contextmanager
+def _stderr_file() -> Iterator[IO[bytes] | None]:
+    """A temporary file for the child's stderr; None where none can be made (a full disk: the
+    child then writes to this process's stderr, and a failure quotes only the exception)."""
+    try:
+        err = tempfile.TemporaryFile()
+    except OSError:
+        yield None
+        return
+    with err:
+        yield err
+
+
+def _child(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any], send: Any, parent: int,
+           err: IO[bytes] | None) -> None:
+    """The forked child of :func:`call_with_deadline`: dies with ``parent``, writes its stderr to
+    ``err``, and sends ``fn``'s outcome back."""
+    global _in_child
+    _in_child = True
+    _die_with_parent(parent)
+    if err is not None:
+        sys.stderr.flush()
+        os.dup2(err.fileno(), 2)  # the solver's error lines, for the parent to quote
+        sys.stderr = open(2, "w", encoding="utf-8", errors="replace", buffering=1, closefd=False)
+    try:
+        outcome: tuple[str, Any] = ("ok", fn(*args, **kwargs))
+    except BaseException as exc:  # everything goes back to the parent
+        outcome = ("raised", exc)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # an answer is on its way: keep it whole
+    sys.stderr.flush()
+    try:
+        send.send(outcome)
+    except Exception as exc:  # an unpicklable value or exception: its text at least
+        send.send(("raised", RuntimeError(f"{type(outcome[1]).__name__}: {outcome[1]} ({exc})")))
 
 
 def _watch(receive: Any, proc: Any, wall_limit_s: float,
@@ -286,7 +302,9 @@ def _with_stderr(kind: str, payload: Any, captured: str) -> tuple[str, Any]:
     return kind, payload
 
 
-def _tail(err: IO[bytes]) -> str:
+def _tail(err: IO[bytes] | None) -> str:
+    if err is None:
+        return ""
     err.seek(0, os.SEEK_END)
     err.seek(max(0, err.tell() - STDERR_TAIL_BYTES))
     return err.read().decode("utf-8", "replace")
