@@ -203,3 +203,23 @@ def test_export_keeps_each_certifiers_bound_beside_the_others(tiny, tmp_path):
     assert meta["duals"]["scip"]["value"] == row["dual_scip"]
     with pytest.raises(ValueError, match="solvers"):
         export_window(w, "h", tmp_path, solvers=("baron",))
+
+
+#: Nodes within which free SCIP finds a feasible point of the H = 1 instance by itself (measured:
+#: its first solution at node 186; a node limit, so the same everywhere). Before each symmetric
+#: relation was written once it found none in 120-290 s.
+FREE_SCIP_NODES = 200
+
+
+@pytest.mark.slow
+@pytest.mark.solver
+def test_free_scip_finds_a_point_of_the_h1_instance_by_itself_and_never_says_infeasible(monkeypatch):
+    """SCIP's default settings on the ``.nl`` alone, no start point (``bench_library_scip``, which
+    measures the 60 s runs of every instance)."""
+    pytest.importorskip("pyscipopt")
+    monkeypatch.syspath_prepend(str(LIBRARY.parents[1]))  # the benchmarks package
+    from benchmarks.bench_library_scip import free_scip
+
+    r = free_scip(LIBRARY / "w_fig2-reconstruction_u1_h1_s5", time_limit_s=600.0, nodes=FREE_SCIP_NODES)
+    assert r["status"] == "nodelimit" and r["solutions"] >= 1, r
+    assert r["objective"] >= _solu("w_fig2-reconstruction_u1_h1_s5") * (1 - 1e-6)  # nothing below the optimum
