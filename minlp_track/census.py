@@ -56,7 +56,7 @@ from .experiment import spawn_run_seeds
 from .fileio import atomic_path, remove_stale_temporaries
 from .planners import PLANNER_NAMES, make_planner
 from .planning import PlanResult
-from .results_files import check_layout, file_scenario_and_spec
+from .results_files import LayoutError, check_layout, file_scenario_and_spec
 from .scenario import Scenario, scenario_from_dict
 
 #: Attributes every census file carries.
@@ -358,7 +358,25 @@ def open_census(path: str | Path) -> Any:
                  lambda: _empty_dataset(scenario, ds.attrs["scenario_toml"], spec))
     for name in ("error", "termination", "window_json"):
         ds[name] = ds[name].astype(object)
+    _check_certified_windows(ds, p)
     return ds
+
+
+def _check_certified_windows(ds: Any, p: Path) -> None:
+    """Every certified window's ``window_json`` is a JSON object (``plot`` draws the worst ones,
+    the recorder saves them to ``census.windows/``); a LayoutError naming the window if not. Only
+    parsed: a whole window check of every window would cost each resume seconds."""
+    for at in zip(*np.nonzero(ds["done"].values == 1), strict=True):
+        try:
+            window = json.loads(str(ds["window_json"].values[at]))
+        except ValueError:
+            window = None
+        if not isinstance(window, dict):
+            where = ", ".join(f"{dim} {ds[dim].values[i]}"
+                              for dim, i in zip(ds["done"].dims, at, strict=True))
+            raise LayoutError(f"{p}: a census file whose certified window ({where}) has no window JSON "
+                              "in window_json (a damaged or edited file: it can be neither resumed nor "
+                              "plotted)")
 
 
 def _load_census(p: Path) -> Any:

@@ -80,6 +80,14 @@ def _flag_two(v: Any) -> Any:
     return out
 
 
+def _first_done_text(text: str) -> Callable[[Any], Any]:
+    def make(v: Any) -> Any:
+        out = v.copy()
+        out.values[0, 0, 0, 0, 0] = text  # the first window of the tiny census: certified
+        return out
+    return make
+
+
 #: (id, kind, damage, what the one line must say). Both kinds share most damages.
 COMMON = [
     ("one run kept: isel(run=0)", lambda ds: ds.isel(run=0), "it has no dimension 'run'"),
@@ -129,6 +137,12 @@ BAD = [
      "census_spec attribute is not a spec"),
     ("census: spec without a planner", "census", _spec("census_spec", planner="nosuch"),
      "census_spec attribute is not a spec"),
+    ("census: a certified window's JSON emptied", "census", _var("window_json", _first_done_text("")),
+     "certified window (horizon 1, uavs 1, run 0, step 0, owner 0) has no window JSON"),
+    ("census: a certified window's JSON cut", "census", _var("window_json", _first_done_text('{"format"')),
+     "has no window JSON"),
+    ("census: a certified window's JSON a list", "census", _var("window_json", _first_done_text("[1]")),
+     "has no window JSON"),
 ]
 
 
