@@ -430,8 +430,13 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
     say(f"building the window: closed loop with {args.uavs} UAV(s) to step {args.step} "
         f"(seed {args.seed}) ...")
     options = LoopOptions(horizon_steps=args.horizon, integration=rule, integration_subintervals=n)
-    return window_at(sc, args.uavs, args.step, args.seed, options=options,
-                     progress=_step_progress(say, args.step))
+    win = window_at(sc, args.uavs, args.step, args.seed, options=options,
+                    progress=_step_progress(say, args.step))
+    if win.n_targets == 0:  # as load_window refuses a file without targets (window.check_plannable)
+        raise CliError(f"--step {args.step}: {win.uavs[0].name}'s picture holds no targets at step "
+                       f"{args.step} of the run (seed {args.seed}): nothing to plan (every plan's "
+                       "objective is 0)")
+    return win
 
 
 def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0) -> Callable[[int], None]:

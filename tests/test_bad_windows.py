@@ -265,3 +265,19 @@ def test_every_window_the_closed_loop_builds_reads_back(scenario):
     simulate(scenario, 3, 12, 3, make_planner("heuristic", starts=1, evaluations=20), on_window=check,
              random_starts=True)
     assert len(seen) == 36
+
+
+def test_a_loop_window_without_targets_is_refused_as_a_file_without_them(tiny, monkeypatch, capsys):
+    """gap and export on a closed-loop window (no --window) whose picture is empty: one line."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    import minlp_track.simulation as simulation
+
+    empty = replace(tiny, target_names=(), track_mean=np.zeros((0, 4)), track_cov=np.zeros((0, 4, 4)))
+    monkeypatch.setattr(simulation, "window_at", lambda *args, **kwargs: empty)
+    assert main(["gap", "--step", "7", "--no-branch-bound"]) == 2
+    err = capsys.readouterr().err
+    assert "minlp-track: error: --step 7: U1's picture holds no targets at step 7" in err
+    assert "nothing to plan" in err and "Traceback" not in err
