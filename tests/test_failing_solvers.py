@@ -263,7 +263,8 @@ def _wait_for(test: Any, polls: int = 200) -> bool:
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGHUP, signal.SIGABRT,
+                                 signal.SIGSEGV])
 def test_the_solver_process_dies_with_its_parent(sig, tmp_path):
     pid_file = tmp_path / "child.pid"
     parent = subprocess.Popen([sys.executable, "-c", PARENT, str(pid_file)])
