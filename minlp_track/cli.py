@@ -407,7 +407,7 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
     A saved window fixes its UAVs, step, horizon and scenario: options that would choose them
     are refused beside ``--window`` rather than ignored."""
     from .simulation import LoopOptions, window_at
-    from .window import load_window
+    from .window import load_window, nothing_to_plan
 
     say = say or _Progress()
     chosen = [f"--{k}" for k in ("horizon", "uavs", "step", "scenario") if getattr(args, k) is not None]
@@ -432,10 +432,10 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
     options = LoopOptions(horizon_steps=args.horizon, integration=rule, integration_subintervals=n)
     win = window_at(sc, args.uavs, args.step, args.seed, options=options,
                     progress=_step_progress(say, args.step))
-    if win.n_targets == 0:  # as load_window refuses a file without targets (window.check_plannable)
-        raise CliError(f"--step {args.step}: {win.uavs[0].name}'s picture holds no targets at step "
-                       f"{args.step} of the run (seed {args.seed}): nothing to plan (every plan's "
-                       "objective is 0)")
+    empty = nothing_to_plan(win)  # as load_window refuses such a file (window.check_plannable)
+    if empty is not None:
+        raise CliError(f"--step {args.step}: the window of {win.uavs[0].name} at step {args.step} of the "
+                       f"run (seed {args.seed}): {empty[0]} = {empty[1]!r}: {empty[2]}")
     return win
 
 

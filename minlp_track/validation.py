@@ -210,7 +210,9 @@ def between(lo: float, hi: float, unit: str, lo_open: bool = False) -> tuple[Cal
 
 
 #: The ranges of the physical quantities (the same for scenarios and windows).
-DT_S = between(0.0, 3600.0, "s", lo_open=True)
+#: A step below a millisecond is no step of a UAV's plan: at 1e-300 s the objective fell to a
+#: subnormal 1e-302 and the process noise q dt^3 / 3 to zero.
+DT_S = between(1e-3, 3600.0, "s")
 SPEED_MPS = between(0.0, 1e3, "m/s")
 SPEED_MAX_MPS = between(0.0, 1e3, "m/s", lo_open=True)
 LENGTH_M = between(0.0, 1e7, "m", lo_open=True)

@@ -81,7 +81,8 @@ from .validation import (
 )
 
 __all__ = ["INTEGRATION_RULES", "SUBINTERVALS_MAX", "WINDOW_FORMAT", "Window", "WindowFieldError",
-           "WindowFileError", "WindowUav", "check_plannable", "load_window", "window_from_dict"]
+           "WindowFileError", "WindowUav", "check_plannable", "load_window", "nothing_to_plan",
+           "window_from_dict"]
 
 WINDOW_FORMAT = "minlp-track-window/1"
 #: The integration rules of the covariances (12)–(14) (:attr:`Window.integration`).
@@ -561,11 +562,24 @@ def _check_uav_positions(top: Table, w: Window) -> None:
                                        f"outside area_m {[list(q) for q in w.area_m]}", top.source)
 
 
+def nothing_to_plan(w: Window) -> tuple[str, Any, str] | None:
+    """``(key, value, rule)`` if every plan of ``w`` has objective 0 — no targets, or an
+    importance γ (31) of 0 at every target's every predicted position (far from every mean for
+    ``sigma_m``: the exponential underflows) — else None. A gap would be 0/0 there."""
+    if w.n_targets == 0:
+        return "target_names", [], "no targets: nothing to plan (every plan's objective is 0)"
+    if not np.any(w.gamma > 0):
+        return ("importance.sigma_m", w.importance.sigma_m, "the importance is 0 at every predicted "
+                "target position (all are too far from every mean for this sigma): nothing to plan "
+                "(every plan's objective is 0)")
+    return None
+
+
 def check_plannable(w: Window, source: str = "<window>") -> None:
     """Refuse a window that is valid field by field but has nothing true to plan.
 
-    - No targets: every plan's objective is 0, so there is nothing to plan (and a gap would be
-      0/0).
+    - Nothing to plan (:func:`nothing_to_plan`): no targets, or no importance anywhere; every
+      plan's objective is 0 (and a gap would be 0/0).
     - A target whose track over the window — the straight line of its predicted positions from
       time 0 to step H — passes through a building or touches one (within
       :data:`~minlp_track.validation.TOUCH_M`): no UAV sees it inside, so every plan scores alike
@@ -585,9 +599,9 @@ def check_plannable(w: Window, source: str = "<window>") -> None:
     """
     from .geometry import segment_polygon_overlap
 
-    if w.n_targets == 0:
-        raise WindowFieldError("target_names", [], "no targets: nothing to plan (every plan's objective "
-                               "is 0)", source)
+    empty = nothing_to_plan(w)
+    if empty is not None:
+        raise WindowFieldError(*empty, source)
     start, end = w.predicted_mean[:, 0, :2], w.predicted_mean[:, -1, :2]
     for b in w.buildings:
         hits = segment_polygon_overlap(start, end, b.footprint_m, TOUCH_M)

@@ -53,7 +53,7 @@ def _second_uav(**changes: Any) -> Any:
 BAD = [
     ("nan mean", _set("track_mean", [[math.nan, 0, 0, 0]]), "track_mean", "finite"),
     ("zero sigma", _set("importance.sigma_m", 0.0), "importance.sigma_m", "must be in [0.01, 1e+07] m"),
-    ("negative dt", _set("dt_s", -1.0), "dt_s", "must be in (0, 3600] s"),
+    ("negative dt", _set("dt_s", -1.0), "dt_s", "must be in [0.001, 3600] s"),
     ("negative variance", _cov(0, 0, 0, -5.0), "track_cov[0]", "positive definite"),
     ("asymmetric covariance", _cov(0, 0, 1, 3.0), "track_cov[0]", "symmetric"),
     ("clockwise footprint", _set("buildings.0.footprint_m", [[0, 0], [0, 10], [10, 10], [10, 0]]),
@@ -118,6 +118,7 @@ BAD = [
     ("float sub-intervals", _set("integration_subintervals", 4.0), "integration_subintervals",
      "must be an integer"),
     ("infinite dt", _set("dt_s", math.inf), "dt_s", "must be finite"),
+    ("subnormal dt", _set("dt_s", 1e-300), "dt_s", "must be in [0.001, 3600] s"),
     ("nan dt", _set("dt_s", math.nan), "dt_s", "must be finite"),
     ("boolean dt", _set("dt_s", True), "dt_s", "must be a number"),
     ("string dt", _set("dt_s", "1"), "dt_s", "must be a number"),
@@ -202,6 +203,8 @@ UNPLANNABLE = [
     ("target drives through between samples", _track(-3.0, 5.0, 16.0, 0.0), "track_mean[0]", "building 'B'"),
     ("target grazes a corner", _track(-2.0, 8.0, 8.0, 8.0), "track_mean[0]", "building 'B'"),
     ("no targets", _no_targets, "target_names", "no targets: nothing to plan"),
+    ("no importance anywhere", _set("importance.sigma_m", 0.01), "importance.sigma_m",
+     "the importance is 0 at every predicted target position"),
 ]
 
 
@@ -279,5 +282,6 @@ def test_a_loop_window_without_targets_is_refused_as_a_file_without_them(tiny, m
     monkeypatch.setattr(simulation, "window_at", lambda *args, **kwargs: empty)
     assert main(["gap", "--step", "7", "--no-branch-bound"]) == 2
     err = capsys.readouterr().err
-    assert "minlp-track: error: --step 7: U1's picture holds no targets at step 7" in err
+    assert ("minlp-track: error: --step 7: the window of U1 at step 7 of the run (seed 0): "
+            "target_names = []") in err
     assert "nothing to plan" in err and "Traceback" not in err

@@ -139,7 +139,7 @@ def test_error_message_shows_the_value(build_scenario):
 def test_load_names_the_file(tmp_path: Path):
     bad = tmp_path / "bad.toml"
     bad.write_text(default_scenario_text().replace("dt_s = 1.0", "dt_s = -1.0"))
-    with pytest.raises(ScenarioError, match=r"bad\.toml: time\.dt_s = -1\.0: must be in \(0, 3600\] s"):
+    with pytest.raises(ScenarioError, match=r"bad\.toml: time\.dt_s = -1\.0: must be in \[0\.001, 3600\] s"):
         load_scenario(bad)
 
 
