@@ -5,8 +5,9 @@ Two enumerations keep *why a method stopped* apart from *what came back*, as Pyo
 
 * :class:`TerminationCondition` — optimal (proved), converged (a local method's criteria met),
   a limit (gap, time, node, iteration, evaluation, memory), interrupted, infeasible (proved),
-  locally infeasible (a local method's verdict, no proof), completed (a direct computation),
-  error, unknown.
+  unconfirmed infeasible (a global solver's claim neither proved nor contradicted), locally
+  infeasible (a local method's verdict, no proof), completed (a direct computation), error,
+  unknown.
 * :class:`SolutionStatus` — none (no plan), infeasible (a plan came back but the window's
   evaluator rejects it), feasible (the evaluator accepts it), optimal (accepted, and proved
   globally optimal).
@@ -47,7 +48,11 @@ class TerminationCondition(StrEnum):
     INTERRUPTED = "interrupted"
     """Ctrl-C (or the solver's user interrupt): what was found so far is reported."""
     INFEASIBLE = "infeasible"
-    """Proved: no plan satisfies the model's constraints."""
+    """Proved: no plan satisfies the model's constraints (a global solver's claim is confirmed
+    first: :mod:`minlp_track.exact.confirm`)."""
+    UNCONFIRMED_INFEASIBLE = "unconfirmed infeasible"
+    """A global solver said infeasible, no known plan contradicts it, but it is not proved either
+    (:func:`minlp_track.exact.confirm.confirm_infeasible`): no bound is certified."""
     LOCALLY_INFEASIBLE = "locally infeasible"
     """A local method converged to a point of local infeasibility: no proof of anything."""
     COMPLETED = "completed"
@@ -133,12 +138,13 @@ GUROBI_TERMINATION: Mapping[str, TerminationCondition] = {
 
 #: What each backend can report (ours emit the enumeration directly).
 BACKEND_TERMINATIONS: Mapping[str, frozenset[TerminationCondition]] = {
-    "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
+    "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN, T.UNCONFIRMED_INFEASIBLE},
     "ipopt": frozenset(IPOPT_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
     "bonmin": frozenset(BONMIN_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
-    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.SKIPPED, T.UNKNOWN},
+    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.SKIPPED, T.UNKNOWN,
+                                                        T.UNCONFIRMED_INFEASIBLE},
     "maingo": frozenset(MAINGO_TERMINATION.values()) | {T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
-                                                        T.ERROR, T.UNKNOWN},
+                                                        T.ERROR, T.UNKNOWN, T.UNCONFIRMED_INFEASIBLE},
     "branch and bound": frozenset({T.OPTIMAL, T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
                                    T.MEMORY_LIMIT, T.INTERRUPTED, T.INFEASIBLE}),
     "heuristic": frozenset({T.EVALUATION_LIMIT}),

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..status import GUROBI_TERMINATION, SolutionStatus, TerminationCondition, termination_from
+from .confirm import confirm_infeasible
 from .deadline import SolverFailure, call_with_deadline, run_bounded
 from .results import MethodResult, collocated_row, recheck, skipped
 
@@ -143,7 +144,7 @@ def solve_gurobi(window: Window, time_limit_s: float = 60.0, warm_start: NDArray
 
     row = run_bounded(_solve_gurobi_here, time_limit_s, killed, window, time_limit_s, warm_start, mip_gap,
                       node_limit, heartbeat=heartbeat)
-    return collocated_row(window, row)
+    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
 
 
 def _solve_gurobi_here(window: Window, time_limit_s: float, warm_start: NDArray[np.float64] | None,

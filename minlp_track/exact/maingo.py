@@ -61,6 +61,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..status import MAINGO_TERMINATION, SolutionStatus, TerminationCondition, termination_from
+from .confirm import confirm_infeasible
 from .deadline import run_bounded
 from .results import MethodResult, collocated_row, recheck, skipped
 
@@ -546,7 +547,7 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
 
     row = run_bounded(_solve_maingo_here, time_limit_s, killed, window, time_limit_s, settings,
                       warm_start, tight, node_limit, covariance, reduced, heartbeat=heartbeat)
-    return collocated_row(window, row)
+    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
 
 
 def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from ..errors import SolverMissingError
 from ..window import Window
+from .confirm import confirm_infeasible
 from .deadline import run_bounded
 from .options import check_scip_settings, read_scip_settings
 from .results import (
@@ -96,6 +97,10 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
     :func:`~minlp_track.exact.deadline.hard_limit_s` is killed (it runs in a child process) and
     reported as a time limit without a plan or bound. ``heartbeat(elapsed_s)`` is called every
     few seconds while it runs (progress).
+
+    SCIP's "infeasible" is not taken on its word: it is checked against the warm start, a short
+    heuristic run and the branch and bound (:func:`~minlp_track.exact.confirm.confirm_infeasible`,
+    up to ``time_limit_s`` more), and is reported as certified only when proved.
     """
     if not _scip_solver().available():
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
@@ -110,7 +115,7 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
 
     row = run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
                       tight, covariance, heartbeat=heartbeat)
-    return collocated_row(window, row)
+    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
 
 
 def _name(tight: bool, covariance: str = "inverse") -> str:
