@@ -436,3 +436,18 @@ def test_without_room_for_the_childs_stderr_the_call_still_runs_and_fails_as_a_r
     assert call_with_deadline(sum, 30.0, [1, 2]) == ("ok", 3)
     kind, exc = call_with_deadline(_segfault, 30.0)
     assert kind == "raised" and "SIGSEGV" in exc.reason and exc.said == ""
+
+
+def test_a_polish_that_fails_is_an_error_row(tiny, tmp_path, capsys, monkeypatch):
+    import minlp_track.exact.polish as polish
+
+    def fails(*args: Any, **kwargs: Any) -> Any:
+        raise RuntimeError(".../casadi/interfaces/ipopt/ipopt_interface.cpp:42: Ipopt: invalid option")
+
+    monkeypatch.setattr(polish, "polish", fails)
+    rc, data, _ = _gap(tmp_path, tiny, "--polish")
+    out = capsys.readouterr()
+    assert rc == 0
+    _assert_report_whole(data, out.out)
+    row = _rows(data)["heuristic + Ipopt polish"]
+    assert row["termination"] == "error" and "invalid option" in row["message"]

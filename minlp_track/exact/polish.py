@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -13,7 +14,7 @@ from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
 from ..status import IPOPT_TERMINATION, termination_from
 from ..window import Window
 from .casadi_native import polish
-from .results import MethodResult, recheck
+from .results import MethodResult, recheck, row_or_failure
 
 #: The name of the polish's row in a gap report.
 POLISH_NAME = "heuristic + Ipopt polish (local, CasADi native)"
@@ -21,7 +22,13 @@ POLISH_NAME = "heuristic + Ipopt polish (local, CasADi native)"
 
 def polish_row(window: Window, plan: np.ndarray, time_limit_s: float = 10.0) -> MethodResult:
     """The polish of ``plan`` (the heuristic's) as a gap report's row: Ipopt's termination, the
-    evaluator's verdict on the plan returned, never a bound."""
+    evaluator's verdict on the plan returned, never a bound; a polish that fails is its ``error``
+    row (:func:`~minlp_track.exact.results.row_or_failure`), not the end of the report."""
+    return row_or_failure(POLISH_NAME, "Ipopt (bundled with CasADi)",
+                          partial(_polish_row, window, plan, time_limit_s))
+
+
+def _polish_row(window: Window, plan: np.ndarray, time_limit_s: float) -> MethodResult:
     import casadi as ca
 
     r = polish(window, plan, time_limit_s=time_limit_s)
