@@ -20,6 +20,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from minlp_track.cli import main
@@ -389,9 +390,9 @@ def test_maingo_on_a_kalman_bucy_window_is_skipped_with_the_reason(subintervals,
     assert solve_maingo(window, 2.0).termination is TerminationCondition.SKIPPED  # the driver says it too
 
 
-#: Files that tell Bonmin to stop at once: read, they make its row a time limit without a plan.
+#: Files that tell Bonmin and Ipopt to stop at once: read, they make their rows a time limit.
 STRAY_BONMIN = "bonmin.time_limit 0\n"
-STRAY_IPOPT = "max_iter 0\nlinear_solver ma57\n"
+STRAY_IPOPT = "max_cpu_time 1e-9\nhessian_approximation nosuch\n"
 
 
 @pytest.mark.parametrize("in_child", [True, False])
@@ -451,3 +452,12 @@ def test_a_polish_that_fails_is_an_error_row(tiny, tmp_path, capsys, monkeypatch
     _assert_report_whole(data, out.out)
     row = _rows(data)["heuristic + Ipopt polish"]
     assert row["termination"] == "error" and "invalid option" in row["message"]
+
+
+def test_a_stray_ipopt_opt_is_not_read_by_the_polish(tiny, tmp_path, monkeypatch):
+    from minlp_track.exact.polish import polish_row
+
+    (tmp_path / "ipopt.opt").write_text(STRAY_IPOPT)
+    monkeypatch.chdir(tmp_path)
+    row = polish_row(tiny, np.zeros((tiny.n_uavs, tiny.horizon_steps, 2)), 5.0)
+    assert row.termination is TerminationCondition.CONVERGED, row.message

@@ -564,6 +564,7 @@ def _polish_once(window: Window, plan: NDArray[np.float64], start: float, max_it
     twin = replace(window, integration="discrete") if window.continuous else window
     nlp, loose = piece(twin, plan)
     solver, inputs = nlp.solver({"print_time": 0, "ipopt.print_level": 0, "ipopt.sb": "yes",
+                                 "ipopt.option_file_name": "",  # a stray ./ipopt.opt is not read
                                  "ipopt.max_iter": int(max_iterations), "ipopt.tol": 1e-9,
                                  "ipopt.max_wall_time": max(0.1, time_limit_s - (time.perf_counter() - t0))})
     with silenced(1):  # Ipopt prints from C++ whatever its print level
