@@ -58,11 +58,16 @@ from .planners import PLANNER_NAMES, make_planner
 from .planning import PlanResult
 from .results_files import LayoutError, check_layout, file_scenario_and_spec
 from .scenario import Scenario, scenario_from_dict
+from .signals import deferred, interrupt_in_chain
 
 #: Attributes every census file carries.
 CENSUS_ATTRS = ("census_spec", "scenario_toml")
-#: The file is rewritten at most this often while windows finish (s); always at the end.
+#: The file is rewritten after every finished window unless writing it takes more than
+#: :data:`SAVE_SHARE` of the time since the last write; then at least every SAVE_EVERY_S seconds.
+#: Always at the end, and on Ctrl-C or another stop signal (:mod:`minlp_track.signals`).
 SAVE_EVERY_S = 10.0
+#: The share of the census's time that rewriting its file may take (a large file is written less often).
+SAVE_SHARE = 0.05
 
 
 @dataclass(frozen=True)
@@ -435,7 +440,9 @@ Key = tuple[int, int, int, int, int]  # (horizon, uavs, run, step, owner) indice
 
 @dataclass
 class _Recorder:
-    """Writes each finished window into the dataset and the file (throttled), and counts."""
+    """Writes each finished window into the dataset and the file (throttled: :data:`SAVE_SHARE`),
+    and counts. A stop signal waits until a window is recorded and the file written
+    (:func:`~minlp_track.signals.deferred`): neither is ever half done."""
 
     ds: Any
     spec: CensusSpec
@@ -444,17 +451,21 @@ class _Recorder:
     finished: int
     total: int
     last_save: float = -math.inf
+    save_cost_s: float = 0.0
+    unsaved: int = 0
 
     def window(self, key: Key, window_dict: dict[str, Any],
                res: dict[str, Any] | None, err: str) -> None:
-        ds, at = self.ds, key
-        ds["window_json"].values[at] = json.dumps(window_dict, separators=(",", ":"))
-        if res is None:
-            ds["error"].values[at] = err
-        else:
-            self._fill(at, res)
-        self.finished += 1
-        self.save()
+        with deferred():
+            ds, at = self.ds, key
+            ds["window_json"].values[at] = json.dumps(window_dict, separators=(",", ":"))
+            if res is None:
+                ds["error"].values[at] = err
+            else:
+                self._fill(at, res)
+            self.finished += 1
+            self.unsaved += 1
+            self.save()
 
     def _fill(self, at: Key, res: dict[str, Any]) -> None:
         ds = self.ds
@@ -492,18 +503,25 @@ class _Recorder:
         window_from_dict(json.loads(self.ds["window_json"].values[at]), name).save(folder / name)
 
     def run_failed(self, keys: list[Key], err: str) -> None:
-        for at in keys:
-            self.ds["error"].values[at] = err
-            self.finished += 1
-        self.save()
+        with deferred():
+            for at in keys:
+                self.ds["error"].values[at] = err
+                self.finished += 1
+            self.unsaved += len(keys)
+            self.save()
 
     def save(self, force: bool = False) -> None:
-        now = time.monotonic()
-        if force or now - self.last_save >= SAVE_EVERY_S:
-            _save(self.ds, self.path)
-            self.last_save = now
-        if self.progress is not None:
-            self.progress(self.finished, self.total)
+        """Write the file when ``force``, or when windows are unsaved and writing is cheap enough
+        (:data:`SAVE_SHARE`) or :data:`SAVE_EVERY_S` has passed; then report progress."""
+        with deferred():
+            now = time.monotonic()
+            since = now - self.last_save
+            if force or (self.unsaved and (since >= SAVE_EVERY_S or self.save_cost_s <= SAVE_SHARE * since)):
+                _save(self.ds, self.path)
+                self.last_save = time.monotonic()
+                self.save_cost_s, self.unsaved = self.last_save - now, 0
+            if self.progress is not None:
+                self.progress(self.finished, self.total)
 
 
 def _prepare(scenario: Scenario, scenario_toml: str, spec: CensusSpec, path: Path) -> Any:
@@ -563,6 +581,10 @@ def _index(spec: CensusSpec, keys: list[Key], item: dict[str, Any]) -> Key | Non
 
 
 def _failure(exc: BaseException) -> str:
+    """The failed window's (or run's) error text; an interrupt is re-raised instead: it ends the
+    census, it is never a failed window (:func:`~minlp_track.signals.interrupt_in_chain`)."""
+    if interrupt_in_chain(exc):
+        raise KeyboardInterrupt from exc
     return f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"
 
 
@@ -599,31 +621,68 @@ def _on_dask(runs: list[tuple[int, int, int, list[Key]]], scenario_toml: str, sp
             client.submit(census_run, scenario_toml, text, horizon, n, seed, pure=False, priority=n):
                 ("run", (horizon, n, seed, keys)) for horizon, n, seed, keys in runs}
         queue = as_completed(list(pending))
-        for fut in queue:
-            kind, what = pending.pop(fut)
-            if kind == "run":
-                seed, keys = what[2], what[3]
-                try:
-                    items = fut.result()
-                except Exception as exc:
-                    rec.run_failed(keys, f"{type(exc).__name__}: {exc}")
-                    continue
-                for item in items:
-                    key = _index(spec, keys, item)
-                    if key is None:
-                        continue
-                    task = client.submit(census_window, item["window"], text, seed, item["plan"], pure=False,
-                                         priority=1000 + len(item["window"]["uavs"]))
-                    pending[task] = ("window", (key, item))
-                    queue.add(task)
-            else:
-                key, item = what
-                res, err = None, ""
-                try:
-                    res = fut.result()
-                except Exception as exc:
-                    err = f"{type(exc).__name__}: {exc}"
-                rec.window(key, item["window"], res, err)
+        try:
+            for fut in queue:
+                kind, what = pending.pop(fut)
+                if kind == "run":
+                    for task, job in _window_tasks(client, spec, text, fut, what, rec):
+                        pending[task] = job
+                        queue.add(task)
+                else:
+                    key, item = what
+                    res, err = None, ""
+                    try:
+                        res = fut.result()
+                    except Exception as exc:
+                        err = _remote_failure(exc)
+                    rec.window(key, item["window"], res, err)
+        except KeyboardInterrupt:  # the windows certified but not yet read are kept too
+            _harvest(pending, rec)
+            raise
+
+
+def _window_tasks(client: Any, spec: CensusSpec, text: str, fut: Any, what: Any,
+                  rec: _Recorder) -> list[tuple[Any, Any]]:
+    """The certification tasks of a finished run's windows (none if the run failed: recorded)."""
+    seed, keys = what[2], what[3]
+    try:
+        items = fut.result()
+    except Exception as exc:
+        rec.run_failed(keys, _remote_failure(exc))
+        return []
+    tasks = []
+    for item in items:
+        key = _index(spec, keys, item)
+        if key is not None:
+            task = client.submit(census_window, item["window"], text, seed, item["plan"], pure=False,
+                                 priority=1000 + len(item["window"]["uavs"]))
+            tasks.append((task, ("window", (key, item))))
+    return tasks
+
+
+def _remote_failure(exc: BaseException) -> str:
+    """A task's error text (one line: the worker's traceback stays on the worker); an interrupt
+    (a worker stopped by Ctrl-C) ends the census instead."""
+    if interrupt_in_chain(exc):
+        raise KeyboardInterrupt from exc
+    return f"{type(exc).__name__}: {exc}"
+
+
+#: How long, after a stop signal, a finished window's answer may take to arrive from its worker (s).
+HARVEST_TIMEOUT_S = 5.0
+
+
+def _harvest(pending: dict[Any, Any], rec: _Recorder) -> None:
+    """Record the windows whose tasks finished but whose answers were not read yet."""
+    for fut, (kind, what) in list(pending.items()):
+        if kind != "window" or fut.status != "finished":
+            continue
+        try:
+            res = fut.result(timeout=HARVEST_TIMEOUT_S)
+        except Exception:  # the cluster is going down: what does not come is not kept
+            continue
+        key, item = what
+        rec.window(key, item["window"], res, "")
 
 
 # ---------------------------------------------------------------------------------------------

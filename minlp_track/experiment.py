@@ -43,6 +43,7 @@ from .metrics import gospa, ospa
 from .planners import PLANNER_NAMES, make_planner
 from .results_files import check_layout, file_scenario_and_spec
 from .scenario import Scenario, scenario_from_dict
+from .signals import deferred, interrupt_in_chain
 from .status import SolutionStatus
 
 LARGE_DET_M4 = (500.0**2) ** 2
@@ -305,6 +306,10 @@ def run_experiment(
         progress(finished, total)
 
     def record(c: int, r: int, res: dict[str, Any] | None, err: str) -> None:
+        with deferred():  # a stop signal waits until the run is recorded and the file written
+            _record(c, r, res, err)
+
+    def _record(c: int, r: int, res: dict[str, Any] | None, err: str) -> None:
         nonlocal finished
         if res is None:
             ds["error"].values[c, r] = err
@@ -329,15 +334,23 @@ def run_experiment(
 
     args = [(c, r, scenario_toml, spec.to_json(), spec.uav_counts[c], int(seeds[c, r])) for c, r in todo]
     if workers is None and scheduler is None:
-        for c, r, *rest in args:
-            try:
-                res = run_one(*rest)  # type: ignore[arg-type]
-                record(c, r, res, "")
-            except Exception as exc:
-                record(c, r, None, f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}")
+        _run_serial(args, record)
     else:
         _run_on_dask(args, workers, scheduler, record)
     return ds
+
+
+def _run_serial(args: Sequence[tuple[Any, ...]],
+                record: Callable[[int, int, dict[str, Any] | None, str], None]) -> None:
+    for c, r, *rest in args:
+        try:
+            res = run_one(*rest)
+        except Exception as exc:
+            if interrupt_in_chain(exc):  # an interrupt ends the experiment, never fails a run
+                raise KeyboardInterrupt from exc
+            record(c, r, None, f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}")
+            continue
+        record(c, r, res, "")
 
 
 def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler: str | None,
@@ -349,9 +362,32 @@ def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler
         # not end up as the sweep's tail on one worker while the others idle
         futures = {client.submit(run_one, *a[2:], pure=False, priority=int(a[4])): (a[0], a[1])
                    for a in args}
-        for fut in as_completed(futures):
-            c, r = futures[fut]
-            try:
-                record(c, r, fut.result(), "")
-            except Exception as exc:
-                record(c, r, None, f"{type(exc).__name__}: {exc}")
+        try:
+            for fut in as_completed(futures):
+                c, r = futures.pop(fut)
+                _record_future(fut, c, r, record)
+        except KeyboardInterrupt:  # the runs finished but not yet read are kept too
+            for fut, (c, r) in futures.items():
+                if fut.status == "finished":
+                    _record_future(fut, c, r, record, HARVEST_TIMEOUT_S)
+            raise
+
+
+#: How long, after a stop signal, a finished run's answer may take to arrive from its worker (s).
+HARVEST_TIMEOUT_S = 5.0
+
+
+def _record_future(fut: Any, c: int, r: int, record: Callable[[int, int, dict[str, Any] | None, str], None],
+                   timeout_s: float | None = None) -> None:
+    """Record a finished task's run, or its error in one line (the worker's traceback stays on the
+    worker); an interrupt (a worker stopped by Ctrl-C) ends the experiment instead."""
+    try:
+        res = fut.result(timeout=timeout_s)
+    except Exception as exc:
+        if interrupt_in_chain(exc):
+            raise KeyboardInterrupt from exc
+        if timeout_s is not None:  # harvesting after a stop signal: what does not come is not kept
+            return
+        record(c, r, None, f"{type(exc).__name__}: {exc}")
+        return
+    record(c, r, res, "")

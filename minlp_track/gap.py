@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import cached_property, partial
@@ -12,11 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from .exact.branch_bound import branch_and_bound
+from .exact.branch_bound import BRANCH_AND_BOUND_NAME, branch_and_bound
 from .exact.casadi_local import CASADI_LABELS, CASADI_METHODS, solve_casadi
 from .exact.formulations.pyomo_literal import unsupported_reason
 from .exact.information_bound import BoundResult, information_bound
 from .exact.results import (
+    HEURISTIC_NAME,
     MethodResult,
     bound_contradicts,
     from_plan,
@@ -266,6 +268,41 @@ def global_solver_row(name: str, window: Window, time_limit_s: float, start: np.
                           interrupt_row=True)
 
 
+def _own_rows(rows: list[MethodResult], window: Window, seed: int, planner: NelderMeadPlanner | None,
+              polish: bool, time_limit_s: float, say: Callable[[str], None],
+              branch_bound: Callable[..., MethodResult] | None) -> np.ndarray | None:
+    """Append the heuristic's, the information bound's, the polish's (with ``polish``) and the
+    branch and bound's rows to ``rows``; returns the exact methods' start. An interrupt anywhere
+    in them (a progress line included) ends them with an ``interrupted`` row for the method that
+    was running: the report then holds what was done."""
+    running, t0, start = HEURISTIC_NAME, time.perf_counter(), None
+    try:
+        say("heuristic")
+        heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
+        rows.append(heuristic)
+        running, t0 = "information bound", time.perf_counter()
+        say("information bound")
+        rows.append(bound_row(information_bound(window)))
+        start = heuristic.controls if heuristic.has_plan else None
+        if polish and start is not None:
+            from .exact.polish import POLISH_NAME, polish_row
+
+            running, t0 = POLISH_NAME, time.perf_counter()
+            say("Ipopt polish of the heuristic's plan (local)")
+            polished = polish_row(window, start, min(30.0, time_limit_s))
+            rows.append(polished)
+            if polished.has_plan and (polished.objective or math.inf) < (heuristic.objective or math.inf):
+                start = polished.controls  # the better start for the exact methods
+        if branch_bound is not None:
+            running, t0 = BRANCH_AND_BOUND_NAME, time.perf_counter()
+            rows.append(branch_bound(start=start))  # (it reports its own interrupt as its row)
+    except KeyboardInterrupt:
+        rows.append(MethodResult(running, TerminationCondition.INTERRUPTED, SolutionStatus.NONE, None, None,
+                                 False, time.perf_counter() - t0, None, "minlp-track",
+                                 "interrupted before it answered: no plan, no bound"))
+    return start
+
+
 def _stopped(rows: list[MethodResult]) -> bool:
     return any(m.termination is TerminationCondition.INTERRUPTED for m in rows)
 
@@ -331,24 +368,13 @@ def run_gap(window: Window, time_limit_s: float = 60.0, seed: int = 0,
     check_window_numbers(window)
     _check_solvers(scip, scip_settings, maingo, maingo_settings, gurobi)
     say = progress or (lambda _: None)
-    say("heuristic")
-    heuristic = from_plan((planner or NelderMeadPlanner()).plan(window, np.random.default_rng(seed)))
-    say("information bound")
-    rows = [heuristic, bound_row(information_bound(window))]
-    start = heuristic.controls if heuristic.has_plan else None
-    if polish and start is not None:
-        from .exact.polish import polish_row
-
-        say("Ipopt polish of the heuristic's plan (local)")
-        polished = polish_row(window, start, min(30.0, time_limit_s))
-        rows.append(polished)
-        if polished.has_plan and (polished.objective or math.inf) < (heuristic.objective or math.inf):
-            start = polished.controls  # the better start for the exact methods
-    if branch_bound:
-        rows.append(_branch_and_bound_row(window, time_limit_s, gap_tol, start, node_limit, say))
-        if rows[-1].termination is TerminationCondition.INTERRUPTED:  # Ctrl-C: report what there is
-            say("  interrupted: the remaining methods are skipped")
-            return GapReport(window, refute_contradicted(tuple(rows)))
+    rows: list[MethodResult] = []
+    start = _own_rows(rows, window, seed, planner, polish, time_limit_s, say,
+                      partial(_branch_and_bound_row, window, time_limit_s, gap_tol, node_limit=node_limit,
+                              say=say) if branch_bound else None)
+    if _stopped(rows):  # Ctrl-C (or a signal made one): report what there is
+        say("  interrupted: the remaining methods are skipped")
+        return GapReport(window, refute_contradicted(tuple(rows)))
     solvers = {name: settings for name, run, settings in (("scip", scip, scip_settings),
                                                           ("maingo", maingo, maingo_settings),
                                                           ("gurobi", gurobi, None)) if run}

@@ -148,6 +148,7 @@ from ..objective import (
 from ..planning import ControlEncoding, SearchObjective
 from ..scenario import Radar
 from ..sensing import radar_constants
+from ..signals import interrupt_in_chain
 from ..tracking import cv_discrete
 from ..window import Window
 from .information_bound import eigenvalue_constants
@@ -594,17 +595,14 @@ def branch_and_bound(
     True
     """
     t_start = time.perf_counter()
-    check_window_numbers(window)
-    ctx = BoxContext.of(window, tangent)
-    lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
-    incumbent = _Incumbent(window, warm_start)
-    # a node-limited run stores at most 1 + 2 max_nodes boxes: room for them at once, up to 65,536
-    boxes = _OpenBoxes(lo0, hi0, 1024 if max_nodes is None else min(max(1 + 2 * max_nodes, 1), 1 << 16))
-    incumbent.consider(((lo0 + hi0) / 2)[None])
-    score0 = np.zeros((1, lo0.size))
-    lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None], math.inf, score0)
-    keep = slice(0, 0 if inf0[0] else 1)
-    boxes.push(lo0.ravel()[None][keep], hi0.ravel()[None][keep], lb0[keep], score0[keep])
+    try:
+        check_window_numbers(window)
+        ctx, incumbent, boxes = _set_up(window, warm_start, max_nodes, tangent)
+    except (KeyboardInterrupt, SystemError) as exc:  # Ctrl-C while compiling or bounding the root box
+        if not interrupt_in_chain(exc):
+            raise
+        return _interrupted_in_set_up(time.perf_counter() - t_start), BranchBoundTrace(())
+    lo0 = np.asarray(window.control_bounds()[0], dtype=float)
     nodes = 0
     costs = PseudoCosts(ctx)
     local = _LocalSearch(window)
@@ -637,7 +635,9 @@ def branch_and_bound(
                             2 * nodes, incumbent)
             _branch(ctx, boxes, costs, incumbent, take, take_lb)
             boxes.pending = math.inf
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as exc:  # SystemError: Ctrl-C inside a kernel's call-back
+        if not interrupt_in_chain(exc):  # under Python's own handler (minlp_track.signals)
+            raise
         termination = TerminationCondition.INTERRUPTED
     wall = time.perf_counter() - t0
     bound = min(boxes.least(), incumbent.f)
@@ -648,6 +648,30 @@ def branch_and_bound(
 
 
 BRANCH_AND_BOUND_NAME = "branch and bound on the controls"
+
+
+def _set_up(window: Window, warm_start: NDArray[np.float64] | None, max_nodes: int | None,
+            tangent: bool) -> tuple[BoxContext, _Incumbent, _OpenBoxes]:
+    """The box bound's context, the incumbent (the warm start, the root box's centre) and the open
+    boxes holding the root box with its bound (unless it is proved to hold no feasible plan)."""
+    ctx = BoxContext.of(window, tangent)
+    lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
+    incumbent = _Incumbent(window, warm_start)
+    # a node-limited run stores at most 1 + 2 max_nodes boxes: room for them at once, up to 65,536
+    boxes = _OpenBoxes(lo0, hi0, 1024 if max_nodes is None else min(max(1 + 2 * max_nodes, 1), 1 << 16))
+    incumbent.consider(((lo0 + hi0) / 2)[None])
+    score0 = np.zeros((1, lo0.size))
+    lb0, inf0 = box_lower_bounds(ctx, lo0[None], hi0[None], math.inf, score0)
+    keep = slice(0, 0 if inf0[0] else 1)
+    boxes.push(lo0.ravel()[None][keep], hi0.ravel()[None][keep], lb0[keep], score0[keep])
+    return ctx, incumbent, boxes
+
+
+def _interrupted_in_set_up(wall: float) -> MethodResult:
+    """The row of a run stopped before its search began: no plan, no bound."""
+    return MethodResult(BRANCH_AND_BOUND_NAME, TerminationCondition.INTERRUPTED, SolutionStatus.NONE, None,
+                        None, False, wall, 0, "minlp-track",
+                        "interrupted during the set-up (compiling or bounding the root box): no bound yet")
 
 
 def _result(window: Window, termination: TerminationCondition, incumbent: _Incumbent, bound: float,
