@@ -32,7 +32,11 @@ The builders are in :mod:`minlp_track.simulation`:
   benchmarks.
 
 A saved window is read back with :func:`load_window` (a JSON file written by
-:meth:`Window.save`) or :func:`window_from_dict` (the dictionary of :meth:`Window.to_dict`).
+:meth:`Window.save`) or :func:`window_from_dict` (the dictionary of :meth:`Window.to_dict`). Both
+validate every field and refuse what no window can hold (a UAV on a wall, two UAVs at one point,
+...); :func:`load_window`, the reader of ``--window`` files, also refuses what the closed loop can
+build but no solver should be asked (:func:`check_plannable`: nothing to plan, a target's track
+through a building).
 """
 
 from __future__ import annotations
