@@ -388,9 +388,12 @@ def cmd_gap(args: argparse.Namespace) -> int:
                          polish=args.polish)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
-    if json_out is not None:  # the results first: nothing printed afterwards can lose them
-        report.save_json(json_out)
-    print(report.table())
+    from .signals import deferred
+
+    with deferred():  # a second stop signal waits until the report is out
+        if json_out is not None:  # the results first: nothing printed afterwards can lose them
+            report.save_json(json_out)
+        print(report.table())
     if json_out is not None:
         print(f"wrote {json_out}")
     if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods):
@@ -867,20 +870,34 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _by_signal() -> str:
+    """`` by SIGTERM`` when a signal other than Ctrl-C's stopped the command, else nothing."""
+    import signal
+
+    from .signals import received, signal_name
+
+    signum = received()
+    return "" if signum in (None, signal.SIGINT) else f" by {signal_name(signum)}"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # argparse printed its one-line error (or --help): return its code
         return int(exc.code or 0) if not isinstance(exc.code, str) else 2
+    from .signals import exit_status, stop_signals
+
     try:
-        return int(args.func(args))
+        with stop_signals():  # SIGTERM and SIGHUP stop a command as Ctrl-C does
+            status = int(args.func(args))
+        return exit_status() if status == 130 else status  # 128 + the signal's number
     except (ScenarioError, CliError, WindowFileError) as exc:
         print(f"minlp-track: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("minlp-track: interrupted", file=sys.stderr)
-        return 130
+        print(f"minlp-track: interrupted{_by_signal()}", file=sys.stderr)
+        return exit_status()
     except BrokenPipeError:  # output piped into `head` and the like: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0

@@ -11,6 +11,8 @@ import contextlib
 from collections.abc import Iterator
 from typing import Any
 
+from .signals import deferred
+
 #: How long to wait for an existing Dask scheduler to answer (s).
 SCHEDULER_TIMEOUT_S = 10.0
 
@@ -26,20 +28,54 @@ def dask_client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
         from dask.distributed import Client, LocalCluster
     except ImportError:
         raise RuntimeError("Dask is not installed: pip install 'minlp-track[dist]'") from None
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(n_workers=workers or 1, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None)
-        client = Client(cluster)
-    else:
-        try:
-            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
-        except (OSError, TimeoutError, ValueError) as exc:
-            raise RuntimeError(f"--scheduler {scheduler}: no Dask scheduler answered within "
-                               f"{SCHEDULER_TIMEOUT_S:g} s ({exc})") from None
+    cluster = client = None
     try:
+        if scheduler is None:
+            # the workers ignore Ctrl-C (dask_setup: this process stops the sweep and closes them),
+            # and a stop signal waits until the cluster exists, so that the finally below closes it
+            with deferred():
+                cluster = LocalCluster(n_workers=workers or 1, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=None, preload=[__name__])
+            client = Client(cluster)
+        else:
+            try:
+                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+            except (OSError, TimeoutError, ValueError) as exc:
+                raise RuntimeError(f"--scheduler {scheduler}: no Dask scheduler answered within "
+                                   f"{SCHEDULER_TIMEOUT_S:g} s ({exc})") from None
         yield client
+    except KeyboardInterrupt:  # the sweep stops: the cluster's own account of its shutdown is noise
+        _quiet(client)
+        raise
     finally:
-        client.close()
+        if client is not None:
+            client.close()
         if cluster is not None:
             cluster.close()
+
+
+def dask_setup(worker: Any) -> None:
+    """Run by each worker of :func:`dask_client`'s local cluster as it starts (Dask's preload):
+    Ctrl-C, which a terminal sends to the whole process group, is the command's to handle (it
+    saves what finished and closes the cluster): the worker ignores it instead of printing a
+    traceback and failing its task."""
+    import signal
+
+    with contextlib.suppress(ValueError):  # (only the main thread sets handlers)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _quiet_logs() -> None:
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+
+
+def _quiet(client: Any) -> None:
+    """Silence Dask's logs here and on the workers: after an interrupt its warnings about the
+    cancelled tasks and the closing workers say nothing the user needs (the command says one line)."""
+    _quiet_logs()
+    if client is None:
+        return
+    with contextlib.suppress(Exception):  # a worker that cannot be reached keeps its logs
+        client.run(_quiet_logs, on_error="ignore")
