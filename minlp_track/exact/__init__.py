@@ -12,6 +12,7 @@ Layers, lowest first (each imports only those above it in this list, none import
 :mod:`~minlp_track.exact.information_bound`     a cheap certified bound
 :mod:`~minlp_track.exact.formulations`          the Pyomo transcription of (1)–(30), literal and tightened
 :mod:`~minlp_track.exact.branch_bound`          certified branch and bound on the controls
+:mod:`~minlp_track.exact.confirm`               a global solver's "infeasible" checked before it counts
 :mod:`~minlp_track.exact.scip`                  SCIP (global, certified dual bound)
 :mod:`~minlp_track.exact.casadi_local`          Ipopt and Bonmin through CasADi (local: never a bound)
 :mod:`~minlp_track.exact.planner`               :class:`ExactPlanner`, an exact method in the closed loop
