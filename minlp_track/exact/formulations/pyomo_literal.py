@@ -704,31 +704,19 @@ def _lift_bounds(window: Window, keys: list[tuple[int, int, int]]
     return bounds
 
 
-#: m² → km²: the lifted squared range ``q`` and its rows are in km² (see :func:`_measurement_lift`).
-M2_TO_KM2 = 1e-6
-
-
 def _measurement_lift(m: pyo.ConcreteModel, window: Window) -> None:
     """The measurement information per ``(u, k, j)``: :math:`W = R^{-1}` of the measurement
     covariance, lifted — ρ² ``q``, ``c2t`` = cos 2θ, ``s2t`` = sin 2θ, ``ecc`` = E cos²φ and ``W``
     are bounded variables defined by the bilinear equations ``lift``, so the model never divides
-    (dividing over a box that nears the nadir misled SCIP into a false "infeasible").
-
-    ``q`` and the rows that hold it are in km² (:data:`M2_TO_KM2`), so every term is of order one:
-    in m², ``c2t * q == dx² - dy²`` multiplied a variable of order 1 by one of order 1e5, and
-    SCIP 10's presolve, which fixes a variable whose interval is narrower than its epsilon (1e-9)
-    at the interval's midpoint, then met a row off by 1e-9 · 3e5 ≈ 1e-4 m² — beyond its absolute
-    feasibility tolerance (1e-6) — and declared a feasible window infeasible
-    (``solvers/README.md``, measured; the floor of 1e-9 m² played no part)."""
+    (dividing over a box that nears the nadir misled SCIP into a false "infeasible")."""
     keys, _ = _measurement_variables(m, window)
     for a, k, j, dx, dy, dz, lp4 in _measurement_geometry(m, window, keys):
-        q, s = m.q[a, k, j], M2_TO_KM2  # q: rho^2 in km^2, so is each row holding it (docstring)
-        m.lift.add(q == s * (dx * dx + dy * dy) + s * RHO2_FLOOR_M2)
-        m.lift.add(m.c2t[a, k, j] * q == s * (dx * dx - dy * dy))
-        m.lift.add(m.s2t[a, k, j] * q == s * (2.0 * dx * dy))
-        dz2 = s * dz * dz
-        m.lift.add(m.ecc[a, k, j] * (q + dz2) == 0.5 * ((q + dz2) + lp4 * (q - dz2)))
-        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q / s, m.c2t[a, k, j], m.s2t[a, k, j],
+        q = m.q[a, k, j]
+        m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
+        m.lift.add(m.c2t[a, k, j] * q == dx * dx - dy * dy)
+        m.lift.add(m.s2t[a, k, j] * q == 2.0 * dx * dy)
+        m.lift.add(m.ecc[a, k, j] * (q + dz * dz) == 0.5 * ((q + dz * dz) + lp4 * (q - dz * dz)))
+        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
                                                      m.ecc[a, k, j], window.uavs[a].radar)
         w11, w12, w22 = (m.W[a, k, j, i] for i in range(3))
         m.lift.add(rxx * w11 + rxy * w12 == 1.0)  # R W = I
@@ -745,7 +733,7 @@ def _measurement_variables(m: pyo.ConcreteModel, window: Window
     keys = [(a, k, j) for a in range(window.n_uavs) for k in range(1, n_h + 1)
             for j in range(window.n_targets)]
     bounds = _lift_bounds(window, keys)
-    m.q = pyo.Var(keys, bounds=lambda _, a, k, j: tuple(M2_TO_KM2 * b for b in bounds["q"][a, k, j]))  # km^2
+    m.q = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["q"][a, k, j])
     m.c2t = pyo.Var(keys, bounds=(-1.0, 1.0))
     m.s2t = pyo.Var(keys, bounds=(-1.0, 1.0))
     m.ecc = pyo.Var(keys, bounds=lambda _, a, k, j: bounds["e"][a, k, j])
@@ -788,13 +776,12 @@ def _measurement_explicit(m: pyo.ConcreteModel, window: Window) -> None:
 
     m.R_det = pyo.Var(keys, bounds=det_bounds)
     for a, k, j, dx, dy, dz, lp4 in _measurement_geometry(m, window, keys):
-        q, s = m.q[a, k, j], M2_TO_KM2  # km^2, as in _measurement_lift
-        m.lift.add(q == s * (dx * dx + dy * dy) + s * RHO2_FLOOR_M2)
-        m.lift.add(m.c2t[a, k, j] == s * (dx * dx - dy * dy) / q)
-        m.lift.add(m.s2t[a, k, j] == s * (2.0 * dx * dy) / q)
-        dz2 = s * dz * dz
-        m.lift.add(m.ecc[a, k, j] == 0.5 * (1.0 + lp4 * (q - dz2) / (q + dz2)))
-        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q / s, m.c2t[a, k, j], m.s2t[a, k, j],
+        q = m.q[a, k, j]
+        m.lift.add(q == dx * dx + dy * dy + RHO2_FLOOR_M2)
+        m.lift.add(m.c2t[a, k, j] == (dx * dx - dy * dy) / q)
+        m.lift.add(m.s2t[a, k, j] == 2.0 * dx * dy / q)
+        m.lift.add(m.ecc[a, k, j] == 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz)))
+        rxx, rxy, ryy = ground_covariance_from_parts(dx, dy, dz, q, m.c2t[a, k, j], m.s2t[a, k, j],
                                                      m.ecc[a, k, j], window.uavs[a].radar)
         m.lift.add(m.R_det[a, k, j] == rxx * ryy - rxy * rxy)
         m.lift.add(m.W[a, k, j, 0] == ryy / m.R_det[a, k, j])  # W = adj(R) / det R
@@ -940,7 +927,7 @@ def _assign_lift(m: pyo.ConcreteModel, window: Window, ev: Evaluation) -> None:
         dx, dy, dz = t[0] - ev.xy[0, a, k, 0], t[1] - ev.xy[0, a, k, 1], t[2] - u.altitude_m
         q = dx * dx + dy * dy + RHO2_FLOOR_M2
         lp4 = math.exp(-(u.radar.elevation_std_rad**2) / 2) ** 4
-        _set(m.q[a, k, j], M2_TO_KM2 * q)
+        _set(m.q[a, k, j], q)
         _set(m.c2t[a, k, j], (dx * dx - dy * dy) / q)
         _set(m.s2t[a, k, j], 2 * dx * dy / q)
         _set(m.ecc[a, k, j], 0.5 * (1.0 + lp4 * (q - dz * dz) / (q + dz * dz)))
