@@ -38,6 +38,7 @@ def dask_client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
                                        host="127.0.0.1", dashboard_address=None, preload=[__name__])
             client = Client(cluster)
         else:
+            check_scheduler(scheduler)
             try:
                 client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
             except (OSError, TimeoutError, ValueError) as exc:
@@ -52,6 +53,34 @@ def dask_client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
             client.close()
         if cluster is not None:
             cluster.close()
+
+
+def check_scheduler(address: str, timeout_s: float | None = None) -> None:
+    """Raise a RuntimeError naming ``address`` unless a Dask scheduler there completes Dask's
+    handshake within ``timeout_s`` (default :data:`SCHEDULER_TIMEOUT_S`).
+
+    ``Client(address, timeout=...)`` does not bound the handshake: a server that accepts the
+    connection and never answers (any non-Dask TCP service) held it for ever. Here the whole
+    connection, handshake included, runs under one deadline in an event loop of its own.
+    """
+    import asyncio
+
+    from distributed.comm import connect
+
+    limit_s = SCHEDULER_TIMEOUT_S if timeout_s is None else timeout_s
+
+    async def probe() -> None:
+        comm = await asyncio.wait_for(connect(address, timeout=limit_s), limit_s)
+        await comm.close()
+
+    why = f"--scheduler {address}: no Dask scheduler answered within {limit_s:g} s"
+    try:
+        asyncio.run(probe())
+    except TimeoutError:
+        raise RuntimeError(why) from None
+    except Exception as exc:  # a refused connection, a bad address, a server speaking another protocol
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise RuntimeError(f"{why} ({first})") from None
 
 
 def dask_setup(worker: Any) -> None:
