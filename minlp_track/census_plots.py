@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .fileio import check_outputs
 from .plots import _agg, _draw_buildings, _plural, _save
 
 #: Gaps are drawn on a log axis from here (a window proved optimal has gap 0, drawn here).
@@ -164,17 +165,20 @@ def _worst_figure(ds: Any) -> Any | None:
     return fig
 
 
+#: The files :func:`save_census_figures` may write (a figure with nothing to show is left out).
+CENSUS_FIGURES = ("census_gap_distribution.png", "census_gap_vs_controls.png", "census_worst_windows.png")
+
+
 def save_census_figures(path: str | Path, out_dir: str | Path) -> list[Path]:
-    """Write the census's figures into ``out_dir``; returns their paths."""
+    """Write the census's figures (:data:`CENSUS_FIGURES`) into ``out_dir``; returns their paths."""
     from .census import open_census
 
     plt = _agg()
     ds = open_census(path)
     out = Path(out_dir)
+    check_outputs(out, CENSUS_FIGURES)
     written = []
-    for name, make in (("census_gap_distribution.png", _ecdf_figure),
-                       ("census_gap_vs_controls.png", _controls_figure),
-                       ("census_worst_windows.png", _worst_figure)):
+    for name, make in zip(CENSUS_FIGURES, (_ecdf_figure, _controls_figure, _worst_figure), strict=True):
         fig = make(ds)
         if fig is None:
             continue

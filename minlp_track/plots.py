@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .fileio import atomic_path
+from .fileio import atomic_path, check_outputs
 from .geometry import footprint_distances
 from .importance import gamma
 
@@ -695,19 +695,34 @@ def save_experiment_figures(results: str | Path, out_dir: str | Path) -> list[Pa
     with xr.open_dataset(results, engine="scipy") as src:
         ds = src.load()
     out = Path(out_dir)
+    targets = [str(name) for name in ds["target"].values]
+    names = experiment_figure_names(targets)
+    check_outputs(out, names)
+    scenario_png, *panel_files, animation = names
     written = [save_scenario_plot(scenario_from_dict(tomllib.loads(ds.attrs["scenario_toml"])),
-                                  out / "fig2_scenario.png")]
-    panels: list[tuple[str, str | None]] = [(f"fig{3 + j}_{name}.png", str(name))
-                                            for j, name in enumerate(ds["target"].values)]
-    panels.append(("fig9_all_targets.png", None))
-    for fname, target in panels:
+                                  out / scenario_png)]
+    for fname, target in zip(panel_files, [*targets, None], strict=True):
         fig = _experiment_figure(ds, target)
         try:
             written.append(_save(fig, out / fname))
         finally:
             plt.close(fig)
-    written.append(save_experiment_animation(ds, out / "run_animation.gif"))
+    written.append(save_experiment_animation(ds, out / animation))
     return written
+
+
+def experiment_figure_names(targets: Sequence[str]) -> list[str]:
+    """The files :func:`save_experiment_figures` writes for an experiment of ``targets``, in its
+    order: the scenario, one panel per target, all targets, the animation. A target's name is
+    written with only letters, digits, ``-``, ``_`` and ``.`` (others become ``_``), so that no
+    name can lead out of the folder."""
+    import re
+
+    def safe(name: str) -> str:
+        return re.sub(r"[^A-Za-z0-9_.-]", "_", name).lstrip(".") or "_"
+
+    return ["fig2_scenario.png", *(f"fig{3 + j}_{safe(name)}.png" for j, name in enumerate(targets)),
+            "fig9_all_targets.png", "run_animation.gif"]
 
 
 def _experiment_movie(ds: Any, case: int = -1, run: int = 0) -> _Movie:
