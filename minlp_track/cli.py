@@ -36,32 +36,121 @@ class CliError(Exception):
 
 
 def _scenario(path: str | None) -> Scenario:
+    if path is not None:
+        _input_file(path, "--scenario", reads_once=True, missing_ok=True)
     return default_scenario() if path is None else load_scenario(path)
 
 
+#: The largest text input read (bytes): a scenario, a window, a settings file are kilobytes.
+INPUT_TEXT_MAX_BYTES = 256 * 2**20
+
+
 def _scenario_with_text(path: str | None) -> tuple[Scenario, str]:
-    """The scenario and its TOML text (the sweeps store the text in their files to resume)."""
-    from .scenario import default_scenario_text
+    """The scenario and its TOML text (the sweeps store the text in their files to resume), the
+    file read once: ``--scenario <(cat f)`` (a pipe) can be read only once."""
+    import tomllib
+
+    from .scenario import default_scenario_text, scenario_from_dict
 
     if path is None:
         return default_scenario(), default_scenario_text()
-    return load_scenario(path), Path(path).read_text(encoding="utf-8")
+    _input_file(path, "--scenario", reads_once=True, missing_ok=True)
+    try:
+        with open(path, "rb") as f:
+            raw = f.read(INPUT_TEXT_MAX_BYTES + 1)
+    except OSError as exc:
+        raise ScenarioError("<file>", path, f"cannot be read ({exc.strerror or exc})", path) from None
+    if len(raw) > INPUT_TEXT_MAX_BYTES:
+        raise ScenarioError("<file>", path, f"is larger than {INPUT_TEXT_MAX_BYTES} bytes: not a scenario",
+                            path)
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError("<file>", path, f"is not UTF-8 text (byte {exc.start}): not a TOML file",
+                            path) from None
+    try:
+        data = tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, RecursionError) as exc:
+        raise ScenarioError("<file>", path, f"is not valid TOML: {exc}", path) from None
+    return scenario_from_dict(data, source=path), text
+
+
+#: The output locks a command holds (see :func:`_writes_outputs`), innermost command last.
+_HELD_LOCKS: list[Any] = []
+
+
+def _writes_outputs(command: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+    """Run a command holding the lock of every output it checked (:func:`_hold_lock`) until it
+    ends, and turn a disk fault of any output (:class:`~minlp_track.fileio.OutputError`: full,
+    read-only, ...) into the one-line error naming the file."""
+    import contextlib
+    import functools
+
+    from .fileio import OutputError
+
+    @functools.wraps(command)
+    def run(args: argparse.Namespace) -> int:
+        with contextlib.ExitStack() as locks:
+            _HELD_LOCKS.append(locks)
+            try:
+                return command(args)
+            except OutputError as exc:
+                raise CliError(str(exc)) from None
+            except BrokenPipeError:  # stdout closed (``| head``): main stops quietly
+                raise
+            except OSError as exc:  # a writer outside fileio's (a library's own staging): still one line
+                raise CliError(_os_error_line(exc)) from None
+            finally:
+                _HELD_LOCKS.remove(locks)
+
+    return run
+
+
+def _os_error_line(exc: OSError) -> str:
+    """``FILE: reason`` of an ``OSError`` (its one line, with the file it names if it names one)."""
+    if exc.filename is None:
+        return str(exc) or type(exc).__name__
+    return f"{exc.filename}: {exc.strerror or exc}"
+
+
+def _hold_lock(path: Path, what: str) -> None:
+    """Take the lock of the output ``path`` for the rest of the command (a second process
+    writing it is refused in one line, before any work)."""
+    from .fileio import OutputError, output_lock
+
+    if not _HELD_LOCKS:  # a helper called outside a command: nothing to hold the lock for
+        return
+    try:
+        _HELD_LOCKS[-1].enter_context(output_lock(path))
+    except OutputError as exc:
+        raise CliError(f"{what}: {str(exc).removeprefix(f'{path}: ')}") from None
 
 
 def _output_path(value: str, option: str, suffixes: tuple[str, ...] = ()) -> Path:
     """An output file checked before any work starts: its folder exists and is writable, it is
-    not a folder, and its extension is one of ``suffixes`` (any, if empty)."""
+    not a folder nor any other non-regular file (a FIFO would block, a device be replaced), its
+    extension is one of ``suffixes`` (any, if empty); then locked for the command. A symbolic
+    link is written through (the file it names is replaced, the link kept)."""
+    from .fileio import file_kind, output_target
+
     p = Path(value)
     if suffixes and p.suffix.lower() not in suffixes:
         raise CliError(f"{option} {value}: the file name must end in {' or '.join(suffixes)}")
     if p.is_dir():
         raise CliError(f"{option} {value}: is a directory, expected a file name")
+    kind = file_kind(p)
+    if kind not in (None, "a regular file"):
+        raise CliError(f"{option} {value}: is {kind}, not a regular file (outputs are regular files)")
     parent = p.parent if str(p.parent) else Path(".")
     if not parent.is_dir():
         raise CliError(f"{option} {value}: directory {parent} does not exist")
-    _check_writable_dir(parent, f"{option} {value}")
-    if p.exists() and not os.access(p, os.W_OK):
+    target = output_target(p)
+    if not target.parent.is_dir():
+        raise CliError(f"{option} {value}: a link to {target}, whose directory does not exist")
+    _check_writable_dir(target.parent, f"{option} {value}")
+    if target.exists() and not os.access(target, os.W_OK):
         raise CliError(f"{option} {value}: not writable")
+    _hold_lock(p, f"{option} {value}")
     return p
 
 
@@ -79,20 +168,47 @@ def _check_writable_dir(folder: Path, what: str) -> None:
 
 def _output_dir(value: str, option: str) -> Path:
     """An output folder checked before any work starts: not a file, its parent exists (it is
-    made, with :func:`_make_output_dir`, only once the work is about to write)."""
+    made, with :func:`_make_output_dir`, only once the work is about to write); then locked for
+    the command (the lock file ``.NAME.lock`` is beside it)."""
+    from .fileio import file_kind
+
     out = Path(value)
-    if out.exists() and not out.is_dir():
-        raise CliError(f"{option} {value}: is a file, expected a directory")
+    kind = file_kind(out)
+    if kind not in (None, "a directory"):
+        raise CliError(f"{option} {value}: is {'a file' if kind == 'a regular file' else kind}, "
+                       "expected a directory")
     if not (out.parent if str(out.parent) else Path(".")).is_dir():
         raise CliError(f"{option} {value}: its parent directory does not exist")
+    _hold_lock(out, f"{option} {value}")
     return out
 
 
 def _make_output_dir(out: Path, option: str) -> Path:
     """Make the folder :func:`_output_dir` checked, and prove it can be written."""
-    out.mkdir(exist_ok=True)
+    try:
+        out.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise CliError(f"{option} {out}: cannot make the directory ({exc.strerror or exc})") from None
     _check_writable_dir(out, f"{option} {out}")
     return out
+
+
+def _free_names(folder: Path, names: Sequence[str], what: str) -> None:
+    """Refuse, before the work, an output ``folder/NAME`` that exists and is not a regular file
+    (a folder named like a figure, a FIFO named like the table): writing it would fail at the
+    end, or block."""
+    from .fileio import OutputError, check_outputs
+
+    try:
+        check_outputs(folder, names)
+    except OutputError as exc:
+        raise CliError(f"{what}: {exc}") from None
+
+
+def _free_prefix(folder: Path, prefix: str, what: str) -> None:
+    """:func:`_free_names` for every entry of ``folder`` whose name starts with ``prefix``."""
+    if folder.is_dir():
+        _free_names(folder, sorted(p.name for p in folder.iterdir() if p.name.startswith(prefix)), what)
 
 
 def _exact_time_limit(args: argparse.Namespace) -> float:
@@ -116,13 +232,26 @@ def _distinct_paths(inputs: dict[str, str | None], outputs: dict[str, str | None
         seen[key] = option
 
 
-def _input_file(value: str, option: str) -> Path:
-    """An input file checked before any work starts."""
+def _input_file(value: str, option: str, reads_once: bool = False, missing_ok: bool = False) -> Path:
+    """An input file checked before any work starts: a regular file, or a FIFO where the command
+    reads the input once (``reads_once``: ``--window <(cat w.json)``). A folder, device or socket
+    is refused (``/dev/zero`` would be read for ever), as is a FIFO for an input read more than
+    once. ``missing_ok``: a missing file is left to the reader (its own message)."""
+    from .fileio import file_kind
+
     p = Path(value)
-    if p.is_dir():
+    kind = file_kind(p)
+    if kind == "a directory":
         raise CliError(f"{option} {value}: is a directory, expected a file")
-    if not p.is_file():
+    if kind is None:
+        if missing_ok:
+            return p
         raise CliError(f"{option} {value}: no such file")
+    if kind == "a FIFO" and not reads_once:
+        raise CliError(f"{option} {value}: is a FIFO (a pipe), which can be read only once; this command "
+                       "reads its input more than once: give a regular file")
+    if kind not in ("a regular file", "a FIFO"):
+        raise CliError(f"{option} {value}: is {kind}, expected a regular file")
     if not os.access(p, os.R_OK):
         raise CliError(f"{option} {value}: not readable")
     return p
@@ -224,6 +353,7 @@ def scenario_summary(sc: Scenario) -> str:
     return "\n".join(line for line in lines if line)
 
 
+@_writes_outputs
 def cmd_scenario(args: argparse.Namespace) -> int:
     _distinct_paths({"--scenario": args.scenario}, {"--plot": args.plot})
     sc = _scenario(args.scenario)
@@ -270,6 +400,7 @@ def _seed() -> Callable[[str], int]:
     return _int_at_least("--seed", 0)
 
 
+@_writes_outputs
 def cmd_simulate(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -323,6 +454,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+@_writes_outputs
 def cmd_window(args: argparse.Namespace) -> int:
     from .gap import rule_text
     from .planning import NelderMeadPlanner
@@ -350,6 +482,7 @@ def cmd_window(args: argparse.Namespace) -> int:
     return 0
 
 
+@_writes_outputs
 def cmd_gap(args: argparse.Namespace) -> int:
     from .errors import SolverMissingError
     from .exact.options import check_scip_settings, read_scip_settings
@@ -371,7 +504,7 @@ def cmd_gap(args: argparse.Namespace) -> int:
     gap_tol = 0.01 if args.gap_tol is None else args.gap_tol
     json_out = _output_path(args.json, "--json") if args.json is not None else None
     try:
-        settings = read_scip_settings(_input_file(args.scip_settings, "--scip-settings")
+        settings = read_scip_settings(_input_file(args.scip_settings, "--scip-settings", reads_once=True)
                                       if args.scip_settings is not None else None)
         if args.scip:
             check_scip_settings(settings, args.scip_settings or "<built-in scip.set>")
@@ -391,15 +524,30 @@ def cmd_gap(args: argparse.Namespace) -> int:
     from .signals import deferred
 
     with deferred():  # a second stop signal waits until the report is out
-        if json_out is not None:  # the results first: nothing printed afterwards can lose them
-            report.save_json(json_out)
+        json_error = _save_gap_json(report, json_out)  # the results first: nothing printed can lose them
         print(report.table())
+    if json_error is not None:  # the table is out; the one line says which file was lost
+        raise CliError(json_error)
     if json_out is not None:
         print(f"wrote {json_out}")
     if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods):
         say("minlp-track: interrupted (the table holds what was done)")
         return 130
     return 0
+
+
+def _save_gap_json(report: Any, path: Path | None) -> str | None:
+    """Write the gap report's JSON; the one-line error naming the file if the disk refused it
+    (printed by the caller after the table, which must not be lost with the file)."""
+    from .fileio import OutputError
+
+    if path is None:
+        return None
+    try:
+        report.save_json(path)
+    except OutputError as exc:
+        return f"--json {exc}"
+    return None
 
 
 WINDOW_DEFAULTS = {"horizon": 5, "uavs": 1, "step": 5}
@@ -418,7 +566,7 @@ def _window_from_args(args: argparse.Namespace, say: Callable[[str], None] | Non
         if chosen:
             raise CliError(f"--window {args.window}: cannot be combined with {', '.join(chosen)} "
                            "(the saved window fixes them)")
-        win = load_window(_input_file(args.window, "--window"))
+        win = load_window(_input_file(args.window, "--window", reads_once=True))
         rule, n = _integration_choice(args, win)
         if (rule, n) != (win.integration, win.integration_subintervals):
             win = replace(win, integration=rule, integration_subintervals=n)
@@ -457,11 +605,13 @@ def _step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0)
     return progress
 
 
+@_writes_outputs
 def cmd_export(args: argparse.Namespace) -> int:
     from .errors import SolverMissingError
-    from .export import CERTIFIERS, check_instance_name, check_table, export_window
+    from .export import CERTIFIERS, SOLU, TABLE, check_instance_name, check_table, export_window
 
     out = _output_dir(args.out, "--out")
+    _free_names(out, (TABLE, SOLU), f"--out {args.out}")  # before check_table reads the table
     try:
         if args.name is not None:
             check_instance_name(args.name)
@@ -484,12 +634,17 @@ def cmd_export(args: argparse.Namespace) -> int:
         raise CliError(f"--window {args.window}: {reason}")
     scen = win.meta.get("scenario", "window")
     name = args.name or f"w_{scen}_u{win.n_uavs}_h{win.horizon_steps}_s{win.step}"
+    _free_prefix(out, f"{name}.", f"--out {args.out}")  # NAME.nl, NAME.sol, ...: before the solvers run
     _make_output_dir(out, "--out")
     try:
         solvers = tuple(s for s, on in (("scip", args.scip), ("maingo", args.maingo)) if on)
         row = export_window(win, name, out, args.seed, args.time_limit, solvers=solvers)
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
+    except OSError as exc:  # the library's files are staged in a hidden folder: name the file, not it
+        if isinstance(exc, BrokenPipeError):
+            raise
+        raise CliError(_export_error(out, exc)) from None
     print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
     print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "
           f"constraints; primal {row['primal'] or '-'}, certified dual {row['dual']} "
@@ -498,6 +653,13 @@ def cmd_export(args: argparse.Namespace) -> int:
         if row.get(f"dual_{c}"):
             print(f"  certified by {c}: {row[f'dual_{c}']}")
     return 0
+
+
+def _export_error(out: Path, exc: OSError) -> str:
+    """The one line of a disk fault while the library was written: the folder, the file (by its
+    name in the library, not in the hidden staging folder) and the reason."""
+    what = f"cannot write {Path(exc.filename).name}" if exc.filename else "cannot write the library"
+    return f"--out {out}: {what} ({exc.strerror or exc})"
 
 
 def _uav_counts(text: str) -> tuple[int, ...]:
@@ -518,6 +680,7 @@ def _uav_counts(text: str) -> tuple[int, ...]:
     return tuple(dict.fromkeys(out))
 
 
+@_writes_outputs
 def cmd_experiment(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -612,6 +775,22 @@ def _report_census(ds: Any, spec: Any, out: Path) -> int:
     return 1 if (errors != "").any() else 0
 
 
+def _census_windows_free(out: Path) -> None:
+    """The census's folder of saved windows, ``<out>.windows/``: refused before the work if a
+    file (or anything but a folder) has its name, or holds a non-file named like a window."""
+    from .census import windows_dir
+    from .fileio import file_kind
+
+    folder = windows_dir(out)
+    kind = file_kind(folder)
+    if kind not in (None, "a directory"):
+        raise CliError(f"--out {out}: {folder} is {kind}; the census saves its windows in a folder of "
+                       "that name (move it away or choose another --out)")
+    if kind is not None:
+        _free_names(folder, sorted(p.name for p in folder.iterdir() if p.suffix == ".json"), f"--out {out}")
+
+
+@_writes_outputs
 def cmd_census(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -619,6 +798,7 @@ def cmd_census(args: argparse.Namespace) -> int:
     _distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
     sc, text = _scenario_with_text(args.scenario)
     out = _output_path(args.out, "--out", (".nc",))
+    _census_windows_free(out)
     spec = _census_spec(args, sc)
     total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
     bar = tqdm(total=total, desc="census windows", unit="window")
@@ -641,6 +821,7 @@ def cmd_census(args: argparse.Namespace) -> int:
     return _report_census(ds, spec, out)
 
 
+@_writes_outputs
 def cmd_plot(args: argparse.Namespace) -> int:
     from .census import is_census_file, open_census
     from .experiment import check_results_file, is_results_file
