@@ -103,17 +103,14 @@ def test_the_cip_files_reproduce_scips_false_infeasible(name, point, flips):
         assert m.getStatus() == "optimal", settings
 
 
-@pytest.mark.solver
-def test_the_toolkits_lift_rows_read_from_nl_by_scip_are_feasible(tmp_path):
-    """The toolkit's remedy: the same two rows (lift[8], lift[9] of the H = 1 library instance,
-    x and y fixed as in the .cip), written by the toolkit to .nl and read by SCIP, are optimal
-    (before q was in km², SCIP called them infeasible)."""
+def _lift_rows_only(window: Window) -> Any:
+    """The model of ``window`` with only rows lift[8], lift[9] active (x, y of step 1 fixed by their
+    bounds as in the 4-variable .cip) and a constant objective."""
     import pyomo.environ as pyo
 
     from minlp_track.exact.formulations.pyomo_literal import FormulationOptions, build_model
 
-    w = load_window(LIBRARY_H1)
-    m = build_model(w, FormulationOptions(los=w.los_mode, tight=True))
+    m = build_model(window, FormulationOptions(los=window.los_mode, tight=True))
     keep = {id(m.lift[8]), id(m.lift[9])}
     for c in m.component_data_objects(pyo.Constraint, active=True):
         if id(c) not in keep:
@@ -124,11 +121,37 @@ def test_the_toolkits_lift_rows_read_from_nl_by_scip_are_feasible(tmp_path):
     for var, value in ((m.x[0, 1], X_FIXED), (m.y[0, 1], Y_FIXED)):
         var.setlb(value)
         var.setub(value)
+    return m
+
+
+@pytest.mark.solver
+def test_the_toolkits_own_path_to_scip_is_not_misled_by_the_lift_rows():
+    """Through Pyomo (the toolkit's path: the rows reach SCIP as expanded polynomials) the two rows
+    of the 4-variable .cip are optimal."""
+    from minlp_track.exact.scip import _scip_solver
+
+    solver = _scip_solver()
+    solver.set_instance(_lift_rows_only(load_window(LIBRARY_H1)))
+    scip = solver._solver_model
+    scip.hideOutput()
+    scip.optimize()
+    assert scip.getStatus() == "optimal"
+
+
+@pytest.mark.solver
+def test_the_lift_rows_written_to_nl_reproduce_the_cip(tmp_path):
+    """The same rows written to .nl (a product of sums, as SCIP reads a library instance) are what
+    the .cip holds: SCIP 10.0 says infeasible, ``presolving/trivial/maxrounds = 0`` optimal."""
+    if _scip_version()[:1] != (10,):
+        pytest.skip(f"measured on SCIP 10.0; this is SCIP {_scip_version()}")
     path = tmp_path / "lift.nl"
-    m.write(str(path), io_options={"symbolic_solver_labels": False})
-    s = _scip_model(path, {"limits/time": SAFETY_CAP_S})
-    s.optimize()
-    assert s.getStatus() == "optimal"
+    _lift_rows_only(load_window(LIBRARY_H1)).write(str(path), io_options={"symbolic_solver_labels": False})
+    verdicts = []
+    for settings in ({}, {"presolving/trivial/maxrounds": 0}):
+        s = _scip_model(path, settings)
+        s.optimize()
+        verdicts.append(s.getStatus())
+    assert verdicts == ["infeasible", "optimal"]
 
 
 @pytest.mark.solver
