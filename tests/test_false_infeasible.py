@@ -327,3 +327,27 @@ def test_the_warm_start_refutes_before_any_search(cold, monkeypatch):
     assert start.feasible
     row = confirm_infeasible(cold, _claim(), start.controls, 5.0, Confirmation(evaluations=0))
     assert row.termination is TerminationCondition.ERROR and "the warm start" in row.message
+
+
+@pytest.mark.solver
+def test_the_gap_json_stores_no_certified_infeasibility(lying_solvers, tmp_path, capsys):
+    """What ``gap --scip --json`` prints and stores when SCIP claims infeasible on a feasible window."""
+    import json
+
+    from minlp_track.cli import main
+
+    out = tmp_path / "gap.json"
+    main(["gap", "--window", str(COLD), "--scip", "--no-branch-bound", "--time-limit", "5",
+          "--json", str(out)])
+    table = capsys.readouterr().out
+    assert "refuted" in table and "inf (certified)" not in table
+    rows = [m for m in json.loads(out.read_text(encoding="utf-8"))["methods"] if m["name"].startswith("SCIP")]
+    assert [(m["termination"], m["bound"], m["bound_certified"]) for m in rows] == [("error", None, False)]
+
+
+@pytest.mark.solver
+def test_export_keeps_no_dual_from_a_refuted_claim(lying_solvers, tiny, tmp_path):
+    from minlp_track.export import export_window
+
+    row = export_window(tiny, "t", tmp_path, time_limit_s=0.5, solvers=("scip",))
+    assert row["dual_scip"] == "" and math.isfinite(float(row["dual"]))
