@@ -66,20 +66,37 @@ def _session_pids(sid: int) -> list[int]:
 class _Child:
     """A ``minlp-track`` command in its own session, its stdout and stderr read as they come."""
 
-    def __init__(self, argv: list[str], cwd: Path) -> None:
+    def __init__(self, argv: list[str], cwd: Path, tty: bool = False) -> None:
+        """``tty``: stderr is a terminal (a pseudo-terminal), where the progress bars draw."""
+        import pty
+
         env = dict(os.environ, NUMBA_NUM_THREADS="1", PYTHONUNBUFFERED="1")
+        err_read, err_write = pty.openpty() if tty else os.pipe()
+        if tty:  # 24 x 120 characters (a terminal of no size gets no bar)
+            import fcntl
+            import struct
+            import termios
+
+            fcntl.ioctl(err_write, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
         self.proc = subprocess.Popen([sys.executable, "-m", "minlp_track.cli", *argv], cwd=cwd, env=env,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+                                     stdout=subprocess.PIPE, stderr=err_write, start_new_session=True)
+        os.close(err_write)
         self.text = {"out": "", "err": ""}
         self.changed = threading.Condition()
-        self.readers = [threading.Thread(target=self._read, args=(k, s), daemon=True)
-                        for k, s in (("out", self.proc.stdout), ("err", self.proc.stderr))]
+        assert self.proc.stdout is not None
+        self.readers = [threading.Thread(target=self._read, args=(k, fd), daemon=True)
+                        for k, fd in (("out", self.proc.stdout.fileno()), ("err", err_read))]
         for t in self.readers:
             t.start()
 
-    def _read(self, key: str, stream: object) -> None:
-        fd = stream.fileno()  # type: ignore[attr-defined]
-        while chunk := os.read(fd, 4096):
+    def _read(self, key: str, fd: int) -> None:
+        while True:
+            try:
+                chunk = os.read(fd, 4096)
+            except OSError:  # a pseudo-terminal's end (EIO)
+                chunk = b""
+            if not chunk:
+                break
             with self.changed:
                 self.text[key] += chunk.decode(errors="replace")
                 self.changed.notify_all()
@@ -90,7 +107,7 @@ class _Child:
         """Until ``ready()`` (checked whenever output arrives, and at least every 0.2 s)."""
         with self.changed:
             while not ready():
-                if self.proc.poll() is not None:
+                if self.proc.poll() is not None and not any(t.is_alive() for t in self.readers):
                     rc, err = self.proc.returncode, self.text["err"]
                     raise AssertionError(f"ended (rc {rc}) before {what}:\n{err}")
                 self.changed.wait(0.2)
@@ -125,8 +142,8 @@ class _Child:
 
 
 @contextlib.contextmanager
-def _command(argv: list[str], cwd: Path) -> Iterator[_Child]:
-    child = _Child(argv, cwd)
+def _command(argv: list[str], cwd: Path, tty: bool = False) -> Iterator[_Child]:
+    child = _Child(argv, cwd, tty)
     try:
         yield child
     finally:
@@ -224,29 +241,38 @@ def _experiment(tmp_path: Path, signum: int, extra: list[str]) -> None:
 @pytest.mark.parametrize("signum", SIGNALS, ids=lambda s: signal.Signals(s).name)
 def test_simulate_stops_in_one_line(tmp_path, signum):
     out = tmp_path / "run.json"
-    argv = ["simulate", "--steps", "400", "--json", str(out)]
-    with _command(argv, tmp_path) as child:
+    argv = ["simulate", "--steps", "2000", "--json", str(out)]
+    with _command(argv, tmp_path, tty=True) as child:  # (its progress bar draws only on a terminal)
         child.wait_for(_progress(child, "simulate 1 UAV(s)", 1), "a step")
         rc = child.stop(signum)
     _assert_clean_stop(child, rc, signum)
     assert not out.exists()  # an unfinished run is not written as if it were one
 
 
+@pytest.fixture(scope="module")
+def short_window(tmp_path_factory):
+    """A window whose export writes its files for seconds (H = 2: thousands of rows)."""
+    w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=2))
+    return w.save(tmp_path_factory.mktemp("signals") / "short.json")
+
+
 @pytest.mark.parametrize("signum", SIGNALS, ids=lambda s: signal.Signals(s).name)
-def test_export_leaves_a_whole_library(long_window, tmp_path, signum):
+def test_export_signalled_while_writing_leaves_a_whole_library(short_window, tmp_path, signum):
+    from minlp_track.export import INSTANCE_FILES, TABLE
+
     lib = tmp_path / "lib"
     lib.mkdir()
-    argv = ["export", "--window", str(long_window), "--out", str(lib), "--name", "w", "--time-limit", "600"]
-    with _command(argv, tmp_path) as child:
+    argv = ["export", "--window", str(short_window), "--out", str(lib), "--name", "w", "--time-limit", "1"]
+    with _command(argv, tmp_path) as child:  # the staging folder exists while the files are written
         child.wait_for(lambda: any(p.name.startswith(".partial-") for p in lib.iterdir()), "its staging")
         rc = child.stop(signum)
     _assert_clean_stop(child, rc, signum)
     left = sorted(p.name for p in lib.iterdir())
     assert not [n for n in left if n.startswith(".")], left  # no staging or half-committed folder
-    if (lib / "bounds.csv").exists():  # the interrupted branch and bound's row, with its whole instance
-        assert "interrupted" in (lib / "bounds.csv").read_text()
-        assert (lib / "w.nl").exists() and (lib / "w.window.json").exists()
-    else:
+    instance = [f"w{suffix}" for suffix in INSTANCE_FILES]
+    if (lib / TABLE).exists():  # stopped after the commit began: the whole instance and its row
+        assert set(instance) <= set(left) and "w," in (lib / TABLE).read_text(), left
+    else:  # stopped before: nothing
         assert left == []
 
 
