@@ -12,7 +12,7 @@ import numpy as np
 from ..planning import EXACT_PLANNERS, NelderMeadPlanner, PlanResult, result_from_evaluation
 from ..window import Window
 from .branch_bound import branch_and_bound
-from .results import MethodResult, TerminationCondition
+from .results import MethodResult, TerminationCondition, row_or_failure
 from .scip import solve_scip
 
 EXACT_METHODS = EXACT_PLANNERS
@@ -44,9 +44,14 @@ class ExactPlanner:
         return self.method
 
     def _solve(self, window: Window, start: np.ndarray | None) -> MethodResult:
+        """The exact method's row; a solver that fails (crashes, raises) is its error row
+        (:func:`~minlp_track.exact.results.row_or_failure`), so the heuristic's plan is flown and the
+        plan's message says why, instead of the failure ending the closed loop."""
         if self.method == "scip":
-            return solve_scip(window, self.time_limit_s, warm_start=start)
-        return branch_and_bound(window, self.time_limit_s, self.gap_tol, start)[0]
+            return row_or_failure("SCIP", "SCIP",
+                                  lambda: solve_scip(window, self.time_limit_s, warm_start=start))
+        return row_or_failure("branch and bound", "branch and bound",
+                              lambda: branch_and_bound(window, self.time_limit_s, self.gap_tol, start)[0])
 
     def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
         t0 = time.perf_counter()
@@ -63,6 +68,9 @@ class ExactPlanner:
         return PlanResult(self.name, first.solution, first.objective, first.violations, first.controls,
                           first.xy, first.evaluations, wall,
                           f"heuristic plan kept ({label}: {exact.termination}, {exact.solution}; "
-                          f"bound {exact.bound})")
+                          f"bound {exact.bound}{_why(exact)})")
 
 
+def _why(row: MethodResult) -> str:
+    """The failure's quote for a plan kept because the exact method failed (empty otherwise)."""
+    return f"; {row.message}" if row.termination is TerminationCondition.ERROR and row.message else ""
