@@ -262,7 +262,8 @@ def test_the_exact_planner_keeps_the_heuristic_plan_when_scip_claims_infeasible(
     planner = ExactPlanner("scip", time_limit_s=5.0, heuristic=cheap)
     res = planner.plan(cold, np.random.default_rng(0))
     assert res.feasible and "heuristic plan kept" in res.message
-    assert "error" in res.message and "inf" not in res.message
+    # the refuted claim is quoted (it says 'infeasible'), but no bound of +inf is reported
+    assert "error" in res.message and "bound None" in res.message and "bound inf" not in res.message
 
 
 @pytest.mark.parametrize(("termination", "expected"), [
