@@ -33,6 +33,7 @@ from .validation import (
     TOUCH_M,
     VELOCITY_STD_MPS,
     Table,
+    finite_number,
 )
 
 MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
@@ -290,7 +291,7 @@ def _read_target(t: Table, limits: TargetLimits) -> Target:
         raise t.fail("speed_mps", raw, f"must be one number or a list of {n_legs} (one per leg)")
     speeds = []
     for v in speeds_raw:
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not finite_number(v):
             raise t.fail("speed_mps", raw, "must be finite numbers in m/s")
         if v < 0:
             raise t.fail("speed_mps", raw, "speeds must be >= 0")

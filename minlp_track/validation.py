@@ -57,7 +57,7 @@ class Table:
             return None  # type: ignore[return-value]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(name, value, "must be a number")
-        if not _finite(value):
+        if not finite_number(value):
             raise self.fail(name, value, "must be finite")
         if check is not None and not check(float(value)):
             raise self.fail(name, value, rule)
@@ -151,7 +151,7 @@ def as_point(value: Any, fail: Callable[[str], Exception]) -> Point:
     if (not isinstance(value, list) or len(value) != 2
             or any(isinstance(c, bool) or not isinstance(c, (int, float)) for c in value)):
         raise fail("must be a point [x, y] of two numbers in metres")
-    if not all(_finite(c) for c in value):
+    if not all(finite_number(c) for c in value):
         raise fail("must be finite")
     if any(abs(float(c)) > COORDINATE_MAX_M for c in value):
         raise fail(f"must lie within +-{COORDINATE_MAX_M:g} m of the origin")
@@ -177,7 +177,7 @@ def name_problem(name: str) -> str | None:
     return None
 
 
-def _finite(value: int | float) -> bool:
+def finite_number(value: int | float) -> bool:
     """Finite, and representable as a float (a 400-digit integer is neither)."""
     try:
         return math.isfinite(float(value))

@@ -506,6 +506,8 @@ def _read_array(top: Table, name: str, shape: tuple[int, ...]) -> NDArray[np.flo
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise top.fail(name, value, f"must be a numeric array of shape {shape}") from None
+    except OverflowError:  # an integer of 400 digits has no float
+        raise top.fail(name, value, "must be finite (no NaN or infinity)") from None
     if arr.size == 0 and np.prod(shape) == 0:
         return arr.reshape(shape)
     if arr.shape != shape:

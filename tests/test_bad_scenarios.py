@@ -158,6 +158,9 @@ BAD = [
     ("negative drop", _table("tracking", drop_after_steps=-1), "tracking.drop_after_steps", "must be >= 0"),
     ("no targets", _at("targets", []), "targets", "at least 1"),
     ("no uavs", _at("uavs", []), "uavs", "at least 1"),
+    ("400-digit target speed", _at("targets.0.speed_mps", 10**400), "targets[0].speed_mps", "must be finite"),
+    ("400-digit leg speed", _at("targets.3.speed_mps", [10**400, 6.0]), "targets[3].speed_mps",
+     "must be finite"),
 ]
 
 

@@ -123,6 +123,9 @@ BAD = [
     ("boolean dt", _set("dt_s", True), "dt_s", "must be a number"),
     ("string dt", _set("dt_s", "1"), "dt_s", "must be a number"),
     ("infinite separation", _set("separation_min_m", -math.inf), "separation_min_m", "must be finite"),
+    # integers of 400 digits have no float: an OverflowError traceback in the array readers
+    ("400-digit mean", _set("track_mean", [[10**400, 100, 0, 0]]), "track_mean", "must be finite"),
+    ("400-digit variance", _cov(0, 0, 0, 10**400), "track_cov", "must be finite"),
 ]
 
 
