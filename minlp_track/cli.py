@@ -224,7 +224,7 @@ def _distinct_paths(inputs: dict[str, str | None], outputs: dict[str, str | None
     for option, value in [*inputs.items(), *outputs.items()]:
         if value is None:
             continue
-        key = Path(value).resolve()
+        key = Path(os.path.realpath(value))  # Path.resolve raises on a loop of links
         if key in seen:
             kind = "an input" if seen[key] in inputs else "another output"
             raise CliError(f"{option} {value}: the same file as {seen[key]} ({kind}); "

@@ -19,6 +19,7 @@ Every output of the toolkit goes through :func:`atomic_path` (one file) or :func
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import re
 import stat
@@ -65,11 +66,16 @@ def _write_error(path: str | Path, exc: OSError) -> OutputError:
 def file_kind(path: str | Path) -> str | None:
     """What ``path`` is, following links: ``None`` if nothing, else ``"a regular file"``,
     ``"a directory"``, ``"a FIFO"``, ``"a socket"``, ``"a character device"``,
-    ``"a block device"`` (or ``"a special file"``)."""
+    ``"a block device"``, ``"a loop of symbolic links"`` (or ``"a special file"``). Other
+    errors of ``stat`` (a name too long, a folder that cannot be searched) are raised."""
     try:
         mode = os.stat(path).st_mode
     except (FileNotFoundError, NotADirectoryError):
         return None
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            return "a loop of symbolic links"
+        raise
     for test, kind in ((stat.S_ISREG, "a regular file"), (stat.S_ISDIR, "a directory"),
                        (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
                        (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device")):

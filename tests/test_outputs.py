@@ -267,10 +267,43 @@ def test_a_fifo_as_output_is_refused_before_the_work(command, inputs, out_dir, c
     assert TABLE_LINE not in stdout
 
 
-def test_a_device_as_output_is_refused(inputs, out_dir, capsys):
-    code, _, err = _run(["gap", "--window", inputs["window"], "--json", "/dev/null"], capsys)
+@pytest.mark.parametrize("command", list(COMMANDS))
+def test_a_loop_of_links_as_output_is_refused(command, inputs, out_dir, capsys):
+    loop = out_dir / COMMANDS[command][1]
+    loop.symlink_to(loop.name)
+    code, _, err = _run(_argv(command, inputs, loop), capsys)
     assert code == 2
-    assert "character device" in _one_error_line(err, "/dev/null")
+    assert "loop of symbolic links" in _one_error_line(err, loop)
+
+
+@pytest.mark.parametrize("option", ["--json", "--window", "--scip-settings"])
+def test_a_name_too_long_is_one_line(option, inputs, out_dir, capsys):
+    long_name = str(out_dir / ("x" * 300 + ".json"))
+    argv = {"--json": ["gap", "--window", inputs["window"], "--json", long_name],
+            "--window": ["gap", "--window", long_name],
+            "--scip-settings": ["gap", "--scip", "--scip-settings", long_name]}[option]
+    code, _, err = _run(argv, capsys)
+    assert code == 2
+    assert "File name too long" in _one_error_line(err)
+
+
+@pytest.fixture
+def unix_socket(out_dir):
+    """A socket file in the output folder: a non-regular file that is safe to aim at (never aim a
+    test at /dev/null: code that replaces its outputs would replace the machine's)."""
+    path = out_dir / "sock.json"
+    sock = socket.socket(socket.AF_UNIX)
+    sock.bind(str(path))
+    yield path
+    sock.close()
+
+
+@pytest.mark.parametrize("command", ["gap", "window", "experiment", "scenario"])
+def test_a_socket_as_output_is_refused(command, inputs, out_dir, unix_socket, capsys):
+    code, _, err = _run(_argv(command, inputs, unix_socket), capsys)
+    assert code == 2
+    assert "socket" in _one_error_line(err, unix_socket)
+    assert unix_socket.is_socket()
 
 
 def _collision(command, out_dir, inputs):
@@ -426,16 +459,33 @@ def test_a_window_from_a_pipe_is_read_once(inputs, out_dir, tmp_path, capsys, al
 
 @pytest.mark.parametrize(("argv", "message"), [
     (["plot", "{fifo}", "--out", "{out}/figs"], "is a FIFO (a pipe), which can be read only once"),
-    (["scenario", "--scenario", "/dev/zero"], "is a character device"),
-    (["gap", "--window", "/dev/zero"], "is a character device"),
-    (["gap", "--scip", "--scip-settings", "/dev/zero"], "is a character device"),
+    (["scenario", "--scenario", "{socket}"], "is a socket, expected a regular file"),
+    (["experiment", "--scenario", "{socket}", "--out", "{out}/r.nc"], "is a socket, expected a regular file"),
+    (["gap", "--window", "{socket}"], "is a socket, expected a regular file"),
+    (["gap", "--scip", "--scip-settings", "{socket}"], "is a socket, expected a regular file"),
+    (["plot", "{socket}", "--out", "{out}/figs"], "is a socket, expected a regular file"),
 ])
-def test_inputs_that_cannot_be_read_as_files_are_refused(argv, message, out_dir, tmp_path, capsys, alarm):
+def test_inputs_that_cannot_be_read_as_files_are_refused(argv, message, out_dir, tmp_path, unix_socket,
+                                                         capsys, alarm):
     fifo = tmp_path / "in.fifo"
     os.mkfifo(fifo)
-    code, _, err = _run([a.format(fifo=fifo, out=out_dir) for a in argv], capsys)
+    code, _, err = _run([a.format(fifo=fifo, out=out_dir, socket=unix_socket) for a in argv], capsys)
     assert code == 2
     assert message in _one_error_line(err)
+
+
+@pytest.mark.parametrize("argv", [["scenario", "--scenario", "/dev/zero"], ["gap", "--window", "/dev/zero"]])
+def test_an_endless_device_as_input_is_refused(argv):
+    """In a child process with its memory capped: code that read /dev/zero would fill the machine's."""
+    import resource
+
+    def cap():
+        resource.setrlimit(resource.RLIMIT_AS, (4 * 2**30, 4 * 2**30))
+
+    done = subprocess.run([sys.executable, "-m", "minlp_track.cli", *argv], capture_output=True, text=True,
+                          timeout=120, preexec_fn=cap)
+    assert done.returncode == 2
+    assert "/dev/zero: is a character device, expected a regular file" in _one_error_line(done.stderr)
 
 
 @pytest.fixture
