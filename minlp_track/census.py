@@ -26,10 +26,13 @@ The file
 --------
 A NetCDF file (xarray, NetCDF 3) with dimensions ``horizon × uavs × run × step × owner`` for the
 windows (``owner`` the planning UAV, slots beyond a run's UAVs unused), ``planner`` for the
-per-planner numbers and ``slot × h × control`` for plans. It is written as windows finish (at most
-every :data:`SAVE_EVERY_S` seconds, and at the end or on Ctrl-C), and an existing file with the
-same spec and scenario is resumed: finished windows are not recomputed, failed ones are tried
-again. A window (or a whole run) that fails is recorded with its error and the census goes on.
+per-planner numbers and ``slot × h × control`` for plans. It is written after every finished
+window (unless writing it would take more than :data:`SAVE_SHARE` of the time: then at least every
+:data:`SAVE_EVERY_S` seconds), at the end, and on Ctrl-C, SIGTERM or SIGHUP
+(:mod:`minlp_track.signals`; a second signal waits until the file is written), and an existing
+file with the same spec and scenario is resumed: finished windows are not recomputed, failed ones
+are tried again. A window (or a whole run) that fails is recorded with its error and the census
+goes on; an interrupt is never a failed window: it ends the census.
 Each window is also kept as the JSON of :meth:`~minlp_track.window.Window.to_dict`, and every
 window whose certified gap (of the flown planner) exceeds ``save_above`` is written beside the
 file, in ``<name>.windows/``, so that
@@ -547,7 +550,8 @@ def run_census(
     In this process, or with ``workers`` (a local Dask cluster of that many processes) or
     ``scheduler`` (an existing Dask scheduler's address) in parallel: one task flies a run and
     hands back its windows, one task certifies a window. ``progress(finished, total)`` counts
-    windows. On Ctrl-C the finished windows are saved before the interrupt goes on.
+    windows. On Ctrl-C (or a stop signal) the finished windows are saved before the interrupt goes
+    on, those finished on Dask workers but not yet read included.
     """
     path = Path(out)
     ds = _prepare(scenario, scenario_toml, spec, path)

@@ -55,3 +55,71 @@ def test_a_failing_exact_method_keeps_the_heuristic_plan_in_the_closed_loop(tiny
     heur = cheap.plan(tiny, np.random.default_rng(0))
     assert res.feasible and res.objective == heur.objective
     assert "heuristic plan kept" in res.message and "exit code -11" in res.message
+
+
+def _interrupt() -> None:
+    raise KeyboardInterrupt
+
+
+def _system_error_of_an_interrupt() -> None:
+    """What numba's dispatcher raises when an interrupt lands in a kernel's call-back under
+    Python's own SIGINT handler (minlp_track.signals)."""
+    try:
+        raise KeyboardInterrupt
+    except KeyboardInterrupt as exc:
+        raise SystemError("CPUDispatcher(box_bounds) returned a result with an exception set") from exc
+
+
+INTERRUPTS = [pytest.param(_interrupt, id="KeyboardInterrupt"),
+              pytest.param(_system_error_of_an_interrupt, id="SystemError from an interrupt")]
+
+
+@pytest.mark.parametrize("interrupt", INTERRUPTS)
+def test_an_interrupt_ends_a_serial_census_and_is_no_failed_window(tmp_path, monkeypatch, interrupt):
+    from minlp_track import census as census_mod
+    from minlp_track import default_scenario
+    from minlp_track.census import CensusSpec, open_census, run_census
+    from minlp_track.scenario import default_scenario_text
+
+    real, calls = census_mod.census_window, []
+
+    def second_interrupted(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            interrupt()
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(census_mod, "census_window", second_interrupted)
+    spec = CensusSpec(uav_counts=(1,), runs=1, steps=6, every=2, horizons=(1,), node_limit=100)
+    out = tmp_path / "c.nc"
+    with pytest.raises(KeyboardInterrupt):
+        run_census(default_scenario(), default_scenario_text(), spec, out)
+    saved = open_census(out)
+    assert int(saved["done"].values.sum()) == 1  # the window before it, on disk
+    assert (saved["error"].values.astype(str) == "").all()  # the interrupt is no failed window
+
+
+@pytest.mark.parametrize("interrupt", INTERRUPTS)
+def test_an_interrupt_ends_a_serial_experiment_and_is_no_failed_run(tmp_path, monkeypatch, interrupt):
+    import xarray as xr
+
+    from minlp_track import default_scenario
+    from minlp_track import experiment as exp
+    from minlp_track.scenario import default_scenario_text
+
+    real, calls = exp.run_one, []
+
+    def second_interrupted(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            interrupt()
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(exp, "run_one", second_interrupted)
+    out = tmp_path / "r.nc"
+    with pytest.raises(KeyboardInterrupt):
+        exp.run_experiment(default_scenario(), default_scenario_text(), exp.ExperimentSpec((1,), 3, 2, 0),
+                           out)
+    with xr.open_dataset(out, engine="scipy") as ds:
+        assert ds["done"].values.tolist() == [[1, 0, 0]]  # the run before it, on disk
+        assert (ds["error"].values.astype(str) == "").all()
