@@ -56,7 +56,7 @@ from numpy.typing import NDArray
 
 from .dist import dask_client
 from .experiment import spawn_run_seeds
-from .fileio import atomic_path, remove_stale_temporaries
+from .fileio import atomic_path, holding_output_lock, remove_stale_temporaries
 from .planners import PLANNER_NAMES, make_planner
 from .planning import PlanResult
 from .results_files import LayoutError, check_layout, file_scenario_and_spec
@@ -540,6 +540,7 @@ def _prepare(scenario: Scenario, scenario_toml: str, spec: CensusSpec, path: Pat
     return ds
 
 
+@holding_output_lock("out")  # a second process on one file would lose finished work
 def run_census(
     scenario: Scenario, scenario_toml: str, spec: CensusSpec, out: str | Path,
     workers: int | None = None, scheduler: str | None = None,

@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .dist import dask_client
-from .fileio import atomic_path, remove_stale_temporaries
+from .fileio import atomic_path, holding_output_lock, remove_stale_temporaries
 from .metrics import gospa, ospa
 from .planners import PLANNER_NAMES, make_planner
 from .results_files import check_layout, file_scenario_and_spec
@@ -273,6 +273,7 @@ def is_results_file(path: str | Path) -> bool:
     return True
 
 
+@holding_output_lock("out")  # a second process on one file would lose finished work
 def run_experiment(
     scenario: Scenario, scenario_toml: str, spec: ExperimentSpec, out: str | Path,
     workers: int | None = None, scheduler: str | None = None,

@@ -24,8 +24,12 @@ import os
 import re
 import stat
 import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
+from typing import ParamSpec, TypeVar
+
+P = ParamSpec("P")
+R = TypeVar("R")
 
 
 class OutputError(OSError):
@@ -202,23 +206,56 @@ def lock_file(path: str | Path) -> Path:
     return target.parent / f".{target.name}.lock"
 
 
+#: The output locks this process holds: lock file -> how many ``with output_lock`` hold it.
+_HELD: dict[Path, int] = {}
+
+
 @contextlib.contextmanager
 def output_lock(path: str | Path) -> Iterator[Path]:
     """Hold the lock of the output ``path`` (an exclusive ``flock`` on :func:`lock_file`) for the
     ``with`` block; an :class:`OutputBusyError` naming ``path`` and the holder's process id if
-    another process holds it (never waits). The lock file is removed on release.
+    another process holds it (never waits). The lock file is removed on release. Within one
+    process the lock nests (the command line takes it, then the sweep it runs).
 
     Removing it is safe: a process that opened the old file before the removal finds, once it
     holds the lock, that the name no longer leads to the file it locked, and starts again.
     """
     lock = lock_file(path)
+    if lock in _HELD:
+        _HELD[lock] += 1
+        try:
+            yield lock
+        finally:
+            _HELD[lock] -= 1
+        return
     fd = _acquire(lock, path)
+    _HELD[lock] = 1
     try:
         yield lock
     finally:
+        del _HELD[lock]
         with contextlib.suppress(OSError):
             os.unlink(lock)
         os.close(fd)
+
+
+def holding_output_lock(argument: str) -> Callable[[Callable[P, R]], Callable[P, R]]:
+    """Decorate a function writing the output named by its parameter ``argument`` so that it
+    holds :func:`output_lock` on it while it runs (a second process is refused, in one line)."""
+    import functools
+    import inspect
+
+    def decorate(func: Callable[P, R]) -> Callable[P, R]:
+        signature = inspect.signature(func)
+
+        @functools.wraps(func)
+        def run(*args: P.args, **kwargs: P.kwargs) -> R:
+            with output_lock(signature.bind(*args, **kwargs).arguments[argument]):
+                return func(*args, **kwargs)
+
+        return run
+
+    return decorate
 
 
 def _acquire(lock: Path, path: str | Path) -> int:

@@ -394,6 +394,35 @@ def test_two_processes_on_one_out(inputs, out_dir, capsys):
     assert "1 of 1 runs done" in stdout
 
 
+@pytest.mark.parametrize("sweep", ["experiment", "census"])
+def test_the_sweeps_lock_their_file_when_called_from_python(sweep, tmp_path):
+    """Not only the command line: ``run_experiment``/``run_census`` hold the lock themselves (and
+    nest inside the command's)."""
+    from minlp_track import load_scenario
+    from minlp_track.census import CensusSpec, run_census
+    from minlp_track.experiment import ExperimentSpec, run_experiment
+
+    text = Path(ONE_BUILDING).read_text()
+    sc = load_scenario(ONE_BUILDING)
+    out = tmp_path / f"{sweep}.nc"
+    with open(fileio.lock_file(out), "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(fileio.OutputBusyError, match="another process"):
+            if sweep == "experiment":
+                run_experiment(sc, text, ExperimentSpec((1,), 1, 1, 0, "heuristic", 1, 20, 1.0, 1), out)
+            else:
+                run_census(sc, text, CensusSpec((1,), 1, 1, 1, (1,), 0, 5, None, 0.01, "heuristic", (), 1, 20,
+                                                0.05, 1.0), out)
+    assert not out.exists()
+
+
+def test_the_lock_nests_within_one_process(tmp_path):
+    out = tmp_path / "x.nc"
+    with fileio.output_lock(out) as outer, fileio.output_lock(out) as inner:
+        assert outer == inner and outer.exists()
+    assert not outer.exists()
+
+
 def test_the_lock_is_free_again_after_a_failed_command(inputs, out_dir, capsys):
     out = out_dir / "g.json"
     assert _run(["gap", "--window", str(out_dir / "missing.json"), "--json", str(out)], capsys)[0] == 2
