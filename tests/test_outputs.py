@@ -196,6 +196,34 @@ def test_a_disk_fault_is_one_line_naming_the_output(command, fault, inputs, out_
     assert left == [], f"temporaries or lock files left: {left}"
 
 
+@pytest.mark.parametrize("command", ["experiment", "census"])
+def test_a_disk_that_fills_mid_sweep_leaves_the_last_good_file(command, inputs, out_dir, monkeypatch, capsys):
+    """The first save works, the next ones meet a full disk: one line, and the file on disk is
+    the last one written whole (the sweep resumes from it once there is room)."""
+    from minlp_track.census import open_census
+    from minlp_track.experiment import check_results_file
+
+    out = out_dir / COMMANDS[command][1]
+    argv = [*_argv(command, inputs, out)]
+    argv[argv.index("--runs") + 1] = "2"
+    real_replace, saves = os.replace, []
+
+    def replace(src, dst, *args, **kwargs):
+        if _inside(dst, out_dir):
+            saves.append(dst)
+            if len(saves) > 1:
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), os.fspath(dst))
+        return real_replace(src, dst, *args, **kwargs)
+
+    monkeypatch.setattr(os, "replace", replace)
+    code, _, err = _run(argv, capsys)
+    monkeypatch.undo()
+    assert code == 2
+    assert "No space left on device" in _one_error_line(err, out)
+    assert len(saves) > 1
+    (open_census if command == "census" else check_results_file)(out)  # whole, and readable
+
+
 @pytest.mark.skipif(os.geteuid() == 0, reason="root writes into a chmod 0o555 folder")
 @pytest.mark.parametrize("command", ["gap", "window", "experiment"])
 def test_a_read_only_folder_by_permissions(command, inputs, out_dir, capsys):
