@@ -34,7 +34,7 @@ from .exact.branch_bound import branch_and_bound
 from .exact.formulations.pyomo_literal import FormulationOptions, build_model
 from .exact.information_bound import information_bound
 from .exact.results import bound_contradicts
-from .fileio import atomic_path
+from .fileio import atomic_path, move_into
 from .objective import evaluate
 from .planning import NelderMeadPlanner
 from .status import TerminationCondition
@@ -217,7 +217,7 @@ def _move_all(pending: Path, out: Path) -> None:
     pending.rmdir()
 
 
-_move = os.replace  # (a test replaces it to kill an export midway)
+_move = move_into  # links written through, disk faults named (a test replaces it to kill an export midway)
 
 
 def finish_interrupted_exports(out_dir: str | Path) -> list[str]:

@@ -1,8 +1,9 @@
 """Writing files so that nothing half-written is ever left on disk, and so that a fault says
 which file it hit.
 
-Every output of the toolkit goes through :func:`atomic_path` (one file) or :func:`atomic_files`
-(a writer's companion files). Their rules:
+Every output of the toolkit goes through :func:`atomic_path` (one file) or :func:`move_into` (a
+file staged in a folder inside the output's folder, e.g. an exported instance's companion files).
+Their rules:
 
 - an ``OSError`` of the disk (full: ``ENOSPC``, read-only: ``EROFS``, refused: ``EACCES``, ...)
   while the temporary file is made, written or moved into place is raised as an
@@ -153,36 +154,9 @@ def _mode_for(target: Path) -> int:
     return 0o666 & ~umask
 
 
-@contextlib.contextmanager
-def atomic_files(directory: str | Path) -> Iterator[Path]:
-    """Yield a temporary directory inside ``directory``; on success every file written there is
-    moved into ``directory`` (each move atomic), on error the temporary directory is removed.
-
-    For writers that produce companion files named after their output (Pyomo's ``.nl`` writer
-    adds ``.row`` and ``.col``), which a single temporary file name would mislabel. The rules of
-    :func:`atomic_path` hold for each file (links written through, disk faults named).
-    """
-    import shutil
-
-    target = Path(directory)
-    try:
-        tmp = Path(tempfile.mkdtemp(prefix=".partial-", dir=target))
-    except OSError as exc:
-        raise _write_error(target, exc) from None
-    try:
-        try:
-            yield tmp
-        except OSError as exc:
-            raise _write_error(target, exc) from None
-        for f in sorted(tmp.iterdir()):
-            _move_into(f, target / f.name)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _move_into(f: Path, dest: Path) -> None:
+def move_into(f: Path, dest: Path) -> None:
     """Move ``f`` onto ``dest`` atomically; through a link that leaves the folder, by a copy
-    beside the file it names (a rename cannot cross file systems)."""
+    beside the file it names (a rename cannot cross file systems), after which ``f`` is removed."""
     import shutil
 
     real = output_target(dest)
@@ -194,6 +168,7 @@ def _move_into(f: Path, dest: Path) -> None:
         return
     with atomic_path(real) as tmp:
         shutil.copyfile(f, tmp)
+    f.unlink()  # moved: the staged copy goes
 
 
 LOCK_ATTEMPTS = 20

@@ -174,3 +174,18 @@ def test_staging_folders_of_dead_exports_are_removed_and_live_ones_kept(tmp_path
         (d / "t.nl").write_text("g3\n", encoding="utf-8")
     assert finish_interrupted_exports(tmp_path) == []
     assert not dead.exists() and live.is_dir() and other.is_dir()  # other: not an export's name
+
+
+@pytest.mark.slow
+def test_an_export_writes_through_a_library_file_that_is_a_link(tiny, tmp_path):
+    """The library's files are outputs like any other: one that is a symbolic link (a table kept
+    elsewhere) is written through, the link stays a link."""
+    out, elsewhere = tmp_path / "lib", tmp_path / "kept"
+    out.mkdir()
+    elsewhere.mkdir()
+    export_window(tiny, "t", out, time_limit_s=0.3)
+    (out / "bounds.csv").rename(elsewhere / "bounds.csv")
+    (out / "bounds.csv").symlink_to(elsewhere / "bounds.csv")
+    export_window(tiny, "u", out, seed=3, time_limit_s=0.3)
+    assert (out / "bounds.csv").is_symlink()
+    assert set(_rows(elsewhere / "bounds.csv")) == {"t", "u"}
