@@ -5,8 +5,9 @@ Build from the repository root::
     pip install '.[docs]'
     python -m sphinx -W --keep-going -b html docs docs/_build
 
-``docs/model.md`` and ``docs/scenario.md`` are pages of the site (through MyST); the API page
-documents the package from its numpydoc docstrings.
+The Markdown pages are pages of the site (through MyST); the API page documents the package from
+its numpydoc docstrings. The command reference in ``docs/cli.md`` is generated from the parser by
+``docs/cli_reference.py`` and committed; the build warns (an error under ``-W``) while it is stale.
 """
 
 from __future__ import annotations
@@ -52,3 +53,22 @@ myst_heading_anchors = 3
 
 html_theme = "alabaster"
 html_title = "minlp-track"
+
+
+def _check_cli_reference(app: object) -> None:
+    """Warn when the committed command reference differs from the parser (``-W``: the build fails)."""
+    from sphinx.util import logging
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    try:
+        import cli_reference
+    finally:
+        sys.path.remove(str(ROOT / "docs"))
+    page = cli_reference.PAGE.read_text(encoding="utf-8")
+    if cli_reference.updated_page(page) != page:
+        logging.getLogger(__name__).warning(
+            "docs/cli.md: the command reference is stale; run python docs/cli_reference.py")
+
+
+def setup(app: object) -> None:
+    app.connect("builder-inited", _check_cli_reference)  # type: ignore[attr-defined]
