@@ -24,9 +24,9 @@ from typing import Any
 import numpy as np
 
 from minlp_track import default_scenario
-from minlp_track.exact import branch_and_bound
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.window import Window, window_from_dict
+from minlp_track.exact.branch_bound import branch_and_bound
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.window import Window, window_from_dict
 
 from .bench_gap import _window
 

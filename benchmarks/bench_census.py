@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from minlp_track import default_scenario
-from minlp_track.census import CensusSpec, run_census
-from minlp_track.scenario import default_scenario_text
+from minlp_track.studies.census import CensusSpec, run_census
+from minlp_track.world.scenario import default_scenario_text
 
 from .harness import machine
 

@@ -25,11 +25,13 @@ from typing import Any
 import numpy as np
 
 from minlp_track import load_scenario
-from minlp_track.exact import MethodResult, branch_and_bound, relative_gap, solve_scip
+from minlp_track.exact.branch_bound import branch_and_bound
+from minlp_track.exact.results import MethodResult, relative_gap
 from minlp_track.exact.shadows import hidden_window
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, synthetic_window
-from minlp_track.window import Window, load_window
+from minlp_track.exact.solvers.scip import solve_scip
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.window import Window, load_window
 
 from .harness import machine
 
@@ -46,7 +48,7 @@ def windows(library: Path | None) -> dict[str, Window]:
     out = {"hidden": hidden_window(tiny), "tiny": tiny,
            "later": _one_target(synthetic_window(world, 1, 6, LoopOptions(horizon_steps=1)))}
     if library is not None:
-        from minlp_track.export import exported_relaxation
+        from minlp_track.studies.export import exported_relaxation
 
         for f in sorted(library.glob("*_h1_*.window.json")):
             out[f.name.removesuffix(".window.json")] = exported_relaxation(load_window(f))
@@ -54,9 +56,9 @@ def windows(library: Path | None) -> dict[str, Window]:
 
 
 def certify(w: Window, time_limit_s: float) -> list[MethodResult]:
-    from minlp_track.exact.gurobi import gurobi_available, solve_gurobi
-    from minlp_track.exact.maingo import solve_maingo
     from minlp_track.exact.results import from_plan
+    from minlp_track.exact.solvers.gurobi import gurobi_available, solve_gurobi
+    from minlp_track.exact.solvers.maingo import solve_maingo
 
     plan = NelderMeadPlanner().plan(w, np.random.default_rng(0))
     start = plan.controls if plan.feasible else None

@@ -5,7 +5,7 @@ Run: ``python -m benchmarks.bench_closed_loop [--planners heuristic,aimed] [--ua
 [--steps 60] [--seed 0] [--processes 2]``
 
 The runs are the experiment's (``minlp-track experiment`` with the same ``--seed``, UAV counts and
-runs: :func:`~minlp_track.experiment.spawn_run_seeds`, random starts), so each planner flies from
+runs: :func:`~minlp_track.studies.experiment.spawn_run_seeds`, random starts), so each planner flies from
 the same starts with the same measurement noise. Per number of UAVs and planner: the paper's metric
 at the last step averaged over the targets (a lost track counts ``large_det_m4``, as in
 ``experiment``) — median over the runs and the run-to-run spread (25th–75th percentile) — the
@@ -30,9 +30,9 @@ from .harness import machine
 def fly(planner: str, n_uavs: int, seed: int, steps: int) -> dict[str, Any]:
     """One run: the paper's metric ``(J, K+1)`` and the planning wall times."""
     from minlp_track import default_scenario
-    from minlp_track.experiment import LARGE_DET_M4, paper_metric
-    from minlp_track.planners import make_planner
-    from minlp_track.simulation import simulate
+    from minlp_track.loop.planners import make_planner
+    from minlp_track.loop.simulation import simulate
+    from minlp_track.studies.experiment import LARGE_DET_M4, paper_metric
 
     run = simulate(default_scenario(), n_uavs, steps, seed, make_planner(planner), random_starts=True)
     return {"metric": paper_metric(run.det_uav, LARGE_DET_M4), "wall_s": np.asarray(run.plan_wall_s).ravel()}
@@ -44,7 +44,7 @@ def _uav_range(text: str) -> list[int]:
 
 
 def main(argv: Sequence[str] | None = None) -> dict[tuple[str, int], list[dict[str, Any]]]:
-    from minlp_track.experiment import LARGE_DET_M4, spawn_run_seeds
+    from minlp_track.studies.experiment import LARGE_DET_M4, spawn_run_seeds
 
     ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_closed_loop")
     ap.add_argument("--planners", default="heuristic,aimed")

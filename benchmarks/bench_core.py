@@ -47,10 +47,10 @@ def measure(repeats: int, nodes: int) -> dict[str, Any]:
     import numpy as np
 
     from minlp_track import default_scenario
-    from minlp_track.exact import branch_and_bound
-    from minlp_track.objective import evaluate, objective_values
-    from minlp_track.planning import NelderMeadPlanner
-    from minlp_track.simulation import LoopOptions, synthetic_window, window_at
+    from minlp_track.exact.branch_bound import branch_and_bound
+    from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+    from minlp_track.planning.nelder_mead import NelderMeadPlanner
+    from minlp_track.problem.objective import evaluate, objective_values
 
     sc = default_scenario()
     w = synthetic_window(sc, 1, step=10)

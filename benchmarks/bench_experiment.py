@@ -13,8 +13,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from minlp_track import default_scenario
-from minlp_track.experiment import ExperimentSpec, run_experiment
-from minlp_track.scenario import default_scenario_text
+from minlp_track.studies.experiment import ExperimentSpec, run_experiment
+from minlp_track.world.scenario import default_scenario_text
 
 from .harness import machine
 

@@ -6,7 +6,7 @@ Run: ``python -m benchmarks.bench_gap [--time-limit S] [--node-limit N] [--horiz
 
 Windows: with one UAV, UAV 1's window at step 5 of a closed-loop run of the default scenario
 (or ``--scenario``; seed 0); with N > 1, the window of all first N UAVs at their file starts
-(:func:`minlp_track.simulation.synthetic_window`: UAV 1's picture holds all six targets, so much of
+(:func:`minlp_track.loop.simulation.synthetic_window`: UAV 1's picture holds all six targets, so much of
 its objective is out of every plan's reach — the "reducible" column is the gap relative to the part
 a plan can change, ``(heuristic - bound) / (no-information objective - bound)``).
 
@@ -14,10 +14,10 @@ With ``--sample SEEDS``, the windows are UAV 1's at ``--steps`` of closed-loop r
 starts instead (one run per seed and UAV count): real multi-UAV windows, neighbours included
 when in contact.
 
-Each row is one :func:`minlp_track.gap.run_gap` report — the heuristic (default settings), the
+Each row is one :func:`minlp_track.studies.gap.run_gap` report — the heuristic (default settings), the
 information bound, the branch and bound on the controls to a 1 % certified gap (its wall time is
 the time to certify 1 %) and, with ``--scip``, SCIP on the tightened model — plus two more methods
-added to the same :class:`~minlp_track.gap.GapReport`: the branch and bound to 0.1 % (or its
+added to the same :class:`~minlp_track.studies.gap.GapReport`: the branch and bound to 0.1 % (or its
 limit) and, with ``--scip``, SCIP on the literal model. Every exact method is warm-started with the
 heuristic's plan and given the same time limit (and node limit: ``--node-limit`` boxes for the
 branch and bound, ``--scip-nodes`` for SCIP). The heuristic's gap is the report's: to the best
@@ -33,10 +33,13 @@ from collections.abc import Sequence
 from typing import Any
 
 from minlp_track import Scenario, default_scenario, load_scenario
-from minlp_track.exact import MethodResult, branch_and_bound, read_scip_settings, relative_gap, solve_scip
-from minlp_track.gap import GapReport, run_gap
-from minlp_track.simulation import LoopOptions, synthetic_window, window_at
-from minlp_track.window import Window
+from minlp_track.exact.branch_bound import branch_and_bound
+from minlp_track.exact.results import MethodResult, relative_gap
+from minlp_track.exact.solvers.options import read_scip_settings
+from minlp_track.exact.solvers.scip import solve_scip
+from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.problem.window import Window
+from minlp_track.studies.gap import GapReport, run_gap
 
 from .harness import machine
 

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from minlp_track import default_scenario, line_of_sight
-from minlp_track.geometry import blocked, building_faces
+from minlp_track.world.geometry import blocked, building_faces
 
 from .harness import Spec, print_table, run
 

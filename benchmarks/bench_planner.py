@@ -8,10 +8,10 @@ Run: ``python -m benchmarks.bench_planner [--repeats N] [--plans 256] [--max-uav
    median and spread over seeds, with the default settings (8 starts, 1,200 evaluations).
 3. Quality: the batched multi-start planner against ``scipy.optimize.minimize(method=
    "Nelder-Mead")`` on the planner's own penalised objective in the planner's variables
-   (:class:`~minlp_track.planning.SearchObjective` over
-   :class:`~minlp_track.planning.ControlEncoding`, see :mod:`minlp_track.planning`),
+   (:class:`~minlp_track.planning.nelder_mead.SearchObjective` over
+   :class:`~minlp_track.planning.base.ControlEncoding`, see :mod:`minlp_track.planning`),
    with the same total evaluation budget split over as many starts, from the planner's own start
-   points (:meth:`~minlp_track.planning.NelderMeadPlanner.start_points`, same seed). Objective and
+   points (:meth:`~minlp_track.planning.nelder_mead.NelderMeadPlanner.start_points`, same seed). Objective and
    time ratios.
 """
 
@@ -28,10 +28,11 @@ import scipy.optimize
 from numpy.typing import NDArray
 
 from minlp_track import default_scenario
-from minlp_track.objective import evaluate
-from minlp_track.planning import ControlEncoding, NelderMeadPlanner, SearchObjective
-from minlp_track.simulation import synthetic_window
-from minlp_track.window import Window
+from minlp_track.loop.simulation import synthetic_window
+from minlp_track.planning.base import ControlEncoding
+from minlp_track.planning.nelder_mead import NelderMeadPlanner, SearchObjective
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import Window
 
 from .harness import Spec, machine, print_table, run
 
@@ -90,7 +91,7 @@ def latency(repeats: int, max_uavs: int = 5, default: NelderMeadPlanner | None =
 def scipy_multistart(w: Window, starts: NDArray[np.float64], budget: int,
                      initial_step: float = 0.6) -> tuple[float, float, int]:
     """SciPy's Nelder–Mead on the planner's own search objective
-    (:class:`~minlp_track.planning.SearchObjective`) from each start ``(S, n)`` in the planner's
+    (:class:`~minlp_track.planning.nelder_mead.SearchObjective`) from each start ``(S, n)`` in the planner's
     variables, with ``budget // S`` evaluations: (best objective by the evaluator, wall time,
     evaluations)."""
     enc = ControlEncoding(w)

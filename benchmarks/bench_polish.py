@@ -5,16 +5,16 @@ Run: ``python -m benchmarks.bench_polish [--rules discrete,kalman-bucy] [--seeds
 
 Windows: the README's (UAV 1 at step 5 of the default scenario's seed-0 run, H = 5: its optimum
 0.0999152 is certified by the branch and bound); all first 2 and 3 UAVs at their file starts
-(H = 3 and 5, :func:`minlp_track.simulation.synthetic_window`); and the windows the loop really
+(H = 3 and 5, :func:`minlp_track.loop.simulation.synthetic_window`); and the windows the loop really
 flies, UAV 1's at ``--steps`` of runs of ``--uavs`` UAVs from random starts (one run per seed) —
 each under every rule of ``--rules`` (the continuous one with 4 sub-intervals per step).
 
 Per window: the heuristic (8 starts, 1,200 evaluations) and its time; the polish of its plan
-(:func:`minlp_track.exact.casadi_native.polish`, 3 rounds, 200 Ipopt iterations each) and its
+(:func:`minlp_track.exact.solvers.casadi_native.polish`, 3 rounds, 200 Ipopt iterations each) and its
 time; the improvement (heuristic − polished) / heuristic, every objective the evaluator's. A
 summary line gives the medians. With ``--nl`` a second table puts the polish beside the .nl
 route's Ipopt (continuous relaxation of the MINLP, its controls re-evaluated) and Bonmin
-(:func:`minlp_track.exact.casadi_local.solve_casadi`, 30 s each) on one- and two-step windows.
+(:func:`minlp_track.exact.solvers.casadi_local.solve_casadi`, 30 s each) on one- and two-step windows.
 """
 
 from __future__ import annotations
@@ -28,11 +28,11 @@ from dataclasses import replace
 import numpy as np
 
 from minlp_track import default_scenario
-from minlp_track.exact.casadi_local import solve_casadi
-from minlp_track.exact.casadi_native import polish
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, synthetic_window, window_at
-from minlp_track.window import Window
+from minlp_track.exact.solvers.casadi_local import solve_casadi
+from minlp_track.exact.solvers.casadi_native import polish
+from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.window import Window
 
 from .harness import machine
 

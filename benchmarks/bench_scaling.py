@@ -22,9 +22,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from minlp_track import default_scenario
-from minlp_track.exact import MethodResult, branch_and_bound, relative_gap
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, window_at
+from minlp_track.exact.branch_bound import branch_and_bound
+from minlp_track.exact.results import MethodResult, relative_gap
+from minlp_track.loop.simulation import LoopOptions, window_at
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
 from .harness import machine
 

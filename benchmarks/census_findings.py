@@ -21,9 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from minlp_track.census import open_census
-from minlp_track.objective import evaluate
-from minlp_track.window import window_from_dict
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import window_from_dict
+from minlp_track.studies.census import open_census
 
 
 def _features(ds: Any, at: tuple[int, ...], p: int) -> dict[str, float]:

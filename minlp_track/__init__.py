@@ -1,8 +1,8 @@
 """minlp-track: decentralized UAV tracking among buildings, and the exact MINLP (1)–(30) behind it."""
 
-from .errors import ScenarioError
-from .geometry import line_of_sight
-from .scenario import Scenario, default_scenario, load_scenario, scenario_from_dict
+from .core.errors import ScenarioError
+from .world.geometry import line_of_sight
+from .world.scenario import Scenario, default_scenario, load_scenario, scenario_from_dict
 
 __all__ = [
     "Scenario",

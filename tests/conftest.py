@@ -11,8 +11,8 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from minlp_track import Scenario, default_scenario, load_scenario, scenario_from_dict
-from minlp_track.scenario import default_scenario_text
-from minlp_track.window import Window
+from minlp_track.problem.window import Window
+from minlp_track.world.scenario import default_scenario_text
 
 # derandomize: every run draws the same examples (a red run can be rerun and looked at; a
 # once-in-a-while example does not turn CI red at random — it is found by running with
@@ -32,7 +32,7 @@ def scenario() -> Scenario:
 @pytest.fixture(scope="session")
 def tiny() -> Any:
     """A one-step window of the one-building world with one target: small enough for SCIP."""
-    from minlp_track.simulation import LoopOptions, synthetic_window
+    from minlp_track.loop.simulation import LoopOptions, synthetic_window
 
     sc = load_scenario(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
     w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
@@ -57,7 +57,7 @@ def _build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
 
 def _make_window(scenario: Scenario, n_uavs: int = 1, step: int = 5, horizon: int | None = None,
                  **options: Any) -> Window:
-    from minlp_track.simulation import LoopOptions, synthetic_window
+    from minlp_track.loop.simulation import LoopOptions, synthetic_window
 
     return synthetic_window(scenario, n_uavs, step, LoopOptions(horizon_steps=horizon, **options))
 

@@ -12,16 +12,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track.dynamics import rollout_arrays
-from minlp_track.objective import evaluate
-from minlp_track.planners import make_planner
-from minlp_track.planning import (
-    AimedPlanner,
-    NelderMeadPlanner,
-    pursuit_plans,
-    steady_turn_plans,
-)
-from minlp_track.window import load_window
+from minlp_track.loop.planners import make_planner
+from minlp_track.planning.aimed import AimedPlanner, pursuit_plans, steady_turn_plans
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import load_window
+from minlp_track.world.dynamics import rollout_arrays
 
 DATA = Path(__file__).resolve().parent / "data"
 

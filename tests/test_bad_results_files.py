@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from minlp_track import census, experiment
 from minlp_track.cli import main
-from minlp_track.scenario import default_scenario_text, scenario_from_dict
+from minlp_track.studies import census, experiment
+from minlp_track.world.scenario import default_scenario_text, scenario_from_dict
 
 EXPERIMENT = ["experiment", "--uavs", "1", "--runs", "2", "--steps", "2", "--starts", "2",
               "--evaluations", "40"]

@@ -7,8 +7,8 @@ from typing import Any
 
 import pytest
 
-from minlp_track.errors import ScenarioError
-from minlp_track.geometry import footprint_problem, points_in_polygon
+from minlp_track.core.errors import ScenarioError
+from minlp_track.world.geometry import footprint_problem, points_in_polygon
 
 STAR = [[400 + 60 * math.cos(math.pi / 2 + k * 4 * math.pi / 5),
          400 + 60 * math.sin(math.pi / 2 + k * 4 * math.pi / 5)] for k in range(5)]
@@ -190,8 +190,8 @@ def test_the_floors_are_where_the_evaluator_still_works(build_scenario):
     """At the noise floors the evaluator gives finite, positive determinants."""
     import numpy as np
 
-    from minlp_track.objective import evaluate
-    from minlp_track.simulation import LoopOptions, synthetic_window
+    from minlp_track.loop.simulation import LoopOptions, synthetic_window
+    from minlp_track.problem.objective import evaluate
 
     sc = build_scenario(_radar(range_std_m=1e-3, azimuth_std_deg=1e-2, elevation_std_deg=1e-2))
     w = synthetic_window(sc, 2, 5, LoopOptions(horizon_steps=3))

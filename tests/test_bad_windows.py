@@ -11,8 +11,8 @@ from typing import Any
 import pytest
 
 from minlp_track.cli import main
-from minlp_track.errors import WindowFieldError, WindowFileError
-from minlp_track.window import load_window, window_from_dict
+from minlp_track.core.errors import WindowFieldError, WindowFileError
+from minlp_track.problem.window import load_window, window_from_dict
 
 
 def _set(path: str, value: Any) -> Any:
@@ -258,8 +258,8 @@ def test_the_constructor_refuses_duplicate_names_and_bad_steps(tiny):
 
 def test_every_window_the_closed_loop_builds_reads_back(scenario):
     """What the census stores (window_from_dict of the loop's windows) is never refused."""
-    from minlp_track.planners import make_planner
-    from minlp_track.simulation import simulate
+    from minlp_track.loop.planners import make_planner
+    from minlp_track.loop.simulation import simulate
 
     seen: list[int] = []
 
@@ -279,7 +279,7 @@ def test_a_loop_window_without_targets_is_refused_as_a_file_without_them(tiny, m
 
     import numpy as np
 
-    import minlp_track.simulation as simulation
+    import minlp_track.loop.simulation as simulation
 
     empty = replace(tiny, target_names=(), track_mean=np.zeros((0, 4)), track_cov=np.zeros((0, 4, 4)))
     monkeypatch.setattr(simulation, "window_at", lambda *args, **kwargs: empty)

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from benchmarks.bb_reference import check_entry, load, solve
-from minlp_track.window import window_from_dict
+from minlp_track.problem.window import window_from_dict
 
 ENTRIES = load()
 

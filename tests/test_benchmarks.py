@@ -158,8 +158,8 @@ def test_closed_loop_benchmark(capsys, monkeypatch):
 
 def test_census_findings(tmp_path, capsys, monkeypatch):
     from minlp_track import default_scenario
-    from minlp_track.census import CensusSpec, run_census
-    from minlp_track.scenario import default_scenario_text
+    from minlp_track.studies.census import CensusSpec, run_census
+    from minlp_track.world.scenario import default_scenario_text
 
     spec = CensusSpec((1,), 1, 4, 2, (1,), seed=1, node_limit=100, compare=("aimed",))
     run_census(default_scenario(), default_scenario_text(), spec, tmp_path / "c.nc")

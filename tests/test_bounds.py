@@ -8,11 +8,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minlp_track.exact.information_bound import information_bound, min_eigenvalue_bound
-from minlp_track.objective import evaluate
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Radar
-from minlp_track.sensing import expected_ground_covariance
-from minlp_track.simulation import synthetic_window
+from minlp_track.loop.simulation import synthetic_window
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
+from minlp_track.world.scenario import Radar
+from minlp_track.world.sensing import expected_ground_covariance
 
 
 @settings(max_examples=200)
@@ -40,7 +40,7 @@ def test_bound_is_below_every_plan(scenario, n_uavs, step):
 def test_discs_proved_hidden_are_hidden_everywhere(scenario):
     """Points sampled in every disc that sight_possible declares hidden have no line of sight."""
     from minlp_track.exact.shadows import reachable_discs, sight_possible
-    from minlp_track.geometry import line_of_sight
+    from minlp_track.world.geometry import line_of_sight
 
     rng = np.random.default_rng(3)
     checked = 0

@@ -12,7 +12,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track.dynamics import rollout_arrays
 from minlp_track.exact.branch_bound import (
     BoxContext,
     _variance_lower_bounds,
@@ -21,12 +20,13 @@ from minlp_track.exact.branch_bound import (
     dominating_information,
     position_discs,
 )
-from minlp_track.objective import evaluate
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Building, Radar, load_scenario
-from minlp_track.sensing import expected_ground_covariance
-from minlp_track.simulation import LoopOptions, synthetic_window, window_at
-from minlp_track.window import load_window
+from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import load_window
+from minlp_track.world.dynamics import rollout_arrays
+from minlp_track.world.scenario import Building, Radar, load_scenario
+from minlp_track.world.sensing import expected_ground_covariance
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"

@@ -11,12 +11,12 @@ import pytest
 
 from minlp_track import default_scenario
 from minlp_track.cli import main
-from minlp_track.exact import casadi_native as cn
 from minlp_track.exact.polish import PolishPlanner
-from minlp_track.objective import evaluate
-from minlp_track.planners import make_planner
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.exact.solvers import casadi_native as cn
+from minlp_track.loop.planners import make_planner
+from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
 
 
 @pytest.fixture(scope="module")
@@ -125,7 +125,7 @@ def test_polish_flies_the_closed_loop(tmp_path):
 
 
 def test_gap_polish_row_is_a_re_checked_local_value(capsys):
-    from minlp_track.gap import run_gap
+    from minlp_track.studies.gap import run_gap
 
     w = window_at(default_scenario(), 1, 5, 0, options=LoopOptions(horizon_steps=3))
     report = run_gap(w, 60.0, node_limit=50, polish=True)

@@ -15,8 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from minlp_track import census as census_mod
-from minlp_track.census import (
+from minlp_track.cli import main
+from minlp_track.exact.branch_bound import branch_and_bound
+from minlp_track.problem.objective import evaluate, no_information_objective
+from minlp_track.problem.window import load_window, window_from_dict
+from minlp_track.studies import census as census_mod
+from minlp_track.studies.census import (
     CensusSpec,
     census_summary,
     census_table,
@@ -25,11 +29,7 @@ from minlp_track.census import (
     window_file_name,
     windows_dir,
 )
-from minlp_track.cli import main
-from minlp_track.exact import branch_and_bound
-from minlp_track.objective import evaluate, no_information_objective
-from minlp_track.scenario import default_scenario_text
-from minlp_track.window import load_window, window_from_dict
+from minlp_track.world.scenario import default_scenario_text
 
 #: A census small enough for a test: 1- and 2-UAV runs, windows at steps 0 and 3, H = 2.
 TINY = CensusSpec(uav_counts=(1, 2), runs=1, steps=6, every=3, horizons=(2,), seed=3, node_limit=400,
@@ -253,7 +253,7 @@ def test_a_real_dask_cluster_gives_the_serial_numbers(tiny_census, tmp_path):
 
 def test_a_scheduler_that_does_not_answer_is_a_clear_error(tmp_path, capsys, monkeypatch):
     pytest.importorskip("dask.distributed")
-    monkeypatch.setattr("minlp_track.dist.SCHEDULER_TIMEOUT_S", 1.0)
+    monkeypatch.setattr("minlp_track.loop.dist.SCHEDULER_TIMEOUT_S", 1.0)
     code = main(["census", "--uavs", "1", "--runs", "1", "--steps", "2", "--every", "1", "--horizon", "1",
                  "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "c.nc")])
     assert code == 2
@@ -261,9 +261,9 @@ def test_a_scheduler_that_does_not_answer_is_a_clear_error(tmp_path, capsys, mon
 
 
 def test_ctrl_c_keeps_the_finished_windows_and_the_same_command_resumes(tmp_path, monkeypatch):
-    import minlp_track.exact as exact
+    import minlp_track.exact.branch_bound as exact
     from minlp_track import default_scenario
-    from minlp_track.exact import results
+    from minlp_track.core import status as results
 
     real_bb = exact.branch_and_bound
     calls = []

@@ -16,18 +16,19 @@ import pytest
 
 from minlp_track import load_scenario
 from minlp_track.cli import main
-from minlp_track.exact import read_scip_settings, solve_scip
+from minlp_track.core.status import SolutionStatus, TerminationCondition
 from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 from minlp_track.exact.results import bound_contradicts
 from minlp_track.exact.shadows import hidden_window
-from minlp_track.gap import run_gap
-from minlp_track.objective import evaluate, no_information_objective
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import LoopOptions, synthetic_window
-from minlp_track.status import SolutionStatus, TerminationCondition
+from minlp_track.exact.solvers.options import read_scip_settings
+from minlp_track.exact.solvers.scip import solve_scip
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate, no_information_objective
+from minlp_track.studies.gap import run_gap
 
-maingo = pytest.importorskip("minlp_track.exact.maingo")
+maingo = pytest.importorskip("minlp_track.exact.solvers.maingo")
 pytest.importorskip("maingopy")
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -171,7 +172,7 @@ def test_no_certified_bound_beats_a_feasible_plan(windows, name):
 
 @pytest.mark.solver
 def test_gurobi_certifies_where_the_window_fits_and_is_skipped_with_the_reason_where_not(windows, world):
-    gurobi = pytest.importorskip("minlp_track.exact.gurobi")
+    gurobi = pytest.importorskip("minlp_track.exact.solvers.gurobi")
     if not gurobi.gurobi_available():
         pytest.skip("gurobipy 12+ not installed")
     w = windows["hidden"]
@@ -213,7 +214,7 @@ def test_gap_maingo_from_the_command_line(windows, tmp_path, capsys):
 def test_gap_without_the_solver_is_a_clear_error(windows, tmp_path, capsys, monkeypatch, solver, flag, hint):
     import importlib
 
-    module = importlib.import_module(f"minlp_track.exact.{solver}")
+    module = importlib.import_module(f"minlp_track.exact.solvers.{solver}")
     monkeypatch.setattr(module, f"{solver}_available", lambda: False)
     path = tmp_path / "w.json"
     windows["tiny"].save(path)
@@ -227,7 +228,7 @@ def test_gurobi_and_the_branch_and_bound_never_contradict_each_other(windows):
     ``benchmarks/bench_certifiers.py``), a node-limited Gurobi run: its certified bound lies
     below the branch and bound's plan and the branch and bound's below Gurobi's, and both plans
     pass the evaluator."""
-    gurobi = pytest.importorskip("minlp_track.exact.gurobi")
+    gurobi = pytest.importorskip("minlp_track.exact.solvers.gurobi")
     if not gurobi.gurobi_available():
         pytest.skip("gurobipy 12+ not installed")
     w = windows["later"]

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from minlp_track.cli import main
-from minlp_track.scenario import default_scenario_text
+from minlp_track.world.scenario import default_scenario_text
 
 
 def test_scenario_summary(capsys):
@@ -114,8 +114,8 @@ def test_simulate_refuses_bad_arguments(capsys):
 def test_window_command_saves_a_window_that_loads_and_evaluates(tmp_path: Path, capsys):
     import numpy as np
 
-    from minlp_track.objective import evaluate
-    from minlp_track.window import load_window
+    from minlp_track.problem.objective import evaluate
+    from minlp_track.problem.window import load_window
 
     out = tmp_path / "w.json"
     assert main(["window", "--uavs", "2", "--step", "2", "--uav", "2", "--starts", "3",

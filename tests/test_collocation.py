@@ -14,16 +14,16 @@ import pytest
 from pyomo.core.expr.visitor import identify_variables
 
 from minlp_track import default_scenario
-from minlp_track.exact.casadi_local import _import_nl, _solve_quietly
 from minlp_track.exact.formulations.pyomo_literal import (
     FormulationOptions,
     assign_solution,
     build_model,
     unsupported_reason,
 )
-from minlp_track.exact.scip import solve_scip
-from minlp_track.objective import evaluate
-from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.exact.solvers.casadi_local import _import_nl, _solve_quietly
+from minlp_track.exact.solvers.scip import solve_scip
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.problem.objective import evaluate
 
 COVARIANCE_PARTS = ("Sig", "dSig", "Sp")
 

@@ -7,10 +7,10 @@ from dataclasses import replace
 
 import numpy as np
 
+from minlp_track.estimation.fusion import neighbours
 from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds
 from minlp_track.exact.shadows import sight_possible
-from minlp_track.fusion import neighbours
-from minlp_track.objective import evaluate, sight_and_fused_information
+from minlp_track.problem.objective import evaluate, sight_and_fused_information
 
 
 def _window_with_a_higher_neighbour(make_window, scenario, ahead_m: float, higher_m: float):

@@ -6,9 +6,9 @@ import time
 
 import pytest
 
-from minlp_track.exact import deadline
-from minlp_track.exact.deadline import SolverFailure, call_with_deadline, hard_limit_s
-from minlp_track.status import SolutionStatus, TerminationCondition
+from minlp_track.core.status import SolutionStatus, TerminationCondition
+from minlp_track.exact.solvers import deadline
+from minlp_track.exact.solvers.deadline import SolverFailure, call_with_deadline, hard_limit_s
 
 
 def _boom() -> None:
@@ -39,7 +39,7 @@ def test_the_hard_limit_is_the_time_limit_plus_the_stated_slack():
 
 @pytest.mark.slow
 def test_a_local_solver_that_ignores_its_limit_is_reported_as_a_time_limit(tiny, monkeypatch):
-    import minlp_track.exact.casadi_local as cl
+    import minlp_track.exact.solvers.casadi_local as cl
 
     def hang(solver, inputs):
         time.sleep(600)

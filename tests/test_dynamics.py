@@ -10,7 +10,7 @@ import scipy.integrate
 from hypothesis import given
 from hypothesis import strategies as st
 
-from minlp_track.dynamics import (
+from minlp_track.world.dynamics import (
     UavState,
     control_violation,
     dubins_step,
@@ -19,8 +19,8 @@ from minlp_track.dynamics import (
     rollout,
     target_state,
 )
-from minlp_track.geometry import inside_buildings, points_in_polygon
-from minlp_track.scenario import Target
+from minlp_track.world.geometry import inside_buildings, points_in_polygon
+from minlp_track.world.scenario import Target
 
 
 @given(st.floats(-math.pi, math.pi), st.floats(0, 40), st.floats(-0.6, 0.6), st.floats(0.1, 3))
@@ -121,7 +121,7 @@ def test_fixed_starts_come_from_the_file(scenario):
 @pytest.mark.slow
 def test_loiter_circle_test_agrees_with_flying_the_loiter(scenario):
     """The closed-form circle test against densely sampled loiter flights (hard turn, min speed)."""
-    from minlp_track.dynamics import arc_displacement, loiter_violation
+    from minlp_track.world.dynamics import arc_displacement, loiter_violation
 
     rng = np.random.default_rng(5)
     uav = scenario.uavs[0]

@@ -11,11 +11,14 @@ import pytest
 
 from minlp_track import load_scenario
 from minlp_track.cli import main
-from minlp_track.exact import SolverMissingError, read_scip_settings, relative_gap, solve_scip
-from minlp_track.gap import run_gap
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Building
-from minlp_track.simulation import LoopOptions
+from minlp_track.core.errors import SolverMissingError
+from minlp_track.exact.results import relative_gap
+from minlp_track.exact.solvers.options import read_scip_settings
+from minlp_track.exact.solvers.scip import solve_scip
+from minlp_track.loop.simulation import LoopOptions
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.studies.gap import run_gap
+from minlp_track.world.scenario import Building
 
 ROOT = Path(__file__).resolve().parents[1]
 # Node and iteration limits decide these tests' outcomes, never the machine's speed: the time limits
@@ -55,13 +58,13 @@ def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
     assert res.termination == "infeasible" and res.solution == "none"
     heur = NelderMeadPlanner(starts=4, max_evaluations=200).plan(w, np.random.default_rng(0))
     assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0
-    from minlp_track.exact import from_plan
+    from minlp_track.exact.results import from_plan
 
     assert "breaks (8)-(9) buildings by" in from_plan(heur).message  # the row names the constraint
 
 
 def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path):
-    import minlp_track.exact.scip as exact
+    import minlp_track.exact.solvers.scip as exact
 
     class Missing:
         def available(self) -> bool:
@@ -121,7 +124,7 @@ def test_gap_refuses_bad_input(capsys, tmp_path):
 def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_path):
     import csv
 
-    from minlp_track.export import export_window
+    from minlp_track.studies.export import export_window
 
     row = export_window(tiny, "tiny", tmp_path)
     for suffix in ("nl", "gms", "window.json"):
@@ -139,7 +142,7 @@ def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_p
 @pytest.mark.solver
 @pytest.mark.slow
 def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
-    from minlp_track.simulation import window_at
+    from minlp_track.loop.simulation import window_at
 
     w = window_at(scenario, 1, 5, 0, planner=NelderMeadPlanner(starts=3, max_evaluations=200),
                   options=LoopOptions(horizon_steps=1))
@@ -156,7 +159,7 @@ def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
 
 
 def test_scip_settings_files(tmp_path):
-    from minlp_track.exact import read_scip_settings
+    from minlp_track.exact.solvers.options import read_scip_settings
 
     assert read_scip_settings()["display/verblevel"] == 0
     f = tmp_path / "my.set"
@@ -170,13 +173,13 @@ def test_scip_settings_files(tmp_path):
 @pytest.mark.solver
 @pytest.mark.slow
 def test_casadi_local_solves_are_never_called_bounds(tiny):
-    from minlp_track.exact import solve_casadi
+    from minlp_track.exact.solvers.casadi_local import solve_casadi
 
     for method in ("ipopt", "bonmin"):
         res = solve_casadi(tiny, method, time_limit_s=SAFETY_CAP_S)  # converges in ~1 s
         assert not res.bound_certified
         assert res.termination == "converged" and res.objective is not None  # the evaluator's number
-        from minlp_track.objective import evaluate
+        from minlp_track.problem.objective import evaluate
 
         assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
     with pytest.raises(ValueError, match="method = 'knitro'"):
@@ -184,7 +187,7 @@ def test_casadi_local_solves_are_never_called_bounds(tiny):
 
 
 def test_ipopt_options_file():
-    from minlp_track.exact import read_ipopt_options
+    from minlp_track.exact.solvers.options import read_ipopt_options
 
     opts = read_ipopt_options()
     assert opts["max_iter"] == 3000 and opts["mu_strategy"] == "adaptive"
@@ -192,9 +195,9 @@ def test_ipopt_options_file():
 
 @pytest.mark.parametrize("method", [pytest.param("scip", marks=pytest.mark.solver), "bnb"])
 def test_exact_methods_can_plan_in_the_closed_loop(tiny, method, monkeypatch):
-    import minlp_track.exact.planner as exact_planner
-    from minlp_track.exact import ExactPlanner
-    from minlp_track.simulation import simulate
+    import minlp_track.exact.loop_planner as exact_planner
+    from minlp_track.exact.loop_planner import ExactPlanner
+    from minlp_track.loop.simulation import simulate
 
     # node limits (the planner takes only a time limit): the flown plans do not depend on the speed
     real_bb = exact_planner.branch_and_bound
@@ -223,7 +226,7 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     bound <= optimum <= heuristic for every method."""
     from minlp_track.branch_bound import branch_and_bound
     from minlp_track.exact.shadows import hidden_window, sight_possible
-    from minlp_track.objective import no_information_objective
+    from minlp_track.problem.objective import no_information_objective
 
     w = hidden_window(tiny)
     assert not sight_possible(w).any()

@@ -9,8 +9,8 @@ import pytest
 
 #: Modules whose docstrings hold examples, and the functions that must have one.
 EXAMPLES = {
-    "minlp_track.objective": ["evaluate"],
-    "minlp_track.planning": ["NelderMeadPlanner.plan"],
+    "minlp_track.problem.objective": ["evaluate"],
+    "minlp_track.planning.nelder_mead": ["NelderMeadPlanner.plan"],
     "minlp_track.exact.branch_bound": ["branch_and_bound"],
 }
 

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from minlp_track import experiment as exp
 from minlp_track.cli import main
-from minlp_track.experiment import ExperimentSpec, paper_metric, run_experiment
-from minlp_track.scenario import default_scenario_text
+from minlp_track.studies import experiment as exp
+from minlp_track.studies.experiment import ExperimentSpec, paper_metric, run_experiment
+from minlp_track.world.scenario import default_scenario_text
 
 SPEC = ExperimentSpec(uav_counts=(1, 2), runs=2, steps=3, seed=5, starts=3, evaluations=100)
 
@@ -116,7 +116,7 @@ def test_a_failed_run_prints_its_reason_and_the_command_says_so(tmp_path, capsys
 
 
 def test_stale_temporaries_of_a_killed_write_are_removed_on_start(scenario, tmp_path):
-    from minlp_track.fileio import stale_temporaries
+    from minlp_track.core.fileio import stale_temporaries
 
     out = tmp_path / "r.nc"
     stale = tmp_path / ".r.nc.ab12_XYZ.nc"  # what atomic_path leaves when killed mid-write

@@ -6,7 +6,7 @@ import csv
 
 import pytest
 
-from minlp_track.export import export_window, merge_rows
+from minlp_track.studies.export import export_window, merge_rows
 
 
 def test_merge_keeps_the_lower_primal_and_the_higher_dual_with_their_sources():
@@ -57,7 +57,7 @@ def test_a_recorded_dual_above_the_plan_is_dropped_not_kept():
 
 
 def test_names_and_foreign_tables_are_refused_before_writing(tmp_path):
-    from minlp_track.export import check_instance_name, check_table
+    from minlp_track.studies.export import check_instance_name, check_table
 
     for bad in ("..", "a/b", "x:y", "é", "", ".hidden", "a b"):
         with pytest.raises(ValueError, match="letters, digits"):
@@ -81,7 +81,7 @@ def _whole(folder):
     primal and every instance file of the table is there; nothing half-written is left."""
     import json
 
-    from minlp_track.export import INSTANCE_FILES, SOLU, solu_text
+    from minlp_track.studies.export import INSTANCE_FILES, SOLU, solu_text
 
     rows = _rows(folder / "bounds.csv")
     assert (folder / SOLU).read_text(encoding="utf-8") == solu_text(list(rows.values()))
@@ -97,7 +97,7 @@ def _whole(folder):
 @pytest.mark.slow
 @pytest.mark.parametrize("where", ["_best_known", "write_solution", "_write_table"])
 def test_an_export_stopped_before_its_moves_leaves_the_library_as_it_was(tiny, tmp_path, monkeypatch, where):
-    import minlp_track.export as export
+    import minlp_track.studies.export as export
 
     export_window(tiny, "t", tmp_path, time_limit_s=0.3)
     before = _library(tmp_path)
@@ -120,7 +120,7 @@ def test_an_export_killed_during_its_moves_is_finished_by_the_next(tiny, tmp_pat
     finishes before its own."""
     import os
 
-    import minlp_track.export as export
+    import minlp_track.studies.export as export
 
     export_window(tiny, "t", tmp_path, time_limit_s=0.3)
     done = []
@@ -146,7 +146,7 @@ def test_a_signal_during_the_moves_is_raised_after_them(tiny, tmp_path, monkeypa
     import os
     import signal
 
-    import minlp_track.export as export
+    import minlp_track.studies.export as export
 
     real = os.replace
 
@@ -165,7 +165,7 @@ def test_a_signal_during_the_moves_is_raised_after_them(tiny, tmp_path, monkeypa
 def test_staging_folders_of_dead_exports_are_removed_and_live_ones_kept(tmp_path):
     import os
 
-    from minlp_track.export import finish_interrupted_exports
+    from minlp_track.studies.export import finish_interrupted_exports
 
     dead, live, other = (tmp_path / ".partial-999999999-abc", tmp_path / f".partial-{os.getpid()}-abc",
                          tmp_path / ".partial-xyz")

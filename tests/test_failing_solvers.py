@@ -24,12 +24,12 @@ import numpy as np
 import pytest
 
 from minlp_track.cli import main
-from minlp_track.errors import SolverMissingError
-from minlp_track.exact import deadline, options
-from minlp_track.exact import scip as scip_driver
-from minlp_track.exact.deadline import SolverFailure, call_with_deadline, quoted_errors
+from minlp_track.core.errors import SolverMissingError
+from minlp_track.core.status import SolutionStatus, TerminationCondition
 from minlp_track.exact.results import failed_row, row_or_failure
-from minlp_track.status import SolutionStatus, TerminationCondition
+from minlp_track.exact.solvers import deadline, options
+from minlp_track.exact.solvers import scip as scip_driver
+from minlp_track.exact.solvers.deadline import SolverFailure, call_with_deadline, quoted_errors
 
 pytestmark = pytest.mark.solver
 
@@ -157,7 +157,7 @@ def test_a_solver_killed_by_a_signal_is_an_error_row_naming_the_signal(driver, t
         monkeypatch.setattr(scip_driver, "_solve_scip_here", _segfault)
         extra = ["--scip"]
     else:
-        import minlp_track.exact.casadi_local as cl
+        import minlp_track.exact.solvers.casadi_local as cl
 
         monkeypatch.setattr(cl, "_solve_casadi_here", _segfault)
         extra = ["--casadi"]
@@ -235,7 +235,7 @@ def test_in_process_a_failure_is_a_solver_failure_too(monkeypatch):
 
 PARENT = textwrap.dedent("""
     import os, sys, time
-    from minlp_track.exact.deadline import call_with_deadline
+    from minlp_track.exact.solvers.deadline import call_with_deadline
 
     def solve(path):
         with open(path, "w") as f:
@@ -319,13 +319,13 @@ def test_a_child_that_answers_an_interrupt_gives_its_answer(monkeypatch):
 
 
 def test_an_interrupted_solver_is_a_row_and_the_rest_are_not_started(tiny, tmp_path, capsys, monkeypatch):
-    import minlp_track.exact.casadi_local as cl
+    import minlp_track.exact.solvers.casadi_local as cl
 
     def interrupted(*args: Any, **kwargs: Any) -> Any:
         raise KeyboardInterrupt
 
     monkeypatch.setattr(scip_driver, "solve_scip", interrupted)
-    monkeypatch.setattr("minlp_track.gap.solve_scip", interrupted)
+    monkeypatch.setattr("minlp_track.exact.solvers.scip.solve_scip", interrupted)
     monkeypatch.setattr(cl, "_solve_casadi_here", _segfault)
     rc, data, _ = _gap(tmp_path, tiny, "--scip", "--casadi")
     out = capsys.readouterr()
@@ -362,7 +362,7 @@ def test_a_stale_gurobi_licence_is_a_skipped_row_with_the_reason(content, said, 
 
 def test_a_gurobi_failure_past_the_licence_check_is_an_error_row(tiny, tmp_path, capsys, monkeypatch):
     """A licence that passes the check but fails in the solve (expired meanwhile): an error row."""
-    gurobi = pytest.importorskip("minlp_track.exact.gurobi")
+    gurobi = pytest.importorskip("minlp_track.exact.solvers.gurobi")
     pytest.importorskip("gurobipy")
     monkeypatch.setenv("GRB_LICENSE_FILE", str(tmp_path / "gone.lic"))
     monkeypatch.setattr(gurobi, "gurobi_skip_reason", lambda w: None)
@@ -385,7 +385,7 @@ def test_maingo_on_a_kalman_bucy_window_is_skipped_with_the_reason(subintervals,
     row = _rows(data)["MAiNGO"]
     assert row["termination"] == "skipped" and row["message"]
     assert ("finite box" if subintervals == 1 else "integration_subintervals = 1") in row["message"]
-    from minlp_track.exact.maingo import solve_maingo
+    from minlp_track.exact.solvers.maingo import solve_maingo
 
     assert solve_maingo(window, 2.0).termination is TerminationCondition.SKIPPED  # the driver says it too
 
@@ -398,7 +398,7 @@ STRAY_IPOPT = "max_cpu_time 1e-9\nhessian_approximation nosuch\n"
 @pytest.mark.parametrize("in_child", [True, False])
 def test_stray_option_files_in_the_working_directory_are_ignored_or_named(in_child, tiny, tmp_path,
                                                                         monkeypatch):
-    import minlp_track.exact.casadi_local as cl
+    import minlp_track.exact.solvers.casadi_local as cl
 
     (tmp_path / "bonmin.opt").write_text(STRAY_BONMIN)
     (tmp_path / "ipopt.opt").write_text(STRAY_IPOPT)
@@ -416,7 +416,7 @@ def test_stray_option_files_in_the_working_directory_are_ignored_or_named(in_chi
 
 
 def test_a_certifier_that_fails_is_a_row_of_the_export_not_its_end(tiny, tmp_path, monkeypatch):
-    from minlp_track.export import _certifier_rows, export_window
+    from minlp_track.studies.export import _certifier_rows, export_window
 
     monkeypatch.setattr(scip_driver, "_solve_scip_here", _segfault)
     [(name, row)] = _certifier_rows(tiny, 2.0, None, ("scip",))

@@ -12,11 +12,12 @@ from typing import Any
 import numpy as np
 import pytest
 
-from minlp_track.exact import confirm as confirm_mod
-from minlp_track.exact.confirm import Confirmation, claims_infeasible, confirm_infeasible
-from minlp_track.exact.results import MethodResult, SolutionStatus, TerminationCondition
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.window import Window, load_window
+from minlp_track.core.status import SolutionStatus, TerminationCondition
+from minlp_track.exact.results import MethodResult
+from minlp_track.exact.solvers import confirm as confirm_mod
+from minlp_track.exact.solvers.confirm import Confirmation, claims_infeasible, confirm_infeasible
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.window import Window, load_window
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"
@@ -128,7 +129,7 @@ def _lift_rows_only(window: Window) -> Any:
 def test_the_toolkits_own_path_to_scip_is_not_misled_by_the_lift_rows():
     """Through Pyomo (the toolkit's path: the rows reach SCIP as expanded polynomials) the two rows
     of the 4-variable .cip are optimal."""
-    from minlp_track.exact.scip import _scip_solver
+    from minlp_track.exact.solvers.scip import _scip_solver
 
     solver = _scip_solver()
     solver.set_instance(_lift_rows_only(load_window(LIBRARY_H1)))
@@ -157,8 +158,8 @@ def test_the_lift_rows_written_to_nl_reproduce_the_cip(tmp_path):
 @pytest.mark.solver
 def test_scip_cold_on_the_window_it_called_infeasible_is_not_infeasible():
     """SCIP itself (no confirmation layer, node-limited) no longer says infeasible on the window."""
-    from minlp_track.exact.options import read_scip_settings
-    from minlp_track.exact.scip import _solve_scip_here
+    from minlp_track.exact.solvers.options import read_scip_settings
+    from minlp_track.exact.solvers.scip import _solve_scip_here
 
     w = load_window(COLD)
     row = _solve_scip_here(w, SAFETY_CAP_S, {**read_scip_settings(), "limits/nodes": 1}, None, True)
@@ -188,29 +189,29 @@ def cold() -> Window:
 @pytest.fixture
 def lying_solvers(monkeypatch):
     """Every global solver's driver gets the claim "infeasible, +inf certified" from its child."""
-    import minlp_track.exact.gurobi as gurobi
-    import minlp_track.exact.maingo as maingo
-    import minlp_track.exact.scip as scip
+    import minlp_track.exact.solvers.gurobi as gurobi
+    import minlp_track.exact.solvers.maingo as maingo
+    import minlp_track.exact.solvers.scip as scip
 
     for module, solver in ((scip, "SCIP 10.0.2"), (maingo, "MAiNGO 0.8"), (gurobi, "Gurobi 12")):
         monkeypatch.setattr(module, "run_bounded", lambda *a, s=solver, **k: _claim(s))
 
 
 def _solve_scip(window: Window, start: np.ndarray | None) -> MethodResult:
-    from minlp_track.exact.scip import solve_scip
+    from minlp_track.exact.solvers.scip import solve_scip
 
     return solve_scip(window, 5.0, warm_start=start)
 
 
 def _solve_maingo(window: Window, start: np.ndarray | None) -> MethodResult:
-    from minlp_track.exact.maingo import solve_maingo
+    from minlp_track.exact.solvers.maingo import solve_maingo
 
     return solve_maingo(window, 5.0, warm_start=start)
 
 
 def _solve_gurobi(window: Window, start: np.ndarray | None) -> MethodResult:
     pytest.importorskip("gurobipy")
-    from minlp_track.exact.gurobi import gurobi_skip_reason, solve_gurobi
+    from minlp_track.exact.solvers.gurobi import gurobi_skip_reason, solve_gurobi
 
     if gurobi_skip_reason(window) is not None:
         pytest.skip(gurobi_skip_reason(window))
@@ -218,13 +219,13 @@ def _solve_gurobi(window: Window, start: np.ndarray | None) -> MethodResult:
 
 
 def _export(window: Window, start: np.ndarray | None) -> MethodResult:
-    from minlp_track.export import _certifier_rows
+    from minlp_track.studies.export import _certifier_rows
 
     return _certifier_rows(window, 5.0, start, ("scip",))[0][1]
 
 
 def _gap(window: Window, start: np.ndarray | None) -> MethodResult:
-    from minlp_track.gap import run_gap
+    from minlp_track.studies.gap import run_gap
 
     report = run_gap(window, 5.0, planner=NelderMeadPlanner(starts=2, max_evaluations=200), scip=True,
                      branch_bound=False)
@@ -256,7 +257,7 @@ def test_a_solver_claiming_infeasible_on_a_feasible_window_is_refuted(request, l
 
 @pytest.mark.solver
 def test_the_exact_planner_keeps_the_heuristic_plan_when_scip_claims_infeasible(cold, lying_solvers):
-    from minlp_track.exact.planner import ExactPlanner
+    from minlp_track.exact.loop_planner import ExactPlanner
 
     cheap = NelderMeadPlanner(starts=2, max_evaluations=200)
     planner = ExactPlanner("scip", time_limit_s=5.0, heuristic=cheap)
@@ -288,7 +289,7 @@ def test_a_claim_on_an_infeasible_window_is_confirmed_by_the_branch_and_bound(ti
     claim stays infeasible with a certified +inf."""
     from dataclasses import replace
 
-    from minlp_track.scenario import Building
+    from minlp_track.world.scenario import Building
 
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
@@ -348,7 +349,7 @@ def test_the_gap_json_stores_no_certified_infeasibility(lying_solvers, tmp_path,
 
 @pytest.mark.solver
 def test_export_keeps_no_dual_from_a_refuted_claim(lying_solvers, tiny, tmp_path):
-    from minlp_track.export import export_window
+    from minlp_track.studies.export import export_window
 
     row = export_window(tiny, "t", tmp_path, time_limit_s=0.5, solvers=("scip",))
     assert row["dual_scip"] == "" and math.isfinite(float(row["dual"]))

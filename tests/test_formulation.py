@@ -14,8 +14,8 @@ from minlp_track.exact.formulations.pyomo_literal import (
     max_violation,
     sinc_poly,
 )
-from minlp_track.objective import evaluate
-from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.problem.objective import evaluate
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +79,7 @@ def test_building_violation_shows_in_the_model(small):
 @pytest.mark.parametrize("los", ["segment", "line"])
 def test_line_of_sight_encoding_matches_where_buildings_block(scenario, los):
     """Default scenario, 8 buildings: the binaries (15)–(25) reproduce blocked and clear sight lines."""
-    from minlp_track.geometry import line_of_sight
+    from minlp_track.world.geometry import line_of_sight
 
     w = synthetic_window(scenario, 1, 9, LoopOptions(horizon_steps=2, los_mode=los))
     opt = FormulationOptions(los=los)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from minlp_track.fusion import (
+from minlp_track.estimation.fusion import (
     Message,
     covariance_intersection,
     exchange,
@@ -13,7 +13,7 @@ from minlp_track.fusion import (
     information_fusion,
     neighbours,
 )
-from minlp_track.tracking import Track, covariance_determinant, kf_update
+from minlp_track.estimation.tracking import Track, covariance_determinant, kf_update
 
 
 def _spd(rng: np.random.Generator, n: int = 4) -> np.ndarray:

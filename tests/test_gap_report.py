@@ -7,9 +7,9 @@ import math
 
 import numpy as np
 
+from minlp_track.core.status import SolutionStatus, TerminationCondition
 from minlp_track.exact.results import MethodResult
-from minlp_track.gap import GapReport, refute_contradicted
-from minlp_track.status import SolutionStatus, TerminationCondition
+from minlp_track.studies.gap import GapReport, refute_contradicted
 
 PLAN = np.zeros((1, 1, 2))
 
@@ -68,8 +68,8 @@ def test_a_window_whose_numbers_overflow_is_refused_before_any_work(tiny):
     import pytest
 
     from minlp_track.exact.branch_bound import branch_and_bound
-    from minlp_track.gap import run_gap
-    from minlp_track.objective import evaluate
+    from minlp_track.problem.objective import evaluate
+    from minlp_track.studies.gap import run_gap
 
     broken = replace(tiny, process_noise_psd=1e300)  # past the validated range: NaN covariances
     with pytest.raises(ValueError, match="objective overflows"):
@@ -87,7 +87,7 @@ def test_scip_settings_without_scip_are_refused_not_ignored(tiny, monkeypatch):
     the heuristic or any other method starts."""
     import pytest
 
-    import minlp_track.gap as gap
+    import minlp_track.studies.gap as gap
 
     def no_work(*args, **kwargs):
         raise AssertionError("work started before the options were checked")

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 from minlp_track import line_of_sight
-from minlp_track.geometry import (
+from minlp_track.world.geometry import (
     blocked,
     building_faces,
     inflate_footprint,
@@ -22,7 +22,7 @@ from minlp_track.geometry import (
     segment_polygon_overlap,
     side,
 )
-from minlp_track.scenario import Building
+from minlp_track.world.scenario import Building
 
 coord = st.floats(-100, 100, allow_nan=False)
 
@@ -266,7 +266,7 @@ def test_a_sight_line_exactly_through_two_corner_edges_is_blocked():
 
 @pytest.mark.slow
 def test_footprint_distances_against_dense_boundary_sampling(scenario):
-    from minlp_track.geometry import footprint_distances
+    from minlp_track.world.geometry import footprint_distances
 
     rng = np.random.default_rng(2)
     q = np.column_stack([rng.uniform(-50, 950, 3000), rng.uniform(-50, 900, 3000)])
@@ -282,7 +282,7 @@ def test_footprint_distances_against_dense_boundary_sampling(scenario):
 
 
 def test_paired_footprint_distances_pick_the_same_numbers(scenario):
-    from minlp_track.geometry import footprint_distances, paired_footprint_distances
+    from minlp_track.world.geometry import footprint_distances, paired_footprint_distances
 
     rng = np.random.default_rng(5)
     pts = rng.uniform(-50, 950, (300, 2))

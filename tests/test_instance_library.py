@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 
 from minlp_track.exact.results import bound_contradicts
-from minlp_track.export import (
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import load_window
+from minlp_track.studies.export import (
     BOUND_MODELS,
     CERTIFIERS,
     META_SUFFIX,
@@ -27,8 +29,6 @@ from minlp_track.export import (
     exported_relaxation,
     solu_text,
 )
-from minlp_track.objective import evaluate
-from minlp_track.window import load_window
 
 LIBRARY = Path(__file__).resolve().parents[1] / "models" / "instances"
 

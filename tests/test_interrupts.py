@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import minlp_track.exact.branch_bound as bb
-from minlp_track.exact.planner import ExactPlanner
-from minlp_track.status import TerminationCondition
+from minlp_track.core.status import TerminationCondition
+from minlp_track.exact.loop_planner import ExactPlanner
 
 
 def _interrupted_box_bounds(monkeypatch, after: int = 2) -> None:
@@ -43,8 +43,8 @@ def test_an_interrupted_export_keeps_its_row_and_exits_130(tiny, tmp_path, monke
 def test_a_failing_exact_method_keeps_the_heuristic_plan_in_the_closed_loop(tiny, monkeypatch, method):
     """A solver that raises (a crash in its process comes back as an exception) is the plan's
     reason, not the end of the run: the heuristic's plan is flown and its message quotes the failure."""
-    import minlp_track.exact.planner as exact_planner
-    from minlp_track.planning import NelderMeadPlanner
+    import minlp_track.exact.loop_planner as exact_planner
+    from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
     def crash(*args, **kwargs):
         raise RuntimeError("the solver process ended with exit code -11")
@@ -63,7 +63,7 @@ def _interrupt() -> None:
 
 def _system_error_of_an_interrupt() -> None:
     """What numba's dispatcher raises when an interrupt lands in a kernel's call-back under
-    Python's own SIGINT handler (minlp_track.signals)."""
+    Python's own SIGINT handler (minlp_track.core.signals)."""
     try:
         raise KeyboardInterrupt
     except KeyboardInterrupt as exc:
@@ -76,10 +76,10 @@ INTERRUPTS = [pytest.param(_interrupt, id="KeyboardInterrupt"),
 
 @pytest.mark.parametrize("interrupt", INTERRUPTS)
 def test_an_interrupt_ends_a_serial_census_and_is_no_failed_window(tmp_path, monkeypatch, interrupt):
-    from minlp_track import census as census_mod
     from minlp_track import default_scenario
-    from minlp_track.census import CensusSpec, open_census, run_census
-    from minlp_track.scenario import default_scenario_text
+    from minlp_track.studies import census as census_mod
+    from minlp_track.studies.census import CensusSpec, open_census, run_census
+    from minlp_track.world.scenario import default_scenario_text
 
     real, calls = census_mod.census_window, []
 
@@ -104,8 +104,8 @@ def test_an_interrupt_ends_a_serial_experiment_and_is_no_failed_run(tmp_path, mo
     import xarray as xr
 
     from minlp_track import default_scenario
-    from minlp_track import experiment as exp
-    from minlp_track.scenario import default_scenario_text
+    from minlp_track.studies import experiment as exp
+    from minlp_track.world.scenario import default_scenario_text
 
     real, calls = exp.run_one, []
 

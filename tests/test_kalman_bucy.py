@@ -17,24 +17,24 @@ from hypothesis import strategies as st
 
 from minlp_track import default_scenario
 from minlp_track.cli import main
-from minlp_track.errors import WindowFieldError
-from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds, branch_and_bound
-from minlp_track.exact.information_bound import information_bound
-from minlp_track.gap import run_gap
-from minlp_track.geometry import blocked, building_faces
-from minlp_track.kernels.kalman import propagate_continuous_batch
-from minlp_track.objective import evaluate, no_information_objective, propagate
-from minlp_track.sensing import expected_ground_covariance
-from minlp_track.simulation import LoopOptions, synthetic_window
-from minlp_track.status import TerminationCondition
-from minlp_track.tracking import (
+from minlp_track.core.errors import WindowFieldError
+from minlp_track.core.status import TerminationCondition
+from minlp_track.estimation.tracking import (
     H_POS,
     cv_continuous_noise,
     cv_discrete,
     kalman_bucy_covariance,
     kalman_bucy_rhs,
 )
-from minlp_track.window import load_window, window_from_dict
+from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds, branch_and_bound
+from minlp_track.exact.information_bound import information_bound
+from minlp_track.kernels.kalman import propagate_continuous_batch
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.problem.objective import evaluate, no_information_objective, propagate
+from minlp_track.problem.window import load_window, window_from_dict
+from minlp_track.studies.gap import run_gap
+from minlp_track.world.geometry import blocked, building_faces
+from minlp_track.world.sensing import expected_ground_covariance
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +63,7 @@ def _spd(rng, n=4, scale=1.0):
 @pytest.mark.parametrize("scale", [0.0, 1e-3, 0.3, 5.0, 300.0, 1e4])
 def test_flow_equals_scipy_hamiltonian_exponential(scale):
     """Constant rate: the compiled flow (Taylor of the scaled Hamiltonian, Möbius steps) equals
-    :func:`minlp_track.tracking.kalman_bucy_covariance` (scipy's Padé ``expm``) over two steps of
+    :func:`minlp_track.estimation.tracking.kalman_bucy_covariance` (scipy's Padé ``expm``) over two steps of
     four sub-intervals, from tiny to very large information rates."""
     rng = np.random.default_rng(3)
     p0, q, dt, n = _spd(rng, scale=20.0), 1.3, 1.0, 4
@@ -106,7 +106,7 @@ def test_flow_stays_exact_and_stable_at_huge_rates():
 def test_information_bound_of_a_window_that_can_fly_over_a_target():
     """The window that hung (UAV 1 at step 5, H = 3, continuous rule): the bound comes back, below
     every sampled plan."""
-    from minlp_track.simulation import window_at
+    from minlp_track.loop.simulation import window_at
 
     options = LoopOptions(horizon_steps=3, integration="kalman-bucy", integration_subintervals=1)
     w = window_at(default_scenario(), 1, 5, 0, options=options)

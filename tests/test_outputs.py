@@ -24,8 +24,8 @@ from pathlib import Path
 
 import pytest
 
-from minlp_track import fileio
 from minlp_track.cli import main
+from minlp_track.core import fileio
 
 ONE_BUILDING = str(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
 TINY_PLANS = ["--starts", "1", "--evaluations", "20"]
@@ -200,8 +200,8 @@ def test_a_disk_fault_is_one_line_naming_the_output(command, fault, inputs, out_
 def test_a_disk_that_fills_mid_sweep_leaves_the_last_good_file(command, inputs, out_dir, monkeypatch, capsys):
     """The first save works, the next ones meet a full disk: one line, and the file on disk is
     the last one written whole (the sweep resumes from it once there is room)."""
-    from minlp_track.census import open_census
-    from minlp_track.experiment import check_results_file
+    from minlp_track.studies.census import open_census
+    from minlp_track.studies.experiment import check_results_file
 
     out = out_dir / COMMANDS[command][1]
     argv = [*_argv(command, inputs, out)]
@@ -406,7 +406,7 @@ def test_two_processes_on_one_out(inputs, out_dir, capsys):
     """A real second process holds the lock: the sweep is refused naming it, and runs once it is gone."""
     out = out_dir / "r.nc"
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys; from minlp_track.fileio import output_lock\n"
+        [sys.executable, "-c", "import sys; from minlp_track.core.fileio import output_lock\n"
          f"with output_lock({str(out)!r}):\n    print('held', flush=True); sys.stdin.read()"],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
@@ -427,8 +427,8 @@ def test_the_sweeps_lock_their_file_when_called_from_python(sweep, tmp_path):
     """Not only the command line: ``run_experiment``/``run_census`` hold the lock themselves (and
     nest inside the command's)."""
     from minlp_track import load_scenario
-    from minlp_track.census import CensusSpec, run_census
-    from minlp_track.experiment import ExperimentSpec, run_experiment
+    from minlp_track.studies.census import CensusSpec, run_census
+    from minlp_track.studies.experiment import ExperimentSpec, run_experiment
 
     text = Path(ONE_BUILDING).read_text()
     sc = load_scenario(ONE_BUILDING)
@@ -570,7 +570,7 @@ def silent_server():
 @pytest.mark.parametrize("command", ["experiment", "census"])
 def test_a_scheduler_that_is_not_dask_is_given_up_in_one_line(command, silent_server, inputs, out_dir,
                                                                monkeypatch, capsys):
-    from minlp_track import dist
+    from minlp_track.loop import dist
 
     monkeypatch.setattr(dist, "SCHEDULER_TIMEOUT_S", 0.5)  # the stated 10 s, shortened for the suite
     argv = [*_argv(command, inputs, out_dir / COMMANDS[command][1]), "--scheduler", silent_server]
@@ -580,7 +580,7 @@ def test_a_scheduler_that_is_not_dask_is_given_up_in_one_line(command, silent_se
 
 
 def test_check_scheduler_names_a_bad_address():
-    from minlp_track.dist import check_scheduler
+    from minlp_track.loop.dist import check_scheduler
 
     with pytest.raises(RuntimeError, match=r"--scheduler nosuch://x: no Dask scheduler answered .*unknown"):
         check_scheduler("nosuch://x", 0.5)

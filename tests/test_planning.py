@@ -8,11 +8,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from minlp_track.dynamics import rollout_arrays
-from minlp_track.objective import evaluate
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Building
-from minlp_track.window import Window
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
+from minlp_track.problem.window import Window
+from minlp_track.world.dynamics import rollout_arrays
+from minlp_track.world.scenario import Building
 
 
 def _one_target_window(make_window, scenario, horizon: int = 1) -> Window:
@@ -117,10 +117,11 @@ def test_bad_planner_settings_are_refused():
 def test_compiled_penalty_equals_the_evaluators_verdict(scenario):
     """The compiled penalised objective against its definition on the evaluator's output:
     objective where feasible, cap (1 + weighted violations) elsewhere."""
-    from minlp_track.kernels.planner import FEASIBILITY_TOL as KERNEL_TOL
-    from minlp_track.objective import FEASIBILITY_TOL, evaluate
-    from minlp_track.planning import SAFETY_WEIGHT, ControlEncoding, SearchObjective
-    from minlp_track.simulation import synthetic_window
+    from minlp_track.kernels.search import FEASIBILITY_TOL as KERNEL_TOL
+    from minlp_track.loop.simulation import synthetic_window
+    from minlp_track.planning.base import ControlEncoding
+    from minlp_track.planning.nelder_mead import SAFETY_WEIGHT, SearchObjective
+    from minlp_track.problem.objective import FEASIBILITY_TOL, evaluate
 
     assert KERNEL_TOL == FEASIBILITY_TOL
     w = synthetic_window(scenario, 3, 8)

@@ -15,13 +15,13 @@ import pytest
 import xarray as xr
 from matplotlib.text import Text
 
-from minlp_track import experiment as exp
-from minlp_track import plots
-from minlp_track.dynamics import initial_uav_states
-from minlp_track.geometry import points_in_polygon
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import default_scenario_text, load_scenario
-from minlp_track.simulation import LoopOptions, simulate
+from minlp_track.loop.simulation import LoopOptions, simulate
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.plots import loop as plots
+from minlp_track.studies import experiment as exp
+from minlp_track.world.dynamics import initial_uav_states
+from minlp_track.world.geometry import points_in_polygon
+from minlp_track.world.scenario import default_scenario_text, load_scenario
 
 LARGE = exp.LARGE_DET_M4
 ONE_BUILDING = Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml"

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from minlp_track.scenario import Radar
-from minlp_track.sensing import (
+from minlp_track.world.scenario import Radar
+from minlp_track.world.sensing import (
     Polar,
     convert_unbiased,
     detectable,

@@ -28,8 +28,8 @@ import numpy as np
 import pytest
 
 from minlp_track import default_scenario
-from minlp_track.signals import StopSignal, deferred, exit_status, interrupt_in_chain, stop_signals
-from minlp_track.simulation import LoopOptions, synthetic_window
+from minlp_track.core.signals import StopSignal, deferred, exit_status, interrupt_in_chain, stop_signals
+from minlp_track.loop.simulation import LoopOptions, synthetic_window
 
 pytestmark = pytest.mark.skipif(not hasattr(signal, "SIGHUP") or not Path("/proc").is_dir(),
                                 reason="POSIX signals and /proc (Linux)")
@@ -258,7 +258,7 @@ def short_window(tmp_path_factory):
 
 @pytest.mark.parametrize("signum", SIGNALS, ids=lambda s: signal.Signals(s).name)
 def test_export_signalled_while_writing_leaves_a_whole_library(short_window, tmp_path, signum):
-    from minlp_track.export import INSTANCE_FILES, TABLE
+    from minlp_track.studies.export import INSTANCE_FILES, TABLE
 
     lib = tmp_path / "lib"
     lib.mkdir()
@@ -331,8 +331,8 @@ def test_without_the_handler_the_race_is_real_and_recognised(box_call):
 
 
 def test_an_interrupted_branch_and_bound_under_the_handler_reports_interrupted():
-    from minlp_track.exact import branch_and_bound
-    from minlp_track.status import TerminationCondition
+    from minlp_track.core.status import TerminationCondition
+    from minlp_track.exact.branch_bound import branch_and_bound
 
     w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=5))
     branch_and_bound(w, 1.0, 0.0, max_nodes=64)  # compiled before the signals

@@ -7,8 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import build_window, check_contact_margin, shift_plan, simulate
+from minlp_track.loop.simulation import build_window, check_contact_margin, shift_plan, simulate
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
 CHEAP = NelderMeadPlanner(starts=3, max_evaluations=150)
 
@@ -64,8 +64,8 @@ def test_run_json_has_what_the_issue_asks(scenario, tmp_path):
 
 
 def test_window_pins_higher_priority_neighbours_and_warm_starts_from_shared_plans(scenario):
-    from minlp_track.dynamics import initial_uav_states
-    from minlp_track.simulation import LoopOptions
+    from minlp_track.loop.simulation import LoopOptions
+    from minlp_track.world.dynamics import initial_uav_states
 
     st = initial_uav_states(scenario, 2)
     plan0 = np.column_stack([np.full(5, 30.0), np.linspace(-0.1, 0.1, 5)])
@@ -84,9 +84,9 @@ def test_window_pins_higher_priority_neighbours_and_warm_starts_from_shared_plan
 
 def test_a_feasible_plan_shifted_with_its_loiter_step_is_feasible_again(scenario, make_window):
     """Recursive feasibility: fly the first step of a feasible plan; the shifted plan is feasible."""
-    from minlp_track.dynamics import UavState, dubins_step
-    from minlp_track.objective import evaluate
-    from minlp_track.simulation import LoopOptions
+    from minlp_track.loop.simulation import LoopOptions
+    from minlp_track.problem.objective import evaluate
+    from minlp_track.world.dynamics import UavState, dubins_step
 
     for step in (4, 9, 14):
         w = make_window(scenario, 1, step=step)

@@ -10,9 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from minlp_track.exact.results import MethodResult, from_plan, recheck
-from minlp_track.planning import PlanResult
-from minlp_track.status import (
+from minlp_track.core.status import (
     BACKEND_TERMINATIONS,
     BONMIN_TERMINATION,
     GUROBI_TERMINATION,
@@ -23,6 +21,8 @@ from minlp_track.status import (
     TerminationCondition,
     termination_from,
 )
+from minlp_track.exact.results import MethodResult, from_plan, recheck
+from minlp_track.planning.base import PlanResult
 
 PACKAGE = Path(__file__).resolve().parents[1] / "minlp_track"
 
@@ -86,7 +86,7 @@ def test_proved_optimal_needs_both_statuses_and_a_plan_needs_controls():
 
 
 def test_heuristic_row_and_recheck_agree_with_the_evaluator(tiny):
-    from minlp_track.planning import NelderMeadPlanner
+    from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
     plan = NelderMeadPlanner(starts=2, max_evaluations=200).plan(tiny, np.random.default_rng(0))
     row = from_plan(plan)
@@ -173,20 +173,21 @@ def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
 
 def test_the_package_import_graph_has_no_cycle():
     graph = import_graph(_package_modules())
-    assert "minlp_track.exact.results" in graph["minlp_track.exact.scip"]  # the graph sees imports
+    assert "minlp_track.exact.results" in graph["minlp_track.exact.solvers.scip"]  # the graph sees imports
     cycle = find_cycle(graph)
     assert cycle is None, "import cycle: " + " -> ".join(cycle or [])
 
 
 def test_the_cycle_finder_finds_a_cycle():
     graph = import_graph(_package_modules())
-    graph["minlp_track.status"] = {"minlp_track.exact.results"}  # results imports status
+    graph["minlp_track.core.status"] = {"minlp_track.exact.results"}  # results imports status
     assert find_cycle(graph) is not None
 
 
 def test_the_status_module_and_the_result_records_sit_below_every_driver():
     graph = import_graph(_package_modules())
-    assert not graph["minlp_track.status"]
-    drivers = {"minlp_track.exact.scip", "minlp_track.exact.casadi_local", "minlp_track.exact.branch_bound",
-               "minlp_track.exact.planner", "minlp_track.exact.information_bound"}
+    assert not graph["minlp_track.core.status"]
+    drivers = {"minlp_track.exact.solvers.scip", "minlp_track.exact.solvers.casadi_local",
+               "minlp_track.exact.branch_bound", "minlp_track.exact.loop_planner",
+               "minlp_track.exact.information_bound"}
     assert not graph["minlp_track.exact.results"] & (drivers | {"minlp_track.exact"})

@@ -13,10 +13,10 @@ from hypothesis import strategies as st
 
 from minlp_track import default_scenario
 from minlp_track.cli import main
-from minlp_track.geometry import line_of_sight, points_in_polygon
-from minlp_track.metrics import gospa, ospa
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.simulation import simulate
+from minlp_track.estimation.metrics import gospa, ospa
+from minlp_track.loop.simulation import simulate
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.world.geometry import line_of_sight, points_in_polygon
 
 pytest.importorskip("stonesoup")
 

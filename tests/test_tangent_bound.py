@@ -7,15 +7,20 @@ import numpy as np
 import pytest
 
 from minlp_track import default_scenario
-from minlp_track.dynamics import rollout_arrays
-from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds, box_radar_constants, tangent_terms
+from minlp_track.exact.branch_bound import (
+    BoxContext,
+    box_lower_bounds,
+    box_radar_constants,
+    tangent_terms,
+)
 from minlp_track.kernels import kalman as kkal
 from minlp_track.kernels import tangent as ktan
-from minlp_track.objective import evaluate
-from minlp_track.planning import NelderMeadPlanner
-from minlp_track.scenario import Radar
-from minlp_track.sensing import covariance_entries
-from minlp_track.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.planning.nelder_mead import NelderMeadPlanner
+from minlp_track.problem.objective import evaluate
+from minlp_track.world.dynamics import rollout_arrays
+from minlp_track.world.scenario import Radar
+from minlp_track.world.sensing import covariance_entries
 
 RADAR = Radar(10.0, 1.5, 1.5)
 RC = np.ascontiguousarray(box_radar_constants(RADAR)[None])

@@ -9,9 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy import stats
 
-from minlp_track.scenario import Radar
-from minlp_track.sensing import ground_observation, measure
-from minlp_track.tracking import (
+from minlp_track.estimation.tracking import (
     F_CONT,
     H_POS,
     covariance_determinant,
@@ -28,6 +26,8 @@ from minlp_track.tracking import (
     predict_track,
     update_track,
 )
+from minlp_track.world.scenario import Radar
+from minlp_track.world.sensing import ground_observation, measure
 
 P0 = np.diag([400.0, 300.0, 49.0, 49.0])
 R_BAR = np.array([[60.0, 10.0], [10.0, 40.0]])  # measurement noise spectral density, m^2 s

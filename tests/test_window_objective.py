@@ -11,12 +11,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minlp_track.geometry import line_of_sight
-from minlp_track.objective import CONSTRAINTS, evaluate, no_information_objective
-from minlp_track.scenario import Building
-from minlp_track.sensing import expected_ground_covariance
-from minlp_track.tracking import H_POS, kf_predict, kf_update
-from minlp_track.window import Window, WindowFileError, load_window
+from minlp_track.core.errors import WindowFileError
+from minlp_track.estimation.tracking import H_POS, kf_predict, kf_update
+from minlp_track.problem.objective import CONSTRAINTS, evaluate, no_information_objective
+from minlp_track.problem.window import Window, load_window
+from minlp_track.world.geometry import line_of_sight
+from minlp_track.world.scenario import Building
+from minlp_track.world.sensing import expected_ground_covariance
 
 
 def random_plans(window: Window, n: int, seed: int = 0) -> np.ndarray:
@@ -176,8 +177,8 @@ def test_controls_of_the_wrong_shape_are_refused(scenario, make_window):
 
 
 def test_objective_values_is_the_evaluators_objective(scenario):
-    from minlp_track.objective import objective_values
-    from minlp_track.simulation import synthetic_window
+    from minlp_track.loop.simulation import synthetic_window
+    from minlp_track.problem.objective import objective_values
 
     w = synthetic_window(scenario, 2, 6)
     lo, hi = w.control_bounds()
@@ -188,8 +189,8 @@ def test_objective_values_is_the_evaluators_objective(scenario):
 def test_compiled_propagation_equals_batched_matrix_products(scenario):
     """The compiled Kalman recursion against the Woodbury form with numpy's batched 4×4 products
     and linear solves (the numpy implementation it replaced), singular information included."""
-    from minlp_track.objective import propagate
-    from minlp_track.simulation import synthetic_window
+    from minlp_track.loop.simulation import synthetic_window
+    from minlp_track.problem.objective import propagate
 
     w = synthetic_window(scenario, 1, 7)
     r = np.random.default_rng(2).uniform(-1, 1, (64, w.horizon_steps, w.n_targets, 2, 2))

@@ -20,7 +20,7 @@ Bounding a box
    :math:`\bar L_i e(\bar\varphi_i)` and radius :math:`(\overline L_i - \underline L_i)/2 + \bar L_i\,
    2\sin(w_i/4)`. Positions are sums of chords, hence in the sum of the discs.
 2. *How well it can measure.* In the radial/tangential frame of the ground offset the converted
-   covariance is diagonal (:func:`minlp_track.sensing.ground_covariance_entries`),
+   covariance is diagonal (:func:`minlp_track.world.sensing.ground_covariance_entries`),
    :math:`R = a(\rho^2)\,e_re_r^\top + b(\rho^2)\,e_te_t^\top` with :math:`b(x) =
    \tfrac12 s(x)(1 - \lambda_\theta^4 c(x))`, :math:`s` increasing and :math:`c = x/(x+\varepsilon)
    \le 1` increasing (:math:`\varepsilon` the floor of the squared ground range, kept exactly), and
@@ -119,7 +119,7 @@ is taken over, not recomputed, which gives the same numbers. The search hands si
 to each other, so a split at step i spares the second sibling's first i steps.
 
 What is *not* covered: the bound is valid for the evaluator's objective (the integration rule of
-:mod:`minlp_track.objective`); a bound on the literal collocated model equals it only as far as the
+:mod:`minlp_track.problem.objective`); a bound on the literal collocated model equals it only as far as the
 two agree (the consistency tests, 1e-7). Information is capped at 1e12 (m⁻²), as in
 :func:`minlp_track.exact.information_bound.lower_covariances`.
 """
@@ -135,31 +135,28 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..dynamics import grown_buildings
-from ..geometry import footprint_distances, packed_footprints
+from ..core.signals import interrupt_in_chain
+from ..core.status import SolutionStatus, TerminationCondition
+from ..estimation.tracking import cv_discrete
 from ..kernels import box as kbox
 from ..kernels.box import INFO_CAP, MU_GRID  # noqa: F401  (the bound's constants, named here too)
-from ..objective import (
-    FEASIBILITY_TOL,
-    check_window_numbers,
-    evaluate,
-    objective_values,
-)
-from ..planning import ControlEncoding, SearchObjective
-from ..scenario import Radar
-from ..sensing import radar_constants
-from ..signals import interrupt_in_chain
-from ..tracking import cv_discrete
-from ..window import Window
+from ..planning.base import ControlEncoding
+from ..planning.nelder_mead import SearchObjective
+from ..problem.objective import FEASIBILITY_TOL, check_window_numbers, evaluate, objective_values
+from ..problem.window import Window
+from ..world.dynamics import grown_buildings
+from ..world.geometry import footprint_distances, packed_footprints
+from ..world.scenario import Radar
+from ..world.sensing import radar_constants
 from .information_bound import eigenvalue_constants
-from .results import MethodResult, SolutionStatus, TerminationCondition, recheck, relative_gap
+from .results import MethodResult, recheck, relative_gap
 from .shadows import ShadowSet, window_shadows
 
 
 def box_radar_constants(radar: Radar) -> NDArray[np.float64]:
     r"""The numbers of point 2 that depend on the radar alone, in the layout of
     :mod:`minlp_track.kernels.box` (``RC_*``): :math:`k, \lambda_\theta^4, \lambda_\phi^4,
-    \sigma_r^2` (:func:`minlp_track.sensing.radar_constants`), :math:`\kappa = k +
+    \sigma_r^2` (:func:`minlp_track.world.sensing.radar_constants`), :math:`\kappa = k +
     \tfrac14(1+\lambda_\theta^4)(1+\lambda_\phi^4)` and the eigenvalue bound's
     (:func:`minlp_track.exact.information_bound.eigenvalue_constants`)."""
     k, l4, lp4, sr2 = radar_constants(radar)
@@ -416,7 +413,7 @@ class _Incumbent:
 
 class _LocalSearch:
     """Short Nelder–Mead descents of the planner's penalised objective
-    (:class:`minlp_track.planning.SearchObjective`) inside promising boxes, from the box centre:
+    (:class:`minlp_track.planning.nelder_mead.SearchObjective`) inside promising boxes, from the box centre:
     where feasible plans are a thin sliver of a box (a UAV near the area's edge, heading out),
     box centres almost never land in it, a descent that trades violation for objective does.
     Each result goes to the incumbent, re-checked by the evaluator.
@@ -585,8 +582,8 @@ def branch_and_bound(
     Examples
     --------
     >>> from minlp_track import default_scenario
-    >>> from minlp_track.simulation import synthetic_window, LoopOptions
-    >>> from minlp_track.exact import branch_and_bound
+    >>> from minlp_track.loop.simulation import synthetic_window, LoopOptions
+    >>> from minlp_track.exact.branch_bound import branch_and_bound
     >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=1))
     >>> res, trace = branch_and_bound(w, gap_tol=1e-3, max_nodes=500)
     >>> res.bound_certified and res.bound <= res.objective
@@ -636,7 +633,7 @@ def branch_and_bound(
             _branch(ctx, boxes, costs, incumbent, take, take_lb)
             boxes.pending = math.inf
     except (KeyboardInterrupt, SystemError) as exc:  # SystemError: Ctrl-C inside a kernel's call-back
-        if not interrupt_in_chain(exc):  # under Python's own handler (minlp_track.signals)
+        if not interrupt_in_chain(exc):  # under Python's own handler (minlp_track.core.signals)
             raise
         termination = TerminationCondition.INTERRUPTED
     wall = time.perf_counter() - t0

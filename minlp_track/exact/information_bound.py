@@ -47,9 +47,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..kernels.box import eigenvalue_floor
-from ..objective import objective_from_cov, propagate
-from ..scenario import Radar
-from ..window import Window
+from ..problem.objective import objective_from_cov, propagate
+from ..problem.window import Window
+from ..world.scenario import Radar
 from .shadows import reachable_discs, sight_possible
 
 
@@ -83,7 +83,7 @@ class BoundResult:
     """The information bound's answer for one window (a value, no plan).
 
     ``bound`` is a lower bound on the window's optimum, ``certified`` whether it is proved (always,
-    for :func:`information_bound`), ``note`` what it assumed. :func:`minlp_track.gap.run_gap`
+    for :func:`information_bound`), ``note`` what it assumed. :func:`minlp_track.studies.gap.run_gap`
     reports it as a :class:`~minlp_track.exact.results.MethodResult` row.
     """
 
@@ -111,7 +111,7 @@ def lower_covariances(window: Window) -> tuple[NDArray[np.float64], NDArray[np.b
     ``(U, n_samples, J)`` at the window's measurement times.
 
     Under the continuous rule the points 2, 4 and 5 are applied at its measurement times, through
-    the window's :meth:`~minlp_track.window.Window.sampling_window` (its reachable discs hold the
+    the window's :meth:`~minlp_track.problem.window.Window.sampling_window` (its reachable discs hold the
     positions there), and point 3 holds for the Riccati flow: it is monotone in its start and
     antitone in the information rate (the comparison theorem for Riccati equations), so the bound
     information as the rate over each sub-interval gives covariances below every plan's.

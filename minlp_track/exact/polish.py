@@ -1,5 +1,5 @@
 """The polish planner: the heuristic, then Ipopt on the smooth piece of the window around its plan
-(:mod:`minlp_track.exact.casadi_native`), re-checked by the evaluator — ``--planner polish``."""
+(:mod:`minlp_track.exact.solvers.casadi_native`), re-checked by the evaluator — ``--planner polish``."""
 
 from __future__ import annotations
 
@@ -10,11 +10,12 @@ from typing import Any
 
 import numpy as np
 
-from ..planning import NelderMeadPlanner, PlanResult, result_from_evaluation
-from ..status import IPOPT_TERMINATION, termination_from
-from ..window import Window
-from .casadi_native import polish
+from ..core.status import IPOPT_TERMINATION, termination_from
+from ..planning.base import PlanResult, result_from_evaluation
+from ..planning.nelder_mead import NelderMeadPlanner
+from ..problem.window import Window
 from .results import MethodResult, recheck, row_or_failure
+from .solvers.casadi_native import polish
 
 #: The name of the polish's row in a gap report.
 POLISH_NAME = "heuristic + Ipopt polish (local, CasADi native)"
@@ -42,8 +43,8 @@ def _polish_row(window: Window, plan: np.ndarray, time_limit_s: float) -> Method
 
 @dataclass(frozen=True)
 class PolishPlanner:
-    """A :class:`~minlp_track.planning.Planner`: ``heuristic`` (default the paper's multi-start
-    Nelder–Mead), then :func:`~minlp_track.exact.casadi_native.polish` of its plan (at most
+    """A :class:`~minlp_track.planning.base.Planner`: ``heuristic`` (default the paper's multi-start
+    Nelder–Mead), then :func:`~minlp_track.exact.solvers.casadi_native.polish` of its plan (at most
     ``rounds`` Ipopt solves of ``max_iterations`` iterations, ``time_limit_s`` in all). The plan
     returned is the evaluator's verdict on the better of the two; the heuristic's plan is kept
     when it is infeasible (there is no piece around it to polish)."""

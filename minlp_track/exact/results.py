@@ -3,19 +3,19 @@
 This module sits below every driver (SCIP, CasADi, the branch and bound, the information bound,
 the heuristic's adapter): each imports it, it imports none of them.
 
-Statuses are the two enumerations of :mod:`minlp_track.status` (why a method stopped; what came
+Statuses are the two enumerations of :mod:`minlp_track.core.status` (why a method stopped; what came
 back), re-exported here with their per-backend tables.
 
 How the result records relate
 -----------------------------
-* :class:`minlp_track.planning.PlanResult` — a *planner's* answer (the heuristic, or
-  :class:`~minlp_track.exact.planner.ExactPlanner`) as the closed loop consumes it: always a plan,
+* :class:`minlp_track.planning.base.PlanResult` — a *planner's* answer (the heuristic, or
+  :class:`~minlp_track.exact.loop_planner.ExactPlanner`) as the closed loop consumes it: always a plan,
   with its :class:`SolutionStatus` (feasible or infeasible) and violations.
 * :class:`MethodResult` (here) — one *method's* row for one window in ``minlp-track gap``: a plan
   or none, a bound or none, both statuses; :func:`from_plan` turns a PlanResult into one.
 * :class:`minlp_track.exact.information_bound.BoundResult` — the information bound's value
-  alone (no plan); :func:`minlp_track.gap.run_gap` reports it as a MethodResult row.
-* :class:`minlp_track.simulation.RunResult` — a whole closed-loop run (many windows' PlanResults
+  alone (no plan); :func:`minlp_track.studies.gap.run_gap` reports it as a MethodResult row.
+* :class:`minlp_track.loop.simulation.RunResult` — a whole closed-loop run (many windows' PlanResults
   flown).
 """
 
@@ -30,8 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..objective import FEASIBILITY_TOL, evaluate
-from ..status import (
+from ..core.status import (
     BACKEND_TERMINATIONS,
     BONMIN_TERMINATION,
     IPOPT_TERMINATION,
@@ -40,10 +39,11 @@ from ..status import (
     TerminationCondition,
     termination_from,
 )
+from ..problem.objective import FEASIBILITY_TOL, evaluate
 
 if TYPE_CHECKING:
-    from ..planning import PlanResult
-    from ..window import Window
+    from ..planning.base import PlanResult
+    from ..problem.window import Window
 
 
 @dataclass(frozen=True, eq=False)
@@ -123,7 +123,7 @@ def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
 def failed_row(name: str, solver: str, exc: BaseException, wall_s: float = 0.0,
                context: str = "") -> MethodResult:
     """A report row for a method whose solver failed (``error``: no plan, no bound), quoting the
-    failure — a :class:`~minlp_track.exact.deadline.SolverFailure` names the exception or the
+    failure — a :class:`~minlp_track.exact.solvers.deadline.SolverFailure` names the exception or the
     signal that killed the solver's process and what the solver wrote — and ``context`` (e.g.
     the settings it ran with)."""
     text = " ".join(str(exc).split()) or type(exc).__name__
@@ -146,9 +146,9 @@ def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], con
     gap``, ``export``). With ``interrupt_row`` an interrupt (Ctrl-C, or a signal the command line
     turns into one) becomes :func:`interrupted_row` too (the caller then stops and reports);
     otherwise it goes on up. A solver that is not installed
-    (:class:`~minlp_track.errors.SolverMissingError`) is no failure of a run: it goes on up, for
+    (:class:`~minlp_track.core.errors.SolverMissingError`) is no failure of a run: it goes on up, for
     the caller's one-line error with the install hint."""
-    from ..errors import SolverMissingError
+    from ..core.errors import SolverMissingError
 
     t0 = time.perf_counter()
     try:

@@ -35,10 +35,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..geometry import inflate_footprint, packed_footprints, polygon_area
 from ..kernels import box as kbox
-from ..scenario import Building
-from ..window import Window
+from ..problem.window import Window
+from ..world.geometry import inflate_footprint, packed_footprints, polygon_area
+from ..world.scenario import Building
 
 
 def reachable_discs(window: Window) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -41,8 +41,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 if TYPE_CHECKING:
-    from ..scenario import Scenario
-    from ..simulation import RunResult
+    from ..loop.simulation import RunResult
+    from ..world.scenario import Scenario
 
 #: Step 0's time when none is given.
 START = dt.datetime(2000, 1, 1)
@@ -59,7 +59,7 @@ def _require() -> None:
 @dataclass(frozen=True, eq=False)
 class TrackHistory:
     """What a run's pictures and truths are (the part of
-    :class:`~minlp_track.simulation.RunResult` a tracking tool reads), from a run or from its
+    :class:`~minlp_track.loop.simulation.RunResult` a tracking tool reads), from a run or from its
     ``simulate --json`` file. Arrays are indexed by step 0…K; NaN where a UAV holds no track."""
 
     dt_s: float
@@ -224,7 +224,7 @@ def from_stonesoup(run: StoneSoupRun, dt_s: float) -> TrackHistory:
 
 def stonesoup_distances(run: StoneSoupRun, uav: str, c: float, p: float) -> dict[str, NDArray[np.float64]]:
     """Stone Soup's own OSPA and GOSPA (α = 2) between UAV ``uav``'s tracks and the truths at every
-    step: ``{"ospa": (K+1,), "gospa": (K+1,)}`` (the reference for :mod:`minlp_track.metrics`)."""
+    step: ``{"ospa": (K+1,), "gospa": (K+1,)}`` (the reference for :mod:`minlp_track.estimation.metrics`)."""
     _require()
     from stonesoup.metricgenerator.ospametric import GOSPAMetric, OSPAMetric
 

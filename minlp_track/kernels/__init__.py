@@ -1,8 +1,8 @@
 """Compiled kernels (numba) of the two hot paths: the window evaluator and the branch and bound's
 box bound.
 
-The kernels are the implementation; the modules that define the maths (:mod:`minlp_track.geometry`,
-:mod:`~minlp_track.dynamics`, :mod:`~minlp_track.objective`,
+The kernels are the implementation; the modules that define the maths (:mod:`minlp_track.world.geometry`,
+:mod:`~minlp_track.world.dynamics`, :mod:`~minlp_track.problem.objective`,
 :mod:`~minlp_track.exact.branch_bound`) call them through their public numpy-array functions, and
 no numpy path of the same computation is kept beside them.
 

@@ -21,7 +21,7 @@ Array layouts (built by :class:`minlp_track.exact.branch_bound.BoxContext`):
 
 - boxes ``lo, hi (N, U, H, 2)``; discs ``centres (U, H, 2)``, ``radii (U, H)`` per box;
 - ``radar (U, 8)``: the constants of :func:`variance_lower_bounds` (indices ``RC_*``);
-- packed footprints as :func:`minlp_track.geometry.packed_footprints` makes them (the buildings
+- packed footprints as :func:`minlp_track.world.geometry.packed_footprints` makes them (the buildings
   grown by the arc margin, then the buildings themselves), with masks ``(U, 2 n_buildings)``
   saying which footprints concern which UAV;
 - shadows (:class:`minlp_track.exact.shadows.ShadowSet`): row s of ``wedge (S, 8)`` holds its
@@ -45,7 +45,7 @@ import numpy as np
 from numba.extending import register_jitable
 from numpy.typing import NDArray
 
-from ..sensing import RHO2_FLOOR_M2
+from ..world.sensing import RHO2_FLOOR_M2
 from ._jit import inline, jit
 from .dynamics import sinc
 from .geometry import footprint_distance
@@ -597,7 +597,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     ``sampling = (continuous, n, q, phi_h, qd_h)``: under the continuous rule (``continuous``) the
     information is bounded at the rule's measurement times, the ends of the ``n`` sub-intervals
     of every step — ``targets`` and the shadows are then those of the sampling window
-    (:meth:`minlp_track.window.Window.sampling_window`), whose discs hold the positions there —
+    (:meth:`minlp_track.problem.window.Window.sampling_window`), whose discs hold the positions there —
     and the recursion is :func:`continuous_kalman` (no tangent bound: it is of the discrete
     rule)."""
     p0, phi, qd, gamma = kalman

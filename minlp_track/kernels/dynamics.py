@@ -1,5 +1,5 @@
 r"""Compiled exact-arc kinematics (2)–(4) and the terminal loiter check; the maths is in
-:mod:`minlp_track.dynamics`, whose public functions call these kernels.
+:mod:`minlp_track.world.dynamics`, whose public functions call these kernels.
 
 Over one step the control (speed S, heading change δ) is held; after a fraction f of the step
 the UAV has moved by the chord :math:`S\Delta t f\,\mathrm{sinc}(f\delta/2)` along the heading

@@ -1,8 +1,8 @@
 r"""Compiled geometry: the segment/line test of sight lines against prism faces, and signed
-distances to convex footprints. The maths is in :mod:`minlp_track.geometry`, whose public
+distances to convex footprints. The maths is in :mod:`minlp_track.world.geometry`, whose public
 functions (``blocked``, ``footprint_distances``, …) call these kernels.
 
-Face data (from :func:`minlp_track.geometry.building_faces`): ``normal (F, 3)``, ``offset (F,)``
+Face data (from :func:`minlp_track.world.geometry.building_faces`): ``normal (F, 3)``, ``offset (F,)``
 and ``plucker (F, E, 6)``, each edge's Plücker coordinates arranged as ``(m, d)`` so that the side
 operator of a line ``(d_l, m_l)`` with it is ``d_l · m + m_l · d``. Padded edges repeat a real
 edge of their face (they change no minimum or maximum).
@@ -80,7 +80,7 @@ def footprint_distance(px: float, py: float, h: int, v: NDArray[np.float64], e: 
                        off: NDArray[np.float64]) -> float:
     """Signed distance from (px, py) to packed footprint ``h`` (positive outside: the Euclidean
     distance; negative inside: minus the distance to the nearest edge). Packed arrays as
-    :func:`minlp_track.geometry.packed_footprints` makes them, ``(n_buildings, n, ...)``."""
+    :func:`minlp_track.world.geometry.packed_footprints` makes them, ``(n_buildings, n, ...)``."""
     best = math.inf
     side = -math.inf
     for n in range(v.shape[1]):

@@ -1,7 +1,7 @@
 r"""Compiled Kalman recursion of the evaluator: covariances through a window given the fused
 measurement information, their determinants and objective (1).
 
-Per target and step (derivation in :mod:`minlp_track.objective`, point 3):
+Per target and step (derivation in :mod:`minlp_track.problem.objective`, point 3):
 :math:`\Sigma^- = \Phi\Sigma\Phi^\top + Q_d`, then the Woodbury form
 :math:`\Sigma^+ = \Sigma^- - \Sigma^- H^\top G H\Sigma^-` with :math:`G = (I + SA)^{-1}S` and
 :math:`A` the position block of :math:`\Sigma^-` (valid for singular S), symmetrised. Written
@@ -301,7 +301,7 @@ def riccati_flow(p: NDArray[np.float64], s00: float, s01: float, s11: float, q: 
     \bar S H \Sigma`, from ``p``, with a constant information rate :math:`\bar S` (2×2, 1/(m² s),
     entries ``s00, s01, s11``) and :math:`\bar Q = q\,\mathrm{diag}(0, 0, 1, 1)`.
 
-    Exact (the Hamiltonian of :mod:`minlp_track.tracking`): with
+    Exact (the Hamiltonian of :mod:`minlp_track.estimation.tracking`): with
     :math:`E = \exp(\tau M)`, :math:`M = [[F, \bar Q], [H^\top\bar S H, -F^\top]]`, the flow over
     τ is :math:`\Sigma \mapsto (E_{11}\Sigma + E_{12})(E_{21}\Sigma + E_{22})^{-1} = Q + A\Sigma(I +
     G\Sigma)^{-1}A^\top` with :math:`A = E_{22}^{-\top}`, :math:`G = E_{22}^{-1}E_{21}`,

@@ -48,7 +48,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from ..sensing import RHO2_FLOOR_M2, covariance_entries
+from ..world.sensing import RHO2_FLOOR_M2, covariance_entries
 from ._jit import inline, jit
 from .dynamics import rollout_row, sinc
 from .kalman import det4, objective_one, propagate_one
@@ -285,7 +285,7 @@ def largest_eigenvalue_bound(h00_0: float, h00_1: float, h01_0: float, h01_1: fl
 def weighted_information(dx: float, dy: float, dz: float, w00: float, w01: float, w11: float,
                          rc: NDArray[np.float64], a: int) -> tuple[float, float, float]:
     r""":math:`g(d) = \langle W, R^{-1}(d)\rangle` at one offset d (target minus UAV; R the
-    evaluator's :func:`minlp_track.sensing.covariance_entries`) and its gradient in d,
+    evaluator's :func:`minlp_track.world.sensing.covariance_entries`) and its gradient in d,
     :math:`\nabla g = 2(\operatorname{tr}W\,B' - \varphi' q)\,d - 2\varphi\,W d`."""
     rxx, rxy, ryy = covariance_entries(dx, dy, dz, rc[a, 0], rc[a, 1], rc[a, 2], rc[a, 3])
     det = rxx * ryy - rxy * rxy

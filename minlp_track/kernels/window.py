@@ -1,6 +1,6 @@
 r"""The compiled evaluator of a planning window: objective (1) and every constraint's violation for
 a batch of plans, each plan in one pass without temporaries. The equations, the integration rule
-and the violations' units are those of :mod:`minlp_track.objective` (which wraps these kernels
+and the violations' units are those of :mod:`minlp_track.problem.objective` (which wraps these kernels
 and is the package's one evaluator); :class:`WindowArrays` is the window flattened into the
 arrays they read.
 """
@@ -13,13 +13,13 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ..sensing import covariance_entries
+from ..world.sensing import covariance_entries
 from ._jit import inline, jit
 from .dynamics import arc_offset, loiter_one, rollout_row
 from .geometry import pair_blocked
 from .kalman import objective_one, propagate_continuous, propagate_one
 
-N_CONSTRAINTS = 8  # the order of minlp_track.objective.CONSTRAINTS
+N_CONSTRAINTS = 8  # the order of minlp_track.problem.objective.CONSTRAINTS
 
 
 @inline
@@ -57,8 +57,8 @@ def add_information(info: NDArray[np.float64], k: int, j: int, dx: float, dy: fl
                     radar: NDArray[np.float64], u: int) -> None:
     """``info[k, j] += R⁻¹``: the information of UAV u's measurement of a target at offset ``(dx,
     dy, dz)`` (target minus UAV), R the converted covariance of
-    :func:`minlp_track.sensing.covariance_entries` with the constants ``radar[u, :4]``
-    (:func:`minlp_track.sensing.radar_constants`)."""
+    :func:`minlp_track.world.sensing.covariance_entries` with the constants ``radar[u, :4]``
+    (:func:`minlp_track.world.sensing.radar_constants`)."""
     rxx, rxy, ryy = covariance_entries(dx, dy, dz, radar[u, 0], radar[u, 1], radar[u, 2], radar[u, 3])
     det = rxx * ryy - rxy * rxy
     info[k, j, 0, 0] += ryy / det
@@ -69,7 +69,7 @@ def add_information(info: NDArray[np.float64], k: int, j: int, dx: float, dy: fl
 
 class EvalData(NamedTuple):
     """What the objective of a window's plans depends on (built by
-    :class:`minlp_track.objective.WindowArrays`)."""
+    :class:`minlp_track.problem.objective.WindowArrays`)."""
 
     dt: float
     segment: bool  # the line-of-sight test of segments (else of infinite lines)
@@ -284,7 +284,7 @@ def _arc_crossings(x: float, y: float, z: float, th: float, s: float, d: float, 
 def violations_plan(controls: NDArray[np.float64], xy: NDArray[np.float64], th: NDArray[np.float64],
                     c: ConstraintData, out: NDArray[np.float64]) -> None:
     """The 8 violations ``out`` of one plan ``controls (U, H, 2)`` with its trajectory ``xy, th``,
-    in the order of :data:`minlp_track.objective.CONSTRAINTS` (units in its module docstring)."""
+    in the order of :data:`minlp_track.problem.objective.CONSTRAINTS` (units in its module docstring)."""
     n_u, n_h = controls.shape[0], controls.shape[1]
     turn_v = speed_v = fixed_v = sep_v = depth_v = arcs_v = area_v = loiter_v = 0.0
     for u in range(n_u):

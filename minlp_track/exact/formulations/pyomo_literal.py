@@ -1,8 +1,8 @@
-r"""The literal Pyomo transcription of problem (1)–(30) for one :class:`~minlp_track.window.Window`.
+r"""The literal Pyomo transcription of problem (1)–(30) for one :class:`~minlp_track.problem.window.Window`.
 
 Every constraint family is a Pyomo component named by its equation number (``c03_x``,
 ``c08_face``, ``c15``, …) so that a reader can check it against the paper. The model reproduces
-the window's evaluator (:mod:`minlp_track.objective`) at fixed controls — a test — with these
+the window's evaluator (:mod:`minlp_track.problem.objective`) at fixed controls — a test — with these
 transcription choices, each stated where the paper is silent:
 
 Kinematics (2)–(6)
@@ -32,7 +32,7 @@ Fusion and covariances (10)–(14)
     :math:`\Sigma^- = \Phi\Sigma^+_{k-1}\Phi^\top + Q_d` (linear), :math:`\Sigma^- Y^- = I`,
     :math:`Y^+ = Y^- + H^\top\big(\sum_u \psi_u R_u^{-1}\big)H`, :math:`\Sigma^+ Y^+ = I`
     (bilinear), with :math:`R_u` the rational measurement covariance of
-    :func:`minlp_track.sensing.ground_covariance_entries`. Each symmetric matrix is written once:
+    :func:`minlp_track.world.sensing.ground_covariance_entries`. Each symmetric matrix is written once:
     its upper triangle is the variable and each matrix relation is written for its ten upper
     entries only (the independent ones: the continuous part is as many equations as unknowns once
     the controls are fixed, so SCIP's sub-NLPs are square). Bounds that are valid by construction:
@@ -51,15 +51,15 @@ from typing import Any, Literal
 import numpy as np
 import pyomo.environ as pyo
 
-from ...geometry import Faces, building_faces, plucker
-from ...objective import Evaluation, no_information_objective, propagate
-from ...sensing import (
+from ...problem.objective import Evaluation, no_information_objective, propagate
+from ...problem.window import Window
+from ...world.geometry import Faces, building_faces, plucker
+from ...world.sensing import (
     RHO2_FLOOR_M2,
     expected_ground_covariance,
     ground_covariance_from_parts,
     radar_constants,
 )
-from ...window import Window
 
 EPS_SIDE = 1e-6  # strictness of (16), relative to each side product's coefficient norm
 SINC_COEFFS = (1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0)  # sinc(u) = Σ c_i u^(2i)
@@ -453,7 +453,7 @@ _UPPER = tuple((r, c) for r in range(4) for c in range(r, 4))
 
 def _kalman_bucy_block(m: pyo.ConcreteModel, window: Window, opt: FormulationOptions) -> None:
     r"""Σ per target over each step as the solution of the Kalman–Bucy equations (12)–(14),
-    collocated (the continuous rule of :mod:`minlp_track.objective` with one sub-interval):
+    collocated (the continuous rule of :mod:`minlp_track.problem.objective` with one sub-interval):
 
     .. math:: rac{d\Sigma_{jk}}{d	au} = \Delta t\,ig(F\Sigma_{jk} + \Sigma_{jk}F^	op + ar Q
               - \Sigma_{jk}H^	op ar S_{jk} H\Sigma_{jk}ig),\quad 	au \in [0, 1],\qquad
@@ -827,7 +827,7 @@ def assign_solution(m: pyo.ConcreteModel, window: Window, controls: np.ndarray,
     Used to warm-start a solver with a heuristic plan and, in the tests, to show that the model
     admits the evaluator's solution with the evaluator's objective.
     """
-    from ...objective import evaluate
+    from ...problem.objective import evaluate
 
     opt = options or FormulationOptions()
     ev = evaluate(window, controls)
@@ -970,8 +970,8 @@ def _assign_kalman_bucy(m: pyo.ConcreteModel, window: Window, ev: Evaluation) ->
     """``Sig`` and ``dSig`` of :func:`_kalman_bucy_block` at every collocation time: the exact
     flow from the evaluator's covariance at the step's start with the step's information rate
     (the collocation equations then hold to the scheme's error)."""
-    from ...objective import sight_and_fused_information
-    from ...tracking import cv_continuous_noise, kalman_bucy_covariance, kalman_bucy_rhs
+    from ...estimation.tracking import cv_continuous_noise, kalman_bucy_covariance, kalman_bucy_rhs
+    from ...problem.objective import sight_and_fused_information
 
     _, info = sight_and_fused_information(window, ev.xy[:1])
     q_bar = cv_continuous_noise(window.process_noise_psd)

@@ -1,0 +1,2 @@
+"""Estimation (layer 4): the Kalman tracks, the decentralized fusion between UAVs, and the
+tracking metrics."""

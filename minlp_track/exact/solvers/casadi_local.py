@@ -1,0 +1,200 @@
+"""Local solves through CasADi of the *same* model as SCIP's: Ipopt on the continuous relaxation,
+Bonmin's B-BB on the MINLP. Both are local methods on this nonconvex problem: their values are
+reported as values, never as bounds.
+
+The model is the tightened Pyomo MINLP, written as AMPL ``.nl`` and imported with
+``casadi.NlpBuilder`` (one source of truth for the transcription).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import tempfile
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ...core.status import (
+    BONMIN_TERMINATION,
+    IPOPT_TERMINATION,
+    SolutionStatus,
+    TerminationCondition,
+    termination_from,
+)
+from ...problem.window import Window
+from ..results import MethodResult, recheck
+from .deadline import in_solver_child, run_bounded, silenced
+from .options import read_ipopt_options
+
+CASADI_METHODS = ("ipopt", "bonmin")
+CASADI_LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",
+           "bonmin": "Bonmin B-BB (local on this nonconvex MINLP)"}
+
+def _import_nl(model: Any) -> tuple[Any, list[str]]:
+    """The Pyomo model as a CasADi ``NlpBuilder`` and its variables' names, in order.
+
+    Labels (``.col``) come from a labelled write; CasADi's importer rejects its comments, so it
+    reads a second, unlabelled write of the same model (same variable order).
+    """
+    import casadi as ca
+
+    with tempfile.TemporaryDirectory() as tmp:
+        model.write(f"{tmp}/m.nl", format="nl", io_options={"symbolic_solver_labels": True})
+        names = (Path(tmp) / "m.col").read_text().split()
+        model.write(f"{tmp}/plain.nl", format="nl", io_options={"symbolic_solver_labels": False})
+        nl = ca.NlpBuilder()
+        nl.import_nl(f"{tmp}/plain.nl", {"verbose": False})
+    return nl, names
+
+
+def _solve_quietly(solver: Any, inputs: dict[str, Any]) -> tuple[float, NDArray[np.float64], str]:
+    """Run a CasADi solver with the process's stdout silenced: ``(f, x, return status)``."""
+    with silenced(1):  # the COIN-OR solvers print from C++ whatever their log levels
+        sol = solver(**inputs)
+    return float(sol["f"]), np.asarray(sol["x"]).ravel(), str(solver.stats().get("return_status", "unknown"))
+
+
+def _nlpsol(method: str, nl: Any, time_limit_s: float) -> Any:
+    import casadi as ca
+
+    prob = {"x": ca.vertcat(*nl.x), "f": nl.f, "g": ca.vertcat(*nl.g)}
+    if method == "ipopt":
+        ipopt_opts = {f"ipopt.{k}": v for k, v in read_ipopt_options().items()}
+        return ca.nlpsol("relax", "ipopt", prob, {  # option_file_name "": no ./ipopt.opt
+            **ipopt_opts, "ipopt.option_file_name": "", "print_time": 0, "ipopt.print_level": 0,
+            "ipopt.sb": "yes",
+            "ipopt.max_cpu_time": time_limit_s, "ipopt.max_wall_time": time_limit_s})
+    return ca.nlpsol("minlp", "bonmin", prob, {
+        "print_time": 0, "discrete": nl.discrete, "bonmin.time_limit": time_limit_s,
+        "bonmin.honor_original_bounds": "yes", "bonmin.bb_log_level": 0,
+        "bonmin.nlp_log_level": 0})
+
+
+#: Option files Bonmin reads from the working directory whatever it is told (no option turns
+#: them off): Bonmin's own, and Ipopt's for its sub-problems.
+STRAY_OPTION_FILES = ("bonmin.opt", "ipopt.opt")
+
+
+@contextlib.contextmanager
+def away_from_option_files() -> Iterator[str]:
+    """Run Bonmin where no stray option file is read: in the solver's child process
+    (:func:`~minlp_track.exact.solvers.deadline.in_solver_child`) the block runs in an empty folder. In
+    this process itself (where no child can be started) the working directory is everyone's and
+    is left alone: a stray file found there is named — yields the note for the row, ``""`` when
+    there is none."""
+    if in_solver_child():
+        with tempfile.TemporaryDirectory() as empty:
+            back = os.getcwd()
+            os.chdir(empty)
+            try:
+                yield ""
+            finally:
+                os.chdir(back)
+        return
+    found = [name for name in STRAY_OPTION_FILES if Path(name).is_file()]
+    yield (f"; read {', '.join('./' + f for f in found)} from the working directory {os.getcwd()} "
+           "(Bonmin reads it whatever the driver sets: its options apply)") if found else ""
+
+
+def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30.0,
+                 warm_start: NDArray[np.float64] | None = None,
+                 heartbeat: Callable[[float], None] | None = None) -> MethodResult:
+    """A local solve of the window's tightened MINLP through CasADi (module docstring).
+
+    ``method="ipopt"`` solves the continuous relaxation (binaries relaxed to [0, 1]) locally: its
+    value is reported as what it is — a local value of a relaxation, *not* a bound — and its
+    controls, which are valid controls, are re-evaluated as a plan. ``method="bonmin"`` runs
+    Bonmin's B-BB on the MINLP: an incumbent at best, never a bound.
+
+    The whole call (model build included) returns within
+    :func:`~minlp_track.exact.solvers.deadline.hard_limit_s` of ``time_limit_s``: the solver gets what is
+    left of the limit after the build, and a call that outlives the hard limit is killed and
+    reported as a time limit without a plan. ``heartbeat(elapsed_s)`` is called every few
+    seconds while it runs (progress).
+    """
+    if method not in CASADI_METHODS:
+        raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
+
+    def killed(wall_s: float, hard_s: float) -> MethodResult:
+        return MethodResult(CASADI_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None,
+                            None, False, wall_s, None, _solver_name(method), f"killed after {hard_s:.1f} s: "
+                            f"it did not stop at its time limit of {time_limit_s:g} s", None, _interface())
+
+    return run_bounded(_solve_casadi_here, time_limit_s, killed, window, method, time_limit_s, warm_start,
+                       heartbeat=heartbeat)
+
+
+def _solver_name(method: str) -> str:
+    return f"{'Ipopt' if method == 'ipopt' else 'Bonmin'} (bundled with CasADi)"
+
+
+def _interface() -> str:
+    import casadi as ca
+
+    return f"CasADi {ca.CasadiMeta.version()}, model imported from AMPL .nl"
+
+
+def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
+                       warm_start: NDArray[np.float64] | None) -> MethodResult:
+    """:func:`solve_casadi` in this process (no hard limit)."""
+
+    from ..formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
+
+    t0 = time.perf_counter()
+    opt = FormulationOptions(los=window.los_mode, tight=True)
+    model = build_model(window, opt)
+    if warm_start is not None:
+        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
+    nl, names = _import_nl(model)
+    label = CASADI_LABELS[method]
+    version, iface = _solver_name(method), _interface()
+
+    def row(termination: TerminationCondition, solution: SolutionStatus, message: str,
+            objective: float | None = None, value: float | None = None,
+            controls: NDArray[np.float64] | None = None) -> MethodResult:
+        return MethodResult(label, termination, solution, objective, value, False,
+                            time.perf_counter() - t0, None, version, message + stray, controls, iface)
+
+    stray = ""
+
+    try:
+        with away_from_option_files() as stray:
+            solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
+            value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
+                                                      "lbg": nl.g_lb, "ubg": nl.g_ub})
+    except RuntimeError as exc:
+        text = str(exc).strip()
+        return row(TerminationCondition.ERROR, SolutionStatus.NONE,
+                   f"solver error: {text.splitlines()[-1] if text else repr(exc)}")
+    if method == "ipopt":
+        stray = ""  # Ipopt itself is told not to read ./ipopt.opt
+    termination = termination_from(IPOPT_TERMINATION if method == "ipopt" else BONMIN_TERMINATION, word)
+    by_name = dict(zip(names, xs, strict=False))
+    try:
+        controls = np.array([[[by_name[f"S[{a},{k}]"], by_name[f"delta[{a},{k}]"]] for k in model.K]
+                             for a in model.U])
+    except KeyError:
+        return row(termination, SolutionStatus.NONE, f"{word}; solution has no controls")
+    if not (math.isfinite(value) and abs(value) < 1e40):
+        return row(termination, SolutionStatus.NONE, f"{word}: no solution found")
+    lo, hi = window.control_bounds()
+    controls = np.clip(controls, lo, hi)
+    check = recheck(window, controls)
+    relax = method == "ipopt"
+    local_value = value if relax and termination is TerminationCondition.CONVERGED else None
+    if not relax:
+        message = f"{word}; Bonmin value {value:.6g}, re-evaluated"
+    elif local_value is not None:
+        message = (f"{word}; relaxation value {value:.6g} (a local value, not a bound); its controls "
+                   "re-evaluated as a plan")
+    else:
+        message = f"{word}; no relaxation value (the local solve did not converge); its controls re-evaluated"
+    if not check.feasible:
+        message += f"; the plan violates {check.broken}"
+    return row(termination, check.solution(), message, check.objective, local_value, controls)
