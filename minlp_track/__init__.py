@@ -1,8 +1,9 @@
 """minlp-track: decentralized UAV tracking among buildings, and the exact MINLP (1)–(30) behind it."""
 
 from .core.errors import ScenarioError
+from .world.entities import Scenario
 from .world.geometry import line_of_sight
-from .world.scenario import Scenario, default_scenario, load_scenario, scenario_from_dict
+from .world.scenario import default_scenario, load_scenario, scenario_from_dict
 
 __all__ = [
     "Scenario",

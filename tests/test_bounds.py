@@ -11,7 +11,7 @@ from minlp_track.exact.information_bound import information_bound, min_eigenvalu
 from minlp_track.loop.simulation import synthetic_window
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
-from minlp_track.world.scenario import Radar
+from minlp_track.world.entities import Radar
 from minlp_track.world.sensing import expected_ground_covariance
 
 

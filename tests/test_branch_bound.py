@@ -25,7 +25,8 @@ from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import load_window
 from minlp_track.world.dynamics import rollout_arrays
-from minlp_track.world.scenario import Building, Radar, load_scenario
+from minlp_track.world.entities import Building, Radar
+from minlp_track.world.scenario import load_scenario
 from minlp_track.world.sensing import expected_ground_covariance
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -19,8 +19,8 @@ from minlp_track.world.dynamics import (
     rollout,
     target_state,
 )
+from minlp_track.world.entities import Target
 from minlp_track.world.geometry import inside_buildings, points_in_polygon
-from minlp_track.world.scenario import Target
 
 
 @given(st.floats(-math.pi, math.pi), st.floats(0, 40), st.floats(-0.6, 0.6), st.floats(0.1, 3))

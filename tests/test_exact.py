@@ -18,7 +18,7 @@ from minlp_track.exact.solvers.scip import solve_scip
 from minlp_track.loop.simulation import LoopOptions
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.studies.gap import run_gap
-from minlp_track.world.scenario import Building
+from minlp_track.world.entities import Building
 
 ROOT = Path(__file__).resolve().parents[1]
 # Node and iteration limits decide these tests' outcomes, never the machine's speed: the time limits
@@ -197,7 +197,10 @@ def test_ipopt_options_file():
 def test_exact_methods_can_plan_in_the_closed_loop(tiny, method, monkeypatch):
     import minlp_track.exact.loop_planner as exact_planner
     from minlp_track.exact.loop_planner import ExactPlanner
+    from minlp_track.loop.planners import EXACT_PLANNERS
     from minlp_track.loop.simulation import simulate
+
+    assert EXACT_PLANNERS == exact_planner.EXACT_METHODS  # the names --planner takes are the ones it flies
 
     # node limits (the planner takes only a time limit): the flown plans do not depend on the speed
     real_bb = exact_planner.branch_and_bound
@@ -224,7 +227,7 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     be measured, so the optimum is the no-information objective, for every plan. SCIP must find
     it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
     bound <= optimum <= heuristic for every method."""
-    from minlp_track.branch_bound import branch_and_bound
+    from minlp_track.exact.branch_bound import branch_and_bound
     from minlp_track.exact.shadows import hidden_window, sight_possible
     from minlp_track.problem.objective import no_information_objective
 

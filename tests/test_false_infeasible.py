@@ -289,7 +289,7 @@ def test_a_claim_on_an_infeasible_window_is_confirmed_by_the_branch_and_bound(ti
     claim stays infeasible with a certified +inf."""
     from dataclasses import replace
 
-    from minlp_track.world.scenario import Building
+    from minlp_track.world.entities import Building
 
     box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
     uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 from minlp_track import line_of_sight
+from minlp_track.world.entities import Building
 from minlp_track.world.geometry import (
     blocked,
     building_faces,
@@ -22,7 +23,6 @@ from minlp_track.world.geometry import (
     segment_polygon_overlap,
     side,
 )
-from minlp_track.world.scenario import Building
 
 coord = st.floats(-100, 100, allow_nan=False)
 

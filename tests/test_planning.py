@@ -12,7 +12,7 @@ from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import Window
 from minlp_track.world.dynamics import rollout_arrays
-from minlp_track.world.scenario import Building
+from minlp_track.world.entities import Building
 
 
 def _one_target_window(make_window, scenario, horizon: int = 1) -> Window:

@@ -8,13 +8,10 @@ import math
 import numpy as np
 import pytest
 
+from minlp_track.core.constants import RHO2_FLOOR_M2
 from minlp_track.exact.information_bound import min_eigenvalue_bound
-from minlp_track.world.scenario import Radar
-from minlp_track.world.sensing import (
-    RHO2_FLOOR_M2,
-    ground_covariance_entries,
-    ground_covariance_from_parts,
-)
+from minlp_track.world.entities import Radar
+from minlp_track.world.sensing import ground_covariance_entries, ground_covariance_from_parts
 
 RADAR = Radar(range_std_m=10.0, azimuth_std_deg=1.5, elevation_std_deg=1.5)
 

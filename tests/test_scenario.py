@@ -11,7 +11,8 @@ from typing import Any
 import pytest
 
 from minlp_track import ScenarioError, default_scenario, load_scenario
-from minlp_track.world.scenario import MPH_TO_MPS, default_scenario_text
+from minlp_track.world.entities import MPH_TO_MPS
+from minlp_track.world.scenario import default_scenario_text
 
 BOX = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from minlp_track.world.scenario import Radar
+from minlp_track.world.entities import Radar
 from minlp_track.world.sensing import (
     Polar,
     convert_unbiased,

@@ -10,18 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from minlp_track.core.status import (
-    BACKEND_TERMINATIONS,
-    BONMIN_TERMINATION,
-    GUROBI_TERMINATION,
-    IPOPT_TERMINATION,
-    MAINGO_TERMINATION,
-    SCIP_TERMINATION,
-    SolutionStatus,
-    TerminationCondition,
-    termination_from,
-)
+from minlp_track.core.status import SolutionStatus, TerminationCondition, termination_from
 from minlp_track.exact.results import MethodResult, from_plan, recheck
+from minlp_track.exact.solvers.casadi_local import BONMIN_TERMINATION, IPOPT_TERMINATION
+from minlp_track.exact.solvers.gurobi import GUROBI_TERMINATION
+from minlp_track.exact.solvers.maingo import MAINGO_TERMINATION
+from minlp_track.exact.solvers.scip import SCIP_TERMINATION
 from minlp_track.planning.base import PlanResult
 
 PACKAGE = Path(__file__).resolve().parents[1] / "minlp_track"
@@ -46,9 +40,10 @@ def test_scip_words_that_matter():
 
 
 def test_only_global_methods_can_claim_optimal_or_proved_infeasible():
-    for local in ("ipopt", "bonmin"):
-        assert TerminationCondition.OPTIMAL not in BACKEND_TERMINATIONS[local]
-        assert TerminationCondition.INFEASIBLE not in BACKEND_TERMINATIONS[local]
+    """A local solver's words never map to a proof (a word its table lacks is ``unknown``)."""
+    for local in (IPOPT_TERMINATION, BONMIN_TERMINATION):
+        assert TerminationCondition.OPTIMAL not in local.values()
+        assert TerminationCondition.INFEASIBLE not in local.values()
 
 
 def test_enums_keep_their_words_in_tables_and_json():

@@ -15,12 +15,12 @@ from minlp_track.exact.branch_bound import (
 )
 from minlp_track.kernels import kalman as kkal
 from minlp_track.kernels import tangent as ktan
+from minlp_track.kernels.sensing import covariance_entries
 from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.world.dynamics import rollout_arrays
-from minlp_track.world.scenario import Radar
-from minlp_track.world.sensing import covariance_entries
+from minlp_track.world.entities import Radar
 
 RADAR = Radar(10.0, 1.5, 1.5)
 RC = np.ascontiguousarray(box_radar_constants(RADAR)[None])

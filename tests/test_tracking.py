@@ -26,7 +26,7 @@ from minlp_track.estimation.tracking import (
     predict_track,
     update_track,
 )
-from minlp_track.world.scenario import Radar
+from minlp_track.world.entities import Radar
 from minlp_track.world.sensing import ground_observation, measure
 
 P0 = np.diag([400.0, 300.0, 49.0, 49.0])

@@ -15,8 +15,8 @@ from minlp_track.core.errors import WindowFileError
 from minlp_track.estimation.tracking import H_POS, kf_predict, kf_update
 from minlp_track.problem.objective import CONSTRAINTS, evaluate, no_information_objective
 from minlp_track.problem.window import Window, load_window
+from minlp_track.world.entities import Building
 from minlp_track.world.geometry import line_of_sight
-from minlp_track.world.scenario import Building
 from minlp_track.world.sensing import expected_ground_covariance
 
 

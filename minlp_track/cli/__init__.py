@@ -16,10 +16,10 @@ import numpy as np
 from .. import __version__
 from ..core.errors import ScenarioError, WindowFileError
 from ..core.status import SolutionStatus
-from ..loop.planners import PLANNER_NAMES
-from ..planning.base import EXACT_PLANNERS
+from ..loop.planners import EXACT_PLANNERS, PLANNER_NAMES
 from ..problem.window import Window
-from ..world.scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, Scenario, default_scenario, load_scenario
+from ..world.entities import Scenario
+from ..world.scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX, default_scenario, load_scenario
 
 #: The exact planner's time limit per plan when --exact-time-limit is not given (s).
 EXACT_TIME_LIMIT_S = 10.0

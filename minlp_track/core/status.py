@@ -13,12 +13,15 @@ Two enumerations keep *why a method stopped* apart from *what came back*, as Pyo
   globally optimal).
 
 Both are :class:`enum.StrEnum`, so tables and JSON keep their words. What a backend says is
-mapped by one table per backend (:data:`SCIP_TERMINATION`, :data:`IPOPT_TERMINATION`,
-:data:`BONMIN_TERMINATION`,
-:data:`MAINGO_TERMINATION`); a word a table lacks maps to ``unknown`` (:func:`termination_from`)
-and the drivers keep the backend's own word in their message. Our own methods (the branch and
-bound, the heuristic, the information bound) emit the enumerations directly;
-:data:`BACKEND_TERMINATIONS` lists what each backend can report.
+mapped by one table in each backend's own module
+(:data:`~minlp_track.exact.solvers.scip.SCIP_TERMINATION`,
+:data:`~minlp_track.exact.solvers.casadi_local.IPOPT_TERMINATION` and
+:data:`~minlp_track.exact.solvers.casadi_local.BONMIN_TERMINATION`,
+:data:`~minlp_track.exact.solvers.maingo.MAINGO_TERMINATION`,
+:data:`~minlp_track.exact.solvers.gurobi.GUROBI_TERMINATION`); a word a table lacks maps to
+``unknown`` (:func:`termination_from`) and the drivers keep the backend's own word in their
+message. Our own methods (the branch and bound, the heuristic, the information bound) emit the
+enumerations directly.
 
 This module imports nothing of the package, so every layer (planners, drivers, reports) can use it.
 """
@@ -91,65 +94,6 @@ class SolutionStatus(StrEnum):
     def has_plan(self) -> bool:
         """A plan the evaluator accepts."""
         return self in (SolutionStatus.FEASIBLE, SolutionStatus.OPTIMAL)
-
-
-T = TerminationCondition
-
-#: SCIP's status words (``Model.getStatus()``) → termination.
-SCIP_TERMINATION: Mapping[str, TerminationCondition] = {
-    "optimal": T.OPTIMAL, "gaplimit": T.GAP_LIMIT, "timelimit": T.TIME_LIMIT,
-    "nodelimit": T.NODE_LIMIT, "totalnodelimit": T.NODE_LIMIT, "stallnodelimit": T.NODE_LIMIT,
-    "memlimit": T.MEMORY_LIMIT, "userinterrupt": T.INTERRUPTED, "terminate": T.INTERRUPTED,
-    "infeasible": T.INFEASIBLE,
-}
-
-#: Ipopt's return status words (CasADi ``stats()["return_status"]``) → termination.
-IPOPT_TERMINATION: Mapping[str, TerminationCondition] = {
-    "Solve_Succeeded": T.CONVERGED, "Solved_To_Acceptable_Level": T.CONVERGED,
-    "Maximum_CpuTime_Exceeded": T.TIME_LIMIT, "Maximum_WallTime_Exceeded": T.TIME_LIMIT,
-    "Maximum_Iterations_Exceeded": T.ITERATION_LIMIT,
-    "Infeasible_Problem_Detected": T.LOCALLY_INFEASIBLE, "User_Requested_Stop": T.INTERRUPTED,
-    "Restoration_Failed": T.ERROR, "Error_In_Step_Computation": T.ERROR,
-    "Invalid_Number_Detected": T.ERROR, "Internal_Error": T.ERROR,
-}
-
-#: Bonmin's status words (CasADi ``stats()["return_status"]``) → termination. Bonmin says
-#: LIMIT_EXCEEDED for any of its limits; the driver sets only a time limit.
-BONMIN_TERMINATION: Mapping[str, TerminationCondition] = {
-    "SUCCESS": T.CONVERGED, "LIMIT_EXCEEDED": T.TIME_LIMIT, "INFEASIBLE": T.LOCALLY_INFEASIBLE,
-    "USER_INTERRUPT": T.INTERRUPTED, "MINLP_ERROR": T.ERROR, "CONTINUOUS_UNBOUNDED": T.ERROR,
-}
-
-#: MAiNGO's return codes (``maingopy.RETCODE`` names) → termination. ``FEASIBLE_POINT`` and
-#: ``NO_FEASIBLE_POINT_FOUND`` say only that optimality was not proved; which limit stopped it is
-#: read off the run (:func:`minlp_track.exact.solvers.maingo.solve_maingo`), so they are not in the table.
-MAINGO_TERMINATION: Mapping[str, TerminationCondition] = {
-    "GLOBALLY_OPTIMAL": T.OPTIMAL, "INFEASIBLE": T.INFEASIBLE,
-}
-
-#: Gurobi through Pyomo's ``gurobi_direct_minlp``: the names of Pyomo's termination conditions
-#: (``pyomo.contrib.solver.common.results.TerminationCondition``) → termination. Pyomo reports
-#: Gurobi's node limit as ``iterationLimit``.
-GUROBI_TERMINATION: Mapping[str, TerminationCondition] = {
-    "convergenceCriteriaSatisfied": T.OPTIMAL, "maxTimeLimit": T.TIME_LIMIT,
-    "iterationLimit": T.ITERATION_LIMIT, "provenInfeasible": T.INFEASIBLE, "interrupted": T.INTERRUPTED,
-    "error": T.ERROR, "licensingProblems": T.ERROR,
-}
-
-#: What each backend can report (ours emit the enumeration directly).
-BACKEND_TERMINATIONS: Mapping[str, frozenset[TerminationCondition]] = {
-    "scip": frozenset(SCIP_TERMINATION.values()) | {T.ERROR, T.UNKNOWN, T.UNCONFIRMED_INFEASIBLE},
-    "ipopt": frozenset(IPOPT_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
-    "bonmin": frozenset(BONMIN_TERMINATION.values()) | {T.ERROR, T.UNKNOWN},
-    "gurobi": frozenset(GUROBI_TERMINATION.values()) | {T.NODE_LIMIT, T.SKIPPED, T.UNKNOWN,
-                                                        T.UNCONFIRMED_INFEASIBLE},
-    "maingo": frozenset(MAINGO_TERMINATION.values()) | {T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
-                                                        T.ERROR, T.UNKNOWN, T.UNCONFIRMED_INFEASIBLE},
-    "branch and bound": frozenset({T.OPTIMAL, T.GAP_LIMIT, T.TIME_LIMIT, T.NODE_LIMIT,
-                                   T.MEMORY_LIMIT, T.INTERRUPTED, T.INFEASIBLE}),
-    "heuristic": frozenset({T.EVALUATION_LIMIT}),
-    "information bound": frozenset({T.COMPLETED}),
-}
 
 
 def termination_from(table: Mapping[str, TerminationCondition], word: str) -> TerminationCondition:

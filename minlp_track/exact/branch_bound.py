@@ -145,8 +145,8 @@ from ..planning.nelder_mead import SearchObjective
 from ..problem.objective import FEASIBILITY_TOL, check_window_numbers, evaluate, objective_values
 from ..problem.window import Window
 from ..world.dynamics import grown_buildings
+from ..world.entities import Radar
 from ..world.geometry import footprint_distances, packed_footprints
-from ..world.scenario import Radar
 from ..world.sensing import radar_constants
 from .information_bound import eigenvalue_constants
 from .results import MethodResult, recheck, relative_gap

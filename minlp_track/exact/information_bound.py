@@ -49,7 +49,7 @@ from numpy.typing import NDArray
 from ..kernels.box import eigenvalue_floor
 from ..problem.objective import objective_from_cov, propagate
 from ..problem.window import Window
-from ..world.scenario import Radar
+from ..world.entities import Radar
 from .shadows import reachable_discs, sight_possible
 
 

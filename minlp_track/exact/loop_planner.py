@@ -10,15 +10,16 @@ from typing import Any
 import numpy as np
 
 from ..core.status import TerminationCondition
-from ..planning.base import EXACT_PLANNERS, PlanResult, result_from_evaluation
+from ..planning.base import PlanResult, result_from_evaluation
 from ..planning.nelder_mead import NelderMeadPlanner
 from ..problem.window import Window
 from .branch_bound import branch_and_bound
 from .results import MethodResult, row_or_failure
 from .solvers.scip import solve_scip
 
-EXACT_METHODS = EXACT_PLANNERS
 _LABELS = {"scip": "SCIP", "bnb": "branch and bound"}
+#: The exact methods an :class:`ExactPlanner` can fly: SCIP and the branch and bound.
+EXACT_METHODS = tuple(_LABELS)
 
 
 @dataclass(frozen=True)

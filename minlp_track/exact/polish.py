@@ -10,11 +10,12 @@ from typing import Any
 
 import numpy as np
 
-from ..core.status import IPOPT_TERMINATION, termination_from
+from ..core.status import termination_from
 from ..planning.base import PlanResult, result_from_evaluation
 from ..planning.nelder_mead import NelderMeadPlanner
 from ..problem.window import Window
 from .results import MethodResult, recheck, row_or_failure
+from .solvers.casadi_local import IPOPT_TERMINATION
 from .solvers.casadi_native import polish
 
 #: The name of the polish's row in a gap report.

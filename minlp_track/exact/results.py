@@ -4,7 +4,7 @@ This module sits below every driver (SCIP, CasADi, the branch and bound, the inf
 the heuristic's adapter): each imports it, it imports none of them.
 
 Statuses are the two enumerations of :mod:`minlp_track.core.status` (why a method stopped; what came
-back), re-exported here with their per-backend tables.
+back); each backend's table of its own words is in the backend's module.
 
 How the result records relate
 -----------------------------
@@ -30,15 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..core.status import (
-    BACKEND_TERMINATIONS,
-    BONMIN_TERMINATION,
-    IPOPT_TERMINATION,
-    SCIP_TERMINATION,
-    SolutionStatus,
-    TerminationCondition,
-    termination_from,
-)
+from ..core.status import SolutionStatus, TerminationCondition
 from ..problem.objective import FEASIBILITY_TOL, evaluate
 
 if TYPE_CHECKING:
@@ -238,9 +230,7 @@ def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
 
 
 __all__ = [
-    "BACKEND_TERMINATIONS", "BONMIN_TERMINATION", "CONTRADICTION_RTOL", "HEURISTIC_NAME", "IPOPT_TERMINATION",
-    "SCIP_TERMINATION", "MethodResult", "Recheck", "SolutionStatus", "TerminationCondition",
-    "bound_contradicts", "collocated_row", "failed_row", "from_plan", "interrupted_row", "recheck",
-    "relative_gap", "row_or_failure", "skipped",
-    "termination_from",
+    "CONTRADICTION_RTOL", "HEURISTIC_NAME", "MethodResult", "Recheck", "bound_contradicts",
+    "collocated_row", "failed_row", "from_plan", "interrupted_row", "recheck", "relative_gap",
+    "row_or_failure", "skipped",
 ]

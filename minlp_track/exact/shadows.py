@@ -37,8 +37,8 @@ from numpy.typing import NDArray
 
 from ..kernels import box as kbox
 from ..problem.window import Window
+from ..world.entities import Building
 from ..world.geometry import inflate_footprint, packed_footprints, polygon_area
-from ..world.scenario import Building
 
 
 def reachable_discs(window: Window) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -42,7 +42,7 @@ from numpy.typing import NDArray
 
 if TYPE_CHECKING:
     from ..loop.simulation import RunResult
-    from ..world.scenario import Scenario
+    from ..world.entities import Scenario
 
 #: Step 0's time when none is given.
 START = dt.datetime(2000, 1, 1)

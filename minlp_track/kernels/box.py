@@ -45,7 +45,7 @@ import numpy as np
 from numba.extending import register_jitable
 from numpy.typing import NDArray
 
-from ..world.sensing import RHO2_FLOOR_M2
+from ..core.constants import RHO2_FLOOR_M2
 from ._jit import inline, jit
 from .dynamics import sinc
 from .geometry import footprint_distance

@@ -48,10 +48,11 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from ..world.sensing import RHO2_FLOOR_M2, covariance_entries
+from ..core.constants import RHO2_FLOOR_M2
 from ._jit import inline, jit
 from .dynamics import rollout_row, sinc
 from .kalman import det4, objective_one, propagate_one
+from .sensing import covariance_entries
 from .window import add_information
 
 # sup |d/dδ sinc(δ/2)| = sup|sinc'|/2 (sup|sinc'| = 0.4362 at 2.08), sup|d²/dδ² sinc(δ/2)| = 1/12

@@ -13,11 +13,11 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ..world.sensing import covariance_entries
 from ._jit import inline, jit
 from .dynamics import arc_offset, loiter_one, rollout_row
 from .geometry import pair_blocked
 from .kalman import objective_one, propagate_continuous, propagate_one
+from .sensing import covariance_entries
 
 N_CONSTRAINTS = 8  # the order of minlp_track.problem.objective.CONSTRAINTS
 

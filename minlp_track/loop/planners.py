@@ -7,8 +7,13 @@ methods, which plan with a heuristic's warm start), so that neither imports the 
 from __future__ import annotations
 
 from ..planning.aimed import AimedPlanner
-from ..planning.base import EXACT_PLANNERS, Planner
+from ..planning.base import Planner
 from ..planning.nelder_mead import NelderMeadPlanner
+
+#: The exact methods that can fly the closed loop (:class:`~minlp_track.exact.loop_planner.ExactPlanner`,
+#: whose :data:`~minlp_track.exact.loop_planner.EXACT_METHODS` are the same names; named here too so
+#: that the command line knows them without loading the solver layer).
+EXACT_PLANNERS = ("scip", "bnb")
 
 #: The planners the closed loop can fly: the paper's heuristic, the aimed planner
 #: (:class:`~minlp_track.planning.aimed.AimedPlanner`), the heuristic polished by Ipopt

@@ -61,8 +61,8 @@ from ..world.dynamics import (
     rollout_arrays,
     targets_at,
 )
+from ..world.entities import Scenario, Uav
 from ..world.geometry import Faces, blocked, building_faces, inside_buildings
-from ..world.scenario import Scenario, Uav
 from ..world.sensing import detectable, ground_observation, measure
 
 STREAM_STARTS, STREAM_NOISE, STREAM_PLAN = 0, 1, 2

@@ -92,7 +92,3 @@ class ControlEncoding:
         c = np.asarray(controls, dtype=float)[..., self.free]
         span = (self.hi - self.lo)[self.free]
         return np.arcsin(np.clip(2.0 * (c - self.lo[self.free]) / span - 1.0, -1.0, 1.0))
-
-
-#: The exact methods that can fly the closed loop (:class:`minlp_track.exact.loop_planner.ExactPlanner`).
-EXACT_PLANNERS = ("scip", "bnb")

@@ -45,7 +45,7 @@ if TYPE_CHECKING:
 
     from ..loop.simulation import RunResult
     from ..world.dynamics import UavState
-    from ..world.scenario import Building, Scenario, Target
+    from ..world.entities import Building, Scenario, Target
 
 #: Base font size (points) of the GIFs: readable at their saved size of about 650 pixels.
 GIF_FONT_PT = 12.0

@@ -69,16 +69,13 @@ from ..core.validation import (
     name_problem,
 )
 from ..estimation.tracking import cv_discrete
+from ..world.entities import DETERMINANT_OF, Building, Importance, Radar
 from ..world.geometry import LosMode
 from ..world.importance import gamma
 from ..world.scenario import (
-    DETERMINANT_OF,
     HORIZON_STEPS_MAX,
     HORIZON_WHY,
     RUN_STEPS_MAX,
-    Building,
-    Importance,
-    Radar,
     read_buildings,
     read_importance,
     read_radar,

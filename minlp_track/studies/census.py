@@ -59,7 +59,8 @@ from ..core.signals import deferred, interrupt_in_chain
 from ..loop.dist import dask_client
 from ..loop.planners import PLANNER_NAMES, make_planner
 from ..planning.base import PlanResult
-from ..world.scenario import Scenario, scenario_from_dict
+from ..world.entities import Scenario
+from ..world.scenario import scenario_from_dict
 from .experiment import spawn_run_seeds
 from .results_files import LayoutError, check_layout, file_scenario_and_spec
 

@@ -43,7 +43,8 @@ from ..core.status import SolutionStatus
 from ..estimation.metrics import gospa, ospa
 from ..loop.dist import dask_client
 from ..loop.planners import PLANNER_NAMES, make_planner
-from ..world.scenario import Scenario, scenario_from_dict
+from ..world.entities import Scenario
+from ..world.scenario import scenario_from_dict
 from .results_files import check_layout, file_scenario_and_spec
 
 LARGE_DET_M4 = (500.0**2) ** 2

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import numpy as np
 
 if TYPE_CHECKING:
-    from ..world.scenario import Scenario
+    from ..world.entities import Scenario
 
 __all__ = ["LayoutError", "check_layout", "file_scenario_and_spec", "layout_problem", "size_problem"]
 

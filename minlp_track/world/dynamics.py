@@ -24,16 +24,13 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kernels import dynamics as kdyn
+from .entities import Building, Point, Scenario, Target, Uav
 from .geometry import inflate_footprint, inside_buildings, packed_footprints
-
-if TYPE_CHECKING:  # annotations only: scenario validation uses this module (loiter check)
-    from .scenario import Building, Point, Scenario, Target, Uav
 
 
 @dataclass(frozen=True)

@@ -48,15 +48,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import TYPE_CHECKING, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kernels import geometry as kgeo
-
-if TYPE_CHECKING:
-    from .scenario import Building, Scenario
+from .entities import Building, Scenario
 
 LosMode = Literal["line", "segment"]
 Packed = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .scenario import Importance
+from .entities import Importance
 
 
 def gamma(importance: Importance, xy: ArrayLike) -> NDArray[np.float64]:

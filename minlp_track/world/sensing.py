@@ -42,11 +42,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numba.extending import register_jitable
 from numpy.typing import ArrayLike, NDArray
 
+from ..kernels.sensing import covariance_entries, covariance_from_parts
+from .entities import Radar, Scenario
 from .geometry import blocked, building_faces
-from .scenario import Radar, Scenario
 
 
 @dataclass(frozen=True, eq=False)
@@ -148,9 +148,6 @@ def ground_observation(
     return u[..., :2] + zc, cov
 
 
-RHO2_FLOOR_M2 = 1e-9
-
-
 def ground_covariance_entries(dx: Any, dy: Any, dz: Any, radar: Radar) -> tuple[Any, Any, Any]:
     r"""Entries :math:`(R_{xx}, R_{xy}, R_{yy})` of the ground-plane converted covariance at the
     noise-free geometry, as *rational* functions of the relative position
@@ -201,21 +198,6 @@ def radar_constants(radar: Radar) -> tuple[float, float, float, float]:
     return 1.0 / (lt * lp) ** 2 - 2.0, lt**4, lp**4, radar.range_std_m**2
 
 
-@register_jitable
-def covariance_entries(dx: Any, dy: Any, dz: Any, k: float, l4: float, lp4: float,
-                       sr2: float) -> tuple[Any, Any, Any]:
-    """:func:`ground_covariance_entries` with the radar's constants (:func:`radar_constants`)
-    passed as numbers. Plain arithmetic: the exact models call it on their expressions, and the
-    compiled evaluator (:mod:`minlp_track.kernels.window`) calls this same function
-    (``register_jitable``: a plain Python function that numba can also compile)."""
-    rho2 = dx * dx + dy * dy + RHO2_FLOOR_M2
-    r2 = rho2 + dz * dz
-    e_cc_phi = 0.5 * (1.0 + lp4 * (rho2 - dz * dz) / r2)
-    c2t = (dx * dx - dy * dy) / rho2
-    s2t = 2.0 * dx * dy / rho2
-    return covariance_from_parts(dx, dy, dz, rho2, c2t, s2t, e_cc_phi, k, l4, sr2)
-
-
 def ground_covariance_from_parts(
     dx: Any, dy: Any, dz: Any, rho2: Any, cos2theta: Any, sin2theta: Any, e_cos2_phi: Any,
     radar: Radar,
@@ -226,17 +208,6 @@ def ground_covariance_from_parts(
     (``cos2theta * rho2 == dx² - dy²``, …) instead of dividing."""
     k, l4, _, sr2 = radar_constants(radar)
     return covariance_from_parts(dx, dy, dz, rho2, cos2theta, sin2theta, e_cos2_phi, k, l4, sr2)
-
-
-@register_jitable
-def covariance_from_parts(dx: Any, dy: Any, dz: Any, rho2: Any, cos2theta: Any, sin2theta: Any,
-                          e_cos2_phi: Any, k: float, l4: float, sr2: float) -> tuple[Any, Any, Any]:
-    """:func:`ground_covariance_from_parts` with the radar's constants passed as numbers."""
-    scale = (rho2 + dz * dz + sr2) * e_cos2_phi
-    rxx = k * dx * dx + scale * 0.5 * (1.0 + l4 * cos2theta)
-    ryy = k * dy * dy + scale * 0.5 * (1.0 - l4 * cos2theta)
-    rxy = k * dx * dy + scale * 0.5 * l4 * sin2theta
-    return rxx, rxy, ryy
 
 
 def expected_ground_covariance(

@@ -51,15 +51,11 @@ from typing import Any, Literal
 import numpy as np
 import pyomo.environ as pyo
 
+from ...core.constants import RHO2_FLOOR_M2
 from ...problem.objective import Evaluation, no_information_objective, propagate
 from ...problem.window import Window
 from ...world.geometry import Faces, building_faces, plucker
-from ...world.sensing import (
-    RHO2_FLOOR_M2,
-    expected_ground_covariance,
-    ground_covariance_from_parts,
-    radar_constants,
-)
+from ...world.sensing import expected_ground_covariance, ground_covariance_from_parts, radar_constants
 
 EPS_SIDE = 1e-6  # strictness of (16), relative to each side product's coefficient norm
 SINC_COEFFS = (1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0)  # sinc(u) = Σ c_i u^(2i)

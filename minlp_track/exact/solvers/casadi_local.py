@@ -13,24 +13,44 @@ import math
 import os
 import tempfile
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ...core.status import (
-    BONMIN_TERMINATION,
-    IPOPT_TERMINATION,
-    SolutionStatus,
-    TerminationCondition,
-    termination_from,
-)
+from ...core.status import SolutionStatus, TerminationCondition, termination_from
 from ...problem.window import Window
 from ..results import MethodResult, recheck
 from .deadline import in_solver_child, run_bounded, silenced
 from .options import read_ipopt_options
+
+#: Ipopt's return status words (CasADi ``stats()["return_status"]``) → termination.
+IPOPT_TERMINATION: Mapping[str, TerminationCondition] = {
+    "Solve_Succeeded": TerminationCondition.CONVERGED,
+    "Solved_To_Acceptable_Level": TerminationCondition.CONVERGED,
+    "Maximum_CpuTime_Exceeded": TerminationCondition.TIME_LIMIT,
+    "Maximum_WallTime_Exceeded": TerminationCondition.TIME_LIMIT,
+    "Maximum_Iterations_Exceeded": TerminationCondition.ITERATION_LIMIT,
+    "Infeasible_Problem_Detected": TerminationCondition.LOCALLY_INFEASIBLE,
+    "User_Requested_Stop": TerminationCondition.INTERRUPTED,
+    "Restoration_Failed": TerminationCondition.ERROR,
+    "Error_In_Step_Computation": TerminationCondition.ERROR,
+    "Invalid_Number_Detected": TerminationCondition.ERROR,
+    "Internal_Error": TerminationCondition.ERROR,
+}
+
+#: Bonmin's status words (CasADi ``stats()["return_status"]``) → termination. Bonmin says
+#: LIMIT_EXCEEDED for any of its limits; the driver sets only a time limit.
+BONMIN_TERMINATION: Mapping[str, TerminationCondition] = {
+    "SUCCESS": TerminationCondition.CONVERGED,
+    "LIMIT_EXCEEDED": TerminationCondition.TIME_LIMIT,
+    "INFEASIBLE": TerminationCondition.LOCALLY_INFEASIBLE,
+    "USER_INTERRUPT": TerminationCondition.INTERRUPTED,
+    "MINLP_ERROR": TerminationCondition.ERROR,
+    "CONTINUOUS_UNBOUNDED": TerminationCondition.ERROR,
+}
 
 CASADI_METHODS = ("ipopt", "bonmin")
 CASADI_LABELS = {"ipopt": "Ipopt (continuous relaxation, local)",

@@ -52,11 +52,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ...estimation.tracking import F_CONT, cv_continuous_noise, cv_discrete, kalman_bucy_rhs
+from ...kernels.sensing import covariance_entries
 from ...problem.objective import evaluate
 from ...problem.window import Window
 from ...world.dynamics import arc_displacement, loiter_centres, loiter_violation
 from ...world.geometry import Faces, building_faces
-from ...world.sensing import covariance_entries, radar_constants
+from ...world.sensing import radar_constants
 from .deadline import silenced
 
 #: CasADi's collocation integrator for the continuous rule: points and elements per sub-interval.

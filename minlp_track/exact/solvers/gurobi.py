@@ -17,20 +17,34 @@ from __future__ import annotations
 import math
 import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import GUROBI_TERMINATION, SolutionStatus, TerminationCondition, termination_from
+from ...core.status import SolutionStatus, TerminationCondition, termination_from
 from ..results import MethodResult, collocated_row, recheck, skipped
 from .confirm import confirm_infeasible
 from .deadline import SolverFailure, call_with_deadline, run_bounded
 
 if TYPE_CHECKING:
     from ...problem.window import Window
+
+
+#: Gurobi through Pyomo's ``gurobi_direct_minlp``: the names of Pyomo's termination conditions
+#: (``pyomo.contrib.solver.common.results.TerminationCondition``) → termination. Pyomo reports
+#: Gurobi's node limit as ``iterationLimit``.
+GUROBI_TERMINATION: Mapping[str, TerminationCondition] = {
+    "convergenceCriteriaSatisfied": TerminationCondition.OPTIMAL,
+    "maxTimeLimit": TerminationCondition.TIME_LIMIT,
+    "iterationLimit": TerminationCondition.ITERATION_LIMIT,
+    "provenInfeasible": TerminationCondition.INFEASIBLE,
+    "interrupted": TerminationCondition.INTERRUPTED,
+    "error": TerminationCondition.ERROR,
+    "licensingProblems": TerminationCondition.ERROR,
+}
 
 #: The pip licence's limits for a model with nonlinear constraints.
 SIZE_LIMITED_VARIABLES = SIZE_LIMITED_CONSTRAINTS = 200

@@ -53,20 +53,29 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import MAINGO_TERMINATION, SolutionStatus, TerminationCondition, termination_from
+from ...core.status import SolutionStatus, TerminationCondition, termination_from
 from ..results import MethodResult, collocated_row, recheck, skipped
 from .confirm import confirm_infeasible
 from .deadline import run_bounded
 
 if TYPE_CHECKING:
     from ...problem.window import Window
+
+
+#: MAiNGO's return codes (``maingopy.RETCODE`` names) → termination. ``FEASIBLE_POINT`` and
+#: ``NO_FEASIBLE_POINT_FOUND`` say only that optimality was not proved; which limit stopped it is
+#: read off the run (:func:`minlp_track.exact.solvers.maingo.solve_maingo`), so they are not in the table.
+MAINGO_TERMINATION: Mapping[str, TerminationCondition] = {
+    "GLOBALLY_OPTIMAL": TerminationCondition.OPTIMAL,
+    "INFEASIBLE": TerminationCondition.INFEASIBLE,
+}
 
 #: The settings MAiNGO runs with unless told otherwise: tolerances of the same order as SCIP's
 #: packaged ``scip.set`` (absolute and relative optimality gap, feasibility of rows), the log off,

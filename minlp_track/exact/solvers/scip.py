@@ -9,19 +9,33 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import SCIP_TERMINATION, SolutionStatus, TerminationCondition, termination_from
+from ...core.status import SolutionStatus, TerminationCondition, termination_from
 from ...problem.window import Window
 from ..results import MethodResult, collocated_row, recheck
 from .confirm import confirm_infeasible
 from .deadline import run_bounded
 from .options import check_scip_settings, read_scip_settings
+
+#: SCIP's status words (``Model.getStatus()``) → termination.
+SCIP_TERMINATION: Mapping[str, TerminationCondition] = {
+    "optimal": TerminationCondition.OPTIMAL,
+    "gaplimit": TerminationCondition.GAP_LIMIT,
+    "timelimit": TerminationCondition.TIME_LIMIT,
+    "nodelimit": TerminationCondition.NODE_LIMIT,
+    "totalnodelimit": TerminationCondition.NODE_LIMIT,
+    "stallnodelimit": TerminationCondition.NODE_LIMIT,
+    "memlimit": TerminationCondition.MEMORY_LIMIT,
+    "userinterrupt": TerminationCondition.INTERRUPTED,
+    "terminate": TerminationCondition.INTERRUPTED,
+    "infeasible": TerminationCondition.INFEASIBLE,
+}
 
 
 def _scip_solver() -> Any:
