@@ -6,7 +6,7 @@ Run: ``python -m benchmarks.bench_compile [--repeats N]``
 Each command runs as a fresh subprocess with ``NUMBA_CACHE_DIR`` pointing at a new temporary
 directory: the first run compiles every kernel it reaches and writes the cache, the later runs
 load it. The commands: importing the package and evaluating one plan; one heuristic plan and a
-node-limited branch and bound; ``minlp-track gap --horizon 1 --no-scip``.
+node-limited branch and bound; ``minlp-track gap --horizon 1``.
 """
 
 from __future__ import annotations
@@ -29,16 +29,15 @@ EVALUATE = ("import numpy as np; from minlp_track import default_scenario; "
             "evaluate(w, (lo + hi) / 2)")
 PLAN_AND_BOUND = ("import numpy as np; from minlp_track import default_scenario; "
                   "from minlp_track.loop.simulation import synthetic_window; "
-                  "from minlp_track.planning import NelderMeadPlanner; "
-                  "from minlp_track.exact import branch_and_bound; "
+                  "from minlp_track.planning.nelder_mead import NelderMeadPlanner; "
+                  "from minlp_track.exact.branch_bound import branch_and_bound; "
                   "w = synthetic_window(default_scenario(), 1, 10); "
                   "p = NelderMeadPlanner().plan(w, np.random.default_rng(0)); "
                   "branch_and_bound(w, 60, 0.0, p.controls, max_nodes=200)")
 COMMANDS = {
     "import, evaluate one plan": [sys.executable, "-c", EVALUATE],
     "one heuristic plan, 200-box branch and bound": [sys.executable, "-c", PLAN_AND_BOUND],
-    "minlp-track gap --horizon 1 --no-scip": [sys.executable, "-m", "minlp_track.cli", "gap",
-                                              "--horizon", "1", "--no-scip"],
+    "minlp-track gap --horizon 1": [sys.executable, "-m", "minlp_track.cli", "gap", "--horizon", "1"],
 }
 
 

@@ -50,9 +50,8 @@ BAD = [
     (["gap", "--json", ""], "is a directory"),
     (["gap", "--no-branch-bound", "--node-limit", "5"], "--node-limit: set the branch and bound"),
     (["gap", "--no-branch-bound", "--gap-tol", "0.1"], "--gap-tol: set the branch and bound"),
-    (["gap", "--no-scip", "--scip-settings", "{settings}"], "--scip-settings: set SCIP"),
     (["gap", "--scip-settings", "{settings}"], "--scip-settings: set SCIP, which runs only with --scip"),
-    (["gap", "--scip", "--no-scip"], "--scip, --no-scip: one or the other"),
+    (["gap", "--scip", "--no-scip"], "unrecognized arguments: --no-scip"),  # removed: it did nothing
     (["gap", "--scip", "--scip-settings", "{bad_settings}"], "limits/nosuch = 3: SCIP refuses it"),
     (["gap", "--scip", "--scip-settings", "{time_settings}"], "limits/time = 1000: the time limit is set by"),
     (["gap", "--window", "{window}", "--json", "{window}"], "the same file as --window"),

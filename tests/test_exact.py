@@ -101,7 +101,7 @@ def test_gap_report_orders_bound_incumbent_heuristic(tiny):
 @pytest.mark.slow
 def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
     out = tmp_path / "gap.json"
-    assert main(["gap", "--horizon", "2", "--no-scip", "--node-limit", "500", "--json", str(out)]) == 0
+    assert main(["gap", "--horizon", "2", "--node-limit", "500", "--json", str(out)]) == 0
     data = json.loads(out.read_text())
     assert {"methods", "best_bound", "gap"} <= set(data)
     for m in data["methods"]:
@@ -113,9 +113,9 @@ def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
 
 def test_gap_refuses_bad_input(capsys, tmp_path):
     # the full table of bad inputs is tests/test_bad_input.py; main() returns argparse's code too
-    assert main(["gap", "--time-limit", "0", "--no-scip"]) == 2
+    assert main(["gap", "--time-limit", "0"]) == 2
     assert "--time-limit '0': must be a finite number of seconds > 0" in capsys.readouterr().err
-    assert main(["gap", "--gap-tol", "1.5", "--no-scip"]) == 2
+    assert main(["gap", "--gap-tol", "1.5"]) == 2
     assert "--gap-tol '1.5': must be in [0, 1)" in capsys.readouterr().err
     assert main(["gap", "--window", str(tmp_path / "none.json")]) == 2
     assert "no such file" in capsys.readouterr().err

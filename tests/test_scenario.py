@@ -11,10 +11,11 @@ from typing import Any
 import pytest
 
 from minlp_track import ScenarioError, default_scenario, load_scenario
-from minlp_track.world.entities import MPH_TO_MPS
 from minlp_track.world.scenario import default_scenario_text
 
 BOX = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]
+
+MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s (the paper states speeds in mph)
 
 
 def test_default_scenario_is_the_papers_world(scenario):

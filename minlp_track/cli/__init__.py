@@ -497,8 +497,6 @@ def cmd_gap(args: argparse.Namespace) -> int:
         if given:
             raise CliError(f"{', '.join(given)}: set the branch and bound, which --no-branch-bound "
                            "switches off")
-    if args.scip and args.no_scip:
-        raise CliError("--scip, --no-scip: one or the other (SCIP runs only with --scip)")
     if not args.scip and args.scip_settings is not None:
         raise CliError("--scip-settings: set SCIP, which runs only with --scip")
     gap_tol = 0.01 if args.gap_tol is None else args.gap_tol
@@ -966,7 +964,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scip", action="store_true",
                    help="also SCIP on the tightened MINLP (off by default: on the README's windows "
                         "it never moved the plan or the bound)")
-    p.add_argument("--no-scip", action="store_true", help="do not run SCIP (the default; kept for scripts)")
     p.add_argument("--no-branch-bound", action="store_true",
                    help="do not run the branch and bound on the controls")
     p.add_argument("--maingo", action="store_true",

@@ -185,9 +185,6 @@ def finite_number(value: int | float) -> bool:
         return False
 
 
-POSITIVE = (lambda x: x > 0, "must be > 0")
-NONNEGATIVE = (lambda x: x >= 0, "must be >= 0")
-
 #: Every coordinate (m) of a point lies within this distance of the origin: beyond it the
 #: squared distances the models form lose their digits.
 COORDINATE_MAX_M = 1e7

@@ -37,7 +37,6 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
-STATE_DIM = 4
 H_POS = np.hstack([np.eye(2), np.zeros((2, 2))])  # position measurement matrix
 F_CONT = np.block([[np.zeros((2, 2)), np.eye(2)], [np.zeros((2, 2)), np.zeros((2, 2))]])
 

@@ -139,7 +139,6 @@ from ..core.signals import interrupt_in_chain
 from ..core.status import SolutionStatus, TerminationCondition
 from ..estimation.tracking import cv_discrete
 from ..kernels import box as kbox
-from ..kernels.box import INFO_CAP, MU_GRID  # noqa: F401  (the bound's constants, named here too)
 from ..planning.base import ControlEncoding
 from ..planning.nelder_mead import SearchObjective
 from ..problem.objective import FEASIBILITY_TOL, check_window_numbers, evaluate, objective_values

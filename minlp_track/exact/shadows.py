@@ -22,9 +22,9 @@ information.
 Who cannot talk: a neighbour's information counts only within the planning UAV's comms radius;
 if their reachable discs are farther apart than that, it contributes none (:func:`sight_possible`).
 
-The shadows are built here (:func:`shadow_of`, :class:`ShadowSet`); the test of discs against
-them is compiled (:func:`minlp_track.kernels.box.disc_hidden`), called by :meth:`ShadowSet.hidden`
-and, inside its per-box kernel, by the branch and bound.
+The shadows are built here (:class:`ShadowSet`, one :class:`Shadow` per target and building); the
+test of discs against them is compiled (:func:`minlp_track.kernels.box.disc_hidden`), called by
+:meth:`ShadowSet.hidden` and, inside its per-box kernel, by the branch and bound.
 """
 
 from __future__ import annotations
@@ -63,15 +63,9 @@ class Shadow:
     front: tuple[Building, ...]
 
 
-def shadow_of(target_xy: NDArray[np.float64], footprint: NDArray[np.float64]) -> Shadow | None:
-    """The :class:`Shadow` of ``footprint`` seen from ``target_xy`` (None if it proves nothing:
-    the footprint surrounds t or subtends half a turn or more)."""
-    return _shadow(np.asarray(target_xy, dtype=float), *_oriented(footprint))
-
-
 def _oriented(footprint: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
     """A footprint's vertices counter-clockwise (the interior on the left of each edge), each
-    edge's end and its vector: what :func:`shadow_of` needs of it for any target."""
+    edge's end and its vector: what :func:`_shadow` needs of it for any target."""
     fp = np.asarray(footprint, dtype=float)
     if polygon_area(fp) < 0:
         fp = fp[::-1]
@@ -81,7 +75,8 @@ def _oriented(footprint: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]
 
 def _shadow(t: NDArray[np.float64], fp: NDArray[np.float64], nxt: NDArray[np.float64],
             edge: NDArray[np.float64]) -> Shadow | None:
-    """:func:`shadow_of` from the footprint's :func:`_oriented` arrays."""
+    """The :class:`Shadow` of a footprint, given as its :func:`_oriented` arrays, seen from ``t``
+    (None if it proves nothing: the footprint surrounds t or subtends half a turn or more)."""
     rel = fp - t
     axis = rel.mean(axis=0)
     if np.linalg.norm(axis) == 0:

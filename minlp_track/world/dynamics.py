@@ -45,11 +45,6 @@ class UavState:
         return np.array([self.xy_m[0], self.xy_m[1], altitude_m])
 
 
-def sinc(u: ArrayLike) -> NDArray[np.float64]:
-    """:math:`\\sin(u)/u` with the removable singularity filled (``numpy.sinc`` is normalised)."""
-    return np.sinc(np.asarray(u, dtype=float) / np.pi)
-
-
 def arc_displacement(
     heading: ArrayLike, speed: ArrayLike, dheading: ArrayLike, dt_s: float, fraction: ArrayLike = 1.0
 ) -> NDArray[np.float64]:

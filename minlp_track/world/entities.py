@@ -12,8 +12,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-MPH_TO_MPS = 0.44704  # exact: 1 mile = 1609.344 m, 1 h = 3600 s
-
 Point = tuple[float, float]
 
 IMPORTANCE_FORMS = ("pdf", "literal")

@@ -387,17 +387,6 @@ def side(
     return np.sum(d1 * m2, axis=-1) + np.sum(d2 * m1, axis=-1)
 
 
-def side_products(a: NDArray[np.float64], b: NDArray[np.float64], faces: Faces) -> NDArray[np.float64]:
-    """:math:`G(\\Lambda_{ab}, \\hat\\Lambda_{h\\ell u,u+1})` of (15) for lines ``a→b`` ``(N, 3)``.
-
-    Returns shape ``(N, F, E)``: one side product per line, face and edge (for inspection and the
-    exact models' data; the line-of-sight test itself is :func:`blocked`).
-    """
-    d, m = plucker(a, b)
-    return (np.einsum("ni,fei->nfe", d, faces.plucker[..., :3])
-            + np.einsum("ni,fei->nfe", m, faces.plucker[..., 3:]))
-
-
 def blocked(
     a: ArrayLike, b: ArrayLike, faces: Faces, mode: LosMode = "segment"
 ) -> NDArray[np.bool_]:
