@@ -27,9 +27,9 @@ import numpy as np
 from minlp_track import load_scenario
 from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.results import MethodResult, relative_gap
-from minlp_track.exact.shadows import hidden_window
 from minlp_track.exact.solvers.scip import solve_scip
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import hidden_window, synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.window import Window, load_window
 

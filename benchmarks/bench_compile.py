@@ -23,12 +23,12 @@ from collections.abc import Sequence
 from .harness import machine
 
 EVALUATE = ("import numpy as np; from minlp_track import default_scenario; "
-            "from minlp_track.loop.simulation import synthetic_window; "
+            "from minlp_track.examples import synthetic_window; "
             "from minlp_track.problem.objective import evaluate; "
             "w = synthetic_window(default_scenario(), 1, 10); lo, hi = w.control_bounds(); "
             "evaluate(w, (lo + hi) / 2)")
 PLAN_AND_BOUND = ("import numpy as np; from minlp_track import default_scenario; "
-                  "from minlp_track.loop.simulation import synthetic_window; "
+                  "from minlp_track.examples import synthetic_window; "
                   "from minlp_track.planning.nelder_mead import NelderMeadPlanner; "
                   "from minlp_track.exact.branch_bound import branch_and_bound; "
                   "w = synthetic_window(default_scenario(), 1, 10); "

@@ -48,7 +48,8 @@ def measure(repeats: int, nodes: int) -> dict[str, Any]:
 
     from minlp_track import default_scenario
     from minlp_track.exact.branch_bound import branch_and_bound
-    from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+    from minlp_track.examples import synthetic_window
+    from minlp_track.loop.simulation import LoopOptions, window_at
     from minlp_track.planning.nelder_mead import NelderMeadPlanner
     from minlp_track.problem.objective import evaluate, objective_values
 

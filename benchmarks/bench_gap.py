@@ -6,7 +6,7 @@ Run: ``python -m benchmarks.bench_gap [--time-limit S] [--node-limit N] [--horiz
 
 Windows: with one UAV, UAV 1's window at step 5 of a closed-loop run of the default scenario
 (or ``--scenario``; seed 0); with N > 1, the window of all first N UAVs at their file starts
-(:func:`minlp_track.loop.simulation.synthetic_window`: UAV 1's picture holds all six targets, so much of
+(:func:`minlp_track.examples.synthetic_window`: UAV 1's picture holds all six targets, so much of
 its objective is out of every plan's reach — the "reducible" column is the gap relative to the part
 a plan can change, ``(heuristic - bound) / (no-information objective - bound)``).
 
@@ -37,7 +37,8 @@ from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.results import MethodResult, relative_gap
 from minlp_track.exact.solvers.options import read_scip_settings
 from minlp_track.exact.solvers.scip import solve_scip
-from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions, window_at
 from minlp_track.problem.window import Window
 from minlp_track.studies.gap import GapReport, run_gap
 

@@ -28,7 +28,7 @@ import scipy.optimize
 from numpy.typing import NDArray
 
 from minlp_track import default_scenario
-from minlp_track.loop.simulation import synthetic_window
+from minlp_track.examples import synthetic_window
 from minlp_track.planning.base import ControlEncoding
 from minlp_track.planning.nelder_mead import NelderMeadPlanner, SearchObjective
 from minlp_track.problem.objective import evaluate

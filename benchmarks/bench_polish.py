@@ -5,7 +5,7 @@ Run: ``python -m benchmarks.bench_polish [--rules discrete,kalman-bucy] [--seeds
 
 Windows: the README's (UAV 1 at step 5 of the default scenario's seed-0 run, H = 5: its optimum
 0.0999152 is certified by the branch and bound); all first 2 and 3 UAVs at their file starts
-(H = 3 and 5, :func:`minlp_track.loop.simulation.synthetic_window`); and the windows the loop really
+(H = 3 and 5, :func:`minlp_track.examples.synthetic_window`); and the windows the loop really
 flies, UAV 1's at ``--steps`` of runs of ``--uavs`` UAVs from random starts (one run per seed) —
 each under every rule of ``--rules`` (the continuous one with 4 sub-intervals per step).
 
@@ -30,7 +30,8 @@ import numpy as np
 from minlp_track import default_scenario
 from minlp_track.exact.solvers.casadi_local import solve_casadi
 from minlp_track.exact.solvers.casadi_native import polish
-from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions, window_at
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.window import Window
 

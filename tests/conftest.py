@@ -32,7 +32,8 @@ def scenario() -> Scenario:
 @pytest.fixture(scope="session")
 def tiny() -> Any:
     """A one-step window of the one-building world with one target: small enough for SCIP."""
-    from minlp_track.loop.simulation import LoopOptions, synthetic_window
+    from minlp_track.examples import synthetic_window
+    from minlp_track.loop.simulation import LoopOptions
 
     sc = load_scenario(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
     w = synthetic_window(sc, 1, 3, LoopOptions(horizon_steps=1))
@@ -57,7 +58,8 @@ def _build(mutate: Callable[[dict[str, Any]], None]) -> Scenario:
 
 def _make_window(scenario: Scenario, n_uavs: int = 1, step: int = 5, horizon: int | None = None,
                  **options: Any) -> Window:
-    from minlp_track.loop.simulation import LoopOptions, synthetic_window
+    from minlp_track.examples import synthetic_window
+    from minlp_track.loop.simulation import LoopOptions
 
     return synthetic_window(scenario, n_uavs, step, LoopOptions(horizon_steps=horizon, **options))
 

@@ -190,7 +190,8 @@ def test_the_floors_are_where_the_evaluator_still_works(build_scenario):
     """At the noise floors the evaluator gives finite, positive determinants."""
     import numpy as np
 
-    from minlp_track.loop.simulation import LoopOptions, synthetic_window
+    from minlp_track.examples import synthetic_window
+    from minlp_track.loop.simulation import LoopOptions
     from minlp_track.problem.objective import evaluate
 
     sc = build_scenario(_radar(range_std_m=1e-3, azimuth_std_deg=1e-2, elevation_std_deg=1e-2))

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minlp_track.exact.information_bound import information_bound, min_eigenvalue_bound
-from minlp_track.loop.simulation import synthetic_window
+from minlp_track.examples import synthetic_window
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.world.entities import Radar

@@ -9,7 +9,8 @@ import pytest
 
 from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds
 from minlp_track.exact.shadows import ShadowSet, window_shadows
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.world.geometry import paired_footprint_distances
 
 WINDOWS = [(1, 5, 5), (2, 8, 3), (3, 15, 2)]

@@ -13,7 +13,8 @@ import pytest
 from minlp_track import default_scenario
 from minlp_track.exact import branch_bound as bbm
 from minlp_track.exact.branch_bound import branch_and_bound
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 
 
 @pytest.fixture

@@ -20,7 +20,8 @@ from minlp_track.exact.branch_bound import (
     dominating_information,
     position_discs,
 )
-from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions, window_at
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import load_window

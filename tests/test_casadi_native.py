@@ -13,8 +13,9 @@ from minlp_track import default_scenario
 from minlp_track.cli import main
 from minlp_track.exact.polish import PolishPlanner
 from minlp_track.exact.solvers import casadi_native as cn
+from minlp_track.examples import synthetic_window
 from minlp_track.loop.planners import make_planner
-from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.loop.simulation import LoopOptions, window_at
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 

@@ -20,10 +20,10 @@ from minlp_track.core.status import SolutionStatus, TerminationCondition
 from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 from minlp_track.exact.results import bound_contradicts
-from minlp_track.exact.shadows import hidden_window
 from minlp_track.exact.solvers.options import read_scip_settings
 from minlp_track.exact.solvers.scip import solve_scip
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import hidden_window, synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate, no_information_objective
 from minlp_track.studies.gap import run_gap

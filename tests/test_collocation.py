@@ -22,7 +22,8 @@ from minlp_track.exact.formulations.pyomo_literal import (
 )
 from minlp_track.exact.solvers.casadi_local import _import_nl, _solve_quietly
 from minlp_track.exact.solvers.scip import solve_scip
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.problem.objective import evaluate
 
 COVARIANCE_PARTS = ("Sig", "dSig", "Sp")

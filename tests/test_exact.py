@@ -228,7 +228,8 @@ def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
     it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
     bound <= optimum <= heuristic for every method."""
     from minlp_track.exact.branch_bound import branch_and_bound
-    from minlp_track.exact.shadows import hidden_window, sight_possible
+    from minlp_track.exact.shadows import sight_possible
+    from minlp_track.examples import hidden_window
     from minlp_track.problem.objective import no_information_objective
 
     w = hidden_window(tiny)

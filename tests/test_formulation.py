@@ -14,7 +14,8 @@ from minlp_track.exact.formulations.pyomo_literal import (
     max_violation,
     sinc_poly,
 )
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.problem.objective import evaluate
 
 

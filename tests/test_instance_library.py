@@ -187,7 +187,7 @@ def test_export_keeps_each_certifiers_bound_beside_the_others(tiny, tmp_path):
     """SCIP's and MAiNGO's bounds go in their own columns and the metadata's ``duals``; exporting
     again without them keeps them (a certified bound of the same instance is not forgotten)."""
     pytest.importorskip("maingopy")
-    from minlp_track.exact.shadows import hidden_window
+    from minlp_track.examples import hidden_window
 
     w = hidden_window(tiny)  # the UAV hidden: all three prove the optimum fast
     row = export_window(w, "h", tmp_path, time_limit_s=120.0, solvers=("scip", "maingo"))

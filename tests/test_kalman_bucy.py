@@ -28,8 +28,9 @@ from minlp_track.estimation.tracking import (
 )
 from minlp_track.exact.branch_bound import BoxContext, box_lower_bounds, branch_and_bound
 from minlp_track.exact.information_bound import information_bound
+from minlp_track.examples import synthetic_window
 from minlp_track.kernels.kalman import propagate_continuous_batch
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 from minlp_track.problem.objective import evaluate, no_information_objective, propagate
 from minlp_track.problem.window import load_window, window_from_dict
 from minlp_track.studies.gap import run_gap

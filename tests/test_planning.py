@@ -117,8 +117,8 @@ def test_bad_planner_settings_are_refused():
 def test_compiled_penalty_equals_the_evaluators_verdict(scenario):
     """The compiled penalised objective against its definition on the evaluator's output:
     objective where feasible, cap (1 + weighted violations) elsewhere."""
+    from minlp_track.examples import synthetic_window
     from minlp_track.kernels.search import FEASIBILITY_TOL as KERNEL_TOL
-    from minlp_track.loop.simulation import synthetic_window
     from minlp_track.planning.base import ControlEncoding
     from minlp_track.planning.nelder_mead import SAFETY_WEIGHT, SearchObjective
     from minlp_track.problem.objective import FEASIBILITY_TOL, evaluate

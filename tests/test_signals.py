@@ -29,7 +29,8 @@ import pytest
 
 from minlp_track import default_scenario
 from minlp_track.core.signals import StopSignal, deferred, exit_status, interrupt_in_chain, stop_signals
-from minlp_track.loop.simulation import LoopOptions, synthetic_window
+from minlp_track.examples import synthetic_window
+from minlp_track.loop.simulation import LoopOptions
 
 pytestmark = pytest.mark.skipif(not hasattr(signal, "SIGHUP") or not Path("/proc").is_dir(),
                                 reason="POSIX signals and /proc (Linux)")

@@ -13,10 +13,11 @@ from minlp_track.exact.branch_bound import (
     box_radar_constants,
     tangent_terms,
 )
+from minlp_track.examples import synthetic_window
 from minlp_track.kernels import kalman as kkal
 from minlp_track.kernels import tangent as ktan
 from minlp_track.kernels.sensing import covariance_entries
-from minlp_track.loop.simulation import LoopOptions, synthetic_window, window_at
+from minlp_track.loop.simulation import LoopOptions, window_at
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.world.dynamics import rollout_arrays

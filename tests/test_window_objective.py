@@ -177,7 +177,7 @@ def test_controls_of_the_wrong_shape_are_refused(scenario, make_window):
 
 
 def test_objective_values_is_the_evaluators_objective(scenario):
-    from minlp_track.loop.simulation import synthetic_window
+    from minlp_track.examples import synthetic_window
     from minlp_track.problem.objective import objective_values
 
     w = synthetic_window(scenario, 2, 6)
@@ -189,7 +189,7 @@ def test_objective_values_is_the_evaluators_objective(scenario):
 def test_compiled_propagation_equals_batched_matrix_products(scenario):
     """The compiled Kalman recursion against the Woodbury form with numpy's batched 4×4 products
     and linear solves (the numpy implementation it replaced), singular information included."""
-    from minlp_track.loop.simulation import synthetic_window
+    from minlp_track.examples import synthetic_window
     from minlp_track.problem.objective import propagate
 
     w = synthetic_window(scenario, 1, 7)

@@ -581,7 +581,8 @@ def branch_and_bound(
     Examples
     --------
     >>> from minlp_track import default_scenario
-    >>> from minlp_track.loop.simulation import synthetic_window, LoopOptions
+    >>> from minlp_track.examples import synthetic_window
+    >>> from minlp_track.loop.simulation import LoopOptions
     >>> from minlp_track.exact.branch_bound import branch_and_bound
     >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=1))
     >>> res, trace = branch_and_bound(w, gap_tol=1e-3, max_nodes=500)

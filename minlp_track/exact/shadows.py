@@ -177,27 +177,3 @@ def sight_possible(window: Window) -> NDArray[np.bool_]:
             dz = window.uavs[a].altitude_m - window.uavs[0].altitude_m
             out[a, apart**2 + dz * dz > window.uavs[0].comm_radius_m ** 2] = False
     return out
-
-
-
-
-def hidden_window(window: Window, building: int = 0, clearance_m: float = 60.0) -> Window:
-    """``window`` with its first UAV moved behind ``building`` as seen from the first target's
-    predicted position at step 1, heading away from it, ``clearance_m`` beyond the building's
-    far corner: a window whose optimum is known analytically when every reachable point stays
-    in the shadow — nothing can be measured, so every plan's objective is the no-information
-    objective. Raises ``ValueError`` when the move does not hide every (UAV, step, target) (the
-    test that makes the optimum known: :func:`sight_possible`)."""
-    from dataclasses import replace
-
-    fp = np.asarray(window.buildings[building].footprint_m, dtype=float)
-    centre, target = fp.mean(axis=0), window.predicted_xyz[0, 1, :2]
-    away = (centre - target) / np.linalg.norm(centre - target)
-    start = centre + away * (np.abs(fp - centre).max() + clearance_m)
-    uav = replace(window.uavs[0], xy_m=(float(start[0]), float(start[1])),
-                  heading_rad=float(np.arctan2(away[1], away[0])))
-    out = replace(window, uavs=(uav, *window.uavs[1:]))
-    if sight_possible(out).any():
-        raise ValueError(f"hidden_window: with clearance {clearance_m:g} m behind building {building}, "
-                         "some reachable point still sees a target")
-    return out

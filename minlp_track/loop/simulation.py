@@ -171,25 +171,6 @@ def build_window(
     )
 
 
-def synthetic_window(
-    scenario: Scenario, n_uavs: int = 1, step: int = 5, options: LoopOptions | None = None,
-    position_std_m: tuple[float, float] = (20.0, 17.3), velocity_std_mps: tuple[float, float] = (5.5, 4.5),
-) -> Window:
-    """A reproducible window without running the loop, for tests and benchmarks.
-
-    The first ``n_uavs`` UAVs at their file starts are all in the window (whatever their
-    distance), and UAV 0's picture holds every target at its true state at ``step`` with a
-    diagonal covariance of the given standard deviations.
-    """
-    states = initial_uav_states(scenario, n_uavs)
-    pos, vel = targets_at(scenario, step * scenario.time.dt_s)
-    var = np.array([*position_std_m, *velocity_std_mps]) ** 2
-    tracks = {j: Track(j, np.concatenate([pos[j], vel[j]]), np.diag(var), step)
-              for j in range(len(scenario.targets))}
-    return build_window(scenario, step, 0, list(range(n_uavs)), states, tracks, {}, {},
-                        options or LoopOptions())
-
-
 class _Captured(Exception):
     def __init__(self, window: Window) -> None:
         self.window = window

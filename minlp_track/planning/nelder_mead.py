@@ -90,7 +90,8 @@ class NelderMeadPlanner:
         --------
         >>> import numpy as np
         >>> from minlp_track import default_scenario
-        >>> from minlp_track.loop.simulation import LoopOptions, synthetic_window
+        >>> from minlp_track.examples import synthetic_window
+        >>> from minlp_track.loop.simulation import LoopOptions
         >>> from minlp_track.planning.nelder_mead import NelderMeadPlanner
         >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=3))
         >>> res = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))

@@ -308,7 +308,8 @@ def evaluate(window: Window, controls: ArrayLike) -> Evaluation:
 
     >>> import numpy as np
     >>> from minlp_track import default_scenario
-    >>> from minlp_track.loop.simulation import LoopOptions, synthetic_window
+    >>> from minlp_track.examples import synthetic_window
+    >>> from minlp_track.loop.simulation import LoopOptions
     >>> from minlp_track.problem.objective import evaluate, no_information_objective
     >>> w = synthetic_window(default_scenario(), 1, 5, LoopOptions(horizon_steps=3))
     >>> u = w.uavs[0]

@@ -27,7 +27,7 @@ The builders are in :mod:`minlp_track.loop.simulation`:
   calls it for every UAV at every step;
 - :func:`~minlp_track.loop.simulation.window_at` — the window UAV *i* had at step *k* of a seeded
   closed-loop run (the run is stopped there): the window a solver should be measured on;
-- :func:`~minlp_track.loop.simulation.synthetic_window` — a reproducible window without running the
+- :func:`~minlp_track.examples.synthetic_window` — a reproducible window without running the
   loop (file starts, every target at its true state with a diagonal covariance), for tests and
   benchmarks.
 
