@@ -13,9 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import __version__
 from ..core.errors import ScenarioError, WindowFileError
 from ..core.status import SolutionStatus
+from ..core.version import __version__
 from ..loop.planners import EXACT_PLANNERS, PLANNER_NAMES
 from ..problem.window import Window
 from ..world.entities import Scenario
