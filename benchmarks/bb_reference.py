@@ -10,7 +10,7 @@ the check does not depend on the closed loop that produced it), a warm start (th
 when it was recorded) and the bound and incumbent the branch and bound reached at a node limit
 with ``gap_tol = 0``: bounds that depend on the code, not on the machine's speed. The values in
 the committed file were computed by the numpy code before the compiled kernels replaced it;
-``tests/test_bb_reference.py`` requires today's code to reproduce them to 1e-9 relative.
+``tests/methods/test_bb_reference.py`` requires today's code to reproduce them to 1e-9 relative.
 """
 
 from __future__ import annotations

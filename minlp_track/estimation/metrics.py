@@ -13,7 +13,7 @@ GOSPA, :math:`\alpha = 2` (Rahmathullah, García-Fernández & Svensson, 2017)
     an assigned pair farther apart than :math:`c` costs as much as a missed plus a false target.
 
 Both minimise over assignments with :func:`scipy.optimize.linear_sum_assignment` on the cut-off
-costs. ``tests/test_stonesoup.py`` checks both against Stone Soup's ``OSPAMetric`` and
+costs. ``tests/integration/test_stonesoup.py`` checks both against Stone Soup's ``OSPAMetric`` and
 ``GOSPAMetric`` (an independent implementation) on sampled runs.
 """
 

@@ -25,7 +25,7 @@ Visibility
 Soup's visibility is a 2-D ray cast against their edges; ours is the 3-D segment test of
 (15)–(25). While every building is taller than both ends of the sight line, the two agree (a
 segment below the roofs meets a prism exactly where its ground projection meets the
-footprint): ``tests/test_stonesoup.py`` checks that on random pairs in the default scenario.
+footprint): ``tests/integration/test_stonesoup.py`` checks that on random pairs in the default scenario.
 """
 
 from __future__ import annotations

@@ -19,7 +19,7 @@ from minlp_track.exact.solvers.confirm import Confirmation, claims_infeasible, c
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.window import Window, load_window
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 SOLVERS = ROOT / "solvers"
 #: A real closed-loop window (default scenario, 2 UAVs, seed 51, step 14, H = 1, UAV 1's window):

@@ -20,7 +20,7 @@ from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.studies.gap import run_gap
 from minlp_track.world.entities import Building
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 # Node and iteration limits decide these tests' outcomes, never the machine's speed: the time limits
 # below are safety caps that a working machine does not reach.
 SAFETY_CAP_S = 600.0
@@ -112,7 +112,7 @@ def test_gap_command_writes_the_json_the_issue_asks(tmp_path, capsys):
 
 
 def test_gap_refuses_bad_input(capsys, tmp_path):
-    # the full table of bad inputs is tests/test_bad_input.py; main() returns argparse's code too
+    # the full table of bad inputs is tests/cli/test_bad_input.py; main() returns argparse's code too
     assert main(["gap", "--time-limit", "0"]) == 2
     assert "--time-limit '0': must be a finite number of seconds > 0" in capsys.readouterr().err
     assert main(["gap", "--gap-tol", "1.5"]) == 2

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 # what the repository's docs must never refer to: notes and sources that are not in it
 FORBIDDEN = ("DESIGN.md", "shared/seeds")

@@ -31,7 +31,7 @@ from minlp_track.studies.gap import run_gap
 maingo = pytest.importorskip("minlp_track.exact.solvers.maingo")
 pytest.importorskip("maingopy")
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SAFETY_CAP_S = 600.0
 GAP_TOL = 1e-4  # MAiNGO's epsilonR and the export's tolerance: "agree" means within this
 

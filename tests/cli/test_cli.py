@@ -48,7 +48,7 @@ def test_console_script_help_lists_subcommands():
 
 
 def test_scenario_loads_from_models_directory(capsys):
-    path = Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml"
+    path = Path(__file__).resolve().parents[2] / "models" / "scenarios" / "one_building.toml"
     assert main(["scenario", "--scenario", str(path)]) == 0
     assert "one-building" in capsys.readouterr().out
 

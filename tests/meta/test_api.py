@@ -11,7 +11,7 @@ import pytest
 
 import minlp_track
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 #: What ``import minlp_track`` must not load: the compiled kernels (and numba), the modelling and
 #: solver layers, Dask, and the plotting and file-format stacks.

@@ -30,7 +30,7 @@ from minlp_track.world.entities import Building, Radar
 from minlp_track.world.scenario import load_scenario
 from minlp_track.world.sensing import expected_ground_covariance
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 # Node limits decide these tests' outcomes (the search is deterministic); the time limit is only a
 # safety cap that a working machine never reaches (the runs take well under a second).

@@ -27,7 +27,7 @@ import pytest
 from minlp_track.cli import main
 from minlp_track.core import fileio
 
-ONE_BUILDING = str(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
+ONE_BUILDING = str(Path(__file__).resolve().parents[2] / "models" / "scenarios" / "one_building.toml")
 TINY_PLANS = ["--starts", "1", "--evaluations", "20"]
 
 #: Each command with one output ``{out}`` (a file or a folder) and the tiniest work that writes it.

@@ -23,7 +23,7 @@ from minlp_track.problem.objective import evaluate
 def small():
     from pathlib import Path
 
-    return load_scenario(Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml")
+    return load_scenario(Path(__file__).resolve().parents[2] / "models" / "scenarios" / "one_building.toml")
 
 
 def test_sinc_polynomial_is_exact_to_solver_precision():

@@ -18,7 +18,7 @@ from minlp_track.exact.solvers.maingo import MAINGO_TERMINATION
 from minlp_track.exact.solvers.scip import SCIP_TERMINATION
 from minlp_track.planning.base import PlanResult
 
-PACKAGE = Path(__file__).resolve().parents[1] / "minlp_track"
+PACKAGE = Path(__file__).resolve().parents[2] / "minlp_track"
 
 
 @pytest.mark.parametrize("table", [SCIP_TERMINATION, IPOPT_TERMINATION, BONMIN_TERMINATION,

@@ -24,7 +24,7 @@ from minlp_track.world.geometry import points_in_polygon
 from minlp_track.world.scenario import default_scenario_text, load_scenario
 
 LARGE = exp.LARGE_DET_M4
-ONE_BUILDING = Path(__file__).resolve().parents[1] / "models" / "scenarios" / "one_building.toml"
+ONE_BUILDING = Path(__file__).resolve().parents[2] / "models" / "scenarios" / "one_building.toml"
 
 
 @pytest.fixture(autouse=True)

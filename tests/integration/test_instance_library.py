@@ -30,7 +30,7 @@ from minlp_track.studies.export import (
     solu_text,
 )
 
-LIBRARY = Path(__file__).resolve().parents[1] / "models" / "instances"
+LIBRARY = Path(__file__).resolve().parents[2] / "models" / "instances"
 
 
 def _rows(folder: Path) -> list[dict[str, str]]:

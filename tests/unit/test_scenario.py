@@ -161,7 +161,7 @@ def test_round_trip_through_a_file(tmp_path: Path):
 
 
 def test_shipped_model_scenarios_load():
-    root = Path(__file__).resolve().parents[1] / "models" / "scenarios"
+    root = Path(__file__).resolve().parents[2] / "models" / "scenarios"
     files = sorted(root.glob("*.toml"))
     assert files, "models/scenarios holds at least one scenario"
     for f in files:

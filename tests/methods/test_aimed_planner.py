@@ -19,7 +19,7 @@ from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import load_window
 from minlp_track.world.dynamics import rollout_arrays
 
-DATA = Path(__file__).resolve().parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 @settings(max_examples=12, deadline=None)
