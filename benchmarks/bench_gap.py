@@ -79,8 +79,9 @@ def row(sc: Scenario, n: int, h: int, step: int, time_limit: float, scip: bool, 
     """One table row: the window's gap report (run_gap, plus the B&B to 0.1 % and SCIP on the
     literal model when asked), printed and appended to ``out``."""
     w = _window(sc, n, h, step, seed)
-    base = run_gap(w, time_limit, scip=scip, scip_settings=scip_settings, gap_tol=1e-2,
-                   node_limit=node_limit)
+    settings = {"scip": scip_settings} if scip and scip_settings else None
+    base = run_gap(w, ("bnb", "scip") if scip else ("bnb",), time_limit_s=time_limit, gap_tol=1e-2,
+                   node_limit=node_limit, settings=settings)
     heur = base.heuristic
     start = heur.controls if heur.has_plan else None
     bb1 = _one(base, "branch and bound")

@@ -666,20 +666,28 @@ def _set_up(window: Window, warm_start: NDArray[np.float64] | None, max_nodes: i
 
 def _interrupted_in_set_up(wall: float) -> MethodResult:
     """The row of a run stopped before its search began: no plan, no bound."""
-    return MethodResult(BRANCH_AND_BOUND_NAME, TerminationCondition.INTERRUPTED, SolutionStatus.NONE, None,
-                        None, False, wall, 0, "minlp-track",
-                        "interrupted during the set-up (compiling or bounding the root box): no bound yet")
+    return MethodResult(name=BRANCH_AND_BOUND_NAME, termination=TerminationCondition.INTERRUPTED,
+                        solution=SolutionStatus.NONE, objective=None, bound=None, bound_certified=False,
+                        wall_s=wall, nodes=0, solver="minlp-track",
+                        message="interrupted during the set-up (compiling or bounding the root box): "
+                                "no bound yet")
 
 
 def _result(window: Window, termination: TerminationCondition, incumbent: _Incumbent, bound: float,
             wall: float, nodes: int, n_open: int, gap_tol: float) -> MethodResult:
-    name = BRANCH_AND_BOUND_NAME
+    """The run's row: its certified bound (``+inf`` where every box is proved to hold no feasible
+    plan) and its incumbent re-checked by the evaluator."""
+
+    def row(solution: SolutionStatus, objective: float | None, bound: float, message: str,
+            controls: NDArray[np.float64] | None = None) -> MethodResult:
+        return MethodResult(name=BRANCH_AND_BOUND_NAME, termination=termination, solution=solution,
+                            objective=objective, bound=bound, bound_certified=True, wall_s=wall, nodes=nodes,
+                            solver="minlp-track", message=message, controls=controls)
+
     if incumbent.x is None:
         if termination is TerminationCondition.INFEASIBLE:
-            return MethodResult(name, termination, SolutionStatus.NONE, None, math.inf, True, wall, nodes,
-                                "minlp-track", "every box is proved to hold no feasible plan")
-        return MethodResult(name, termination, SolutionStatus.NONE, None, bound, True, wall, nodes,
-                            "minlp-track", "no feasible plan found yet")
+            return row(SolutionStatus.NONE, None, math.inf, "every box is proved to hold no feasible plan")
+        return row(SolutionStatus.NONE, None, bound, "no feasible plan found yet")
     check = recheck(window, incumbent.x)
     # infeasible cannot happen (only feasible points are kept), but it would say so if it did
     solution = check.solution(termination is TerminationCondition.OPTIMAL)
@@ -688,5 +696,4 @@ def _result(window: Window, termination: TerminationCondition, incumbent: _Incum
                f"{100 * (gap or 0.0):.3g} % (tolerance {100 * gap_tol:g} %)")
     if not check.feasible:
         message += f"; violates {check.broken}"
-    return MethodResult(name, termination, solution, check.objective, bound, True, wall, nodes,
-                        "minlp-track", message, incumbent.x)
+    return row(solution, check.objective, bound, message, incumbent.x)

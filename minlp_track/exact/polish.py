@@ -18,15 +18,16 @@ from .results import MethodResult, recheck, row_or_failure
 from .solvers.casadi_local import IPOPT_TERMINATION
 from .solvers.casadi_native import polish
 
-#: The name of the polish's row in a gap report.
+#: The name of the polish's row in a gap report, and its solver.
 POLISH_NAME = "heuristic + Ipopt polish (local, CasADi native)"
+POLISH_SOLVER = "Ipopt (bundled with CasADi)"
 
 
 def polish_row(window: Window, plan: np.ndarray, time_limit_s: float = 10.0) -> MethodResult:
     """The polish of ``plan`` (the heuristic's) as a gap report's row: Ipopt's termination, the
     evaluator's verdict on the plan returned, never a bound; a polish that fails is its ``error``
     row (:func:`~minlp_track.exact.results.row_or_failure`), not the end of the report."""
-    return row_or_failure(POLISH_NAME, "Ipopt (bundled with CasADi)",
+    return row_or_failure(POLISH_NAME, POLISH_SOLVER,
                           partial(_polish_row, window, plan, time_limit_s))
 
 
@@ -35,11 +36,13 @@ def _polish_row(window: Window, plan: np.ndarray, time_limit_s: float) -> Method
 
     r = polish(window, plan, time_limit_s=time_limit_s)
     check = recheck(window, r.controls)
-    return MethodResult(POLISH_NAME, termination_from(IPOPT_TERMINATION, r.ipopt_status), check.solution(),
-                        check.objective, None, False, r.wall_s, None, "Ipopt (bundled with CasADi)",
-                        f"Ipopt {r.ipopt_status}, {r.iterations} iterations; plan from {r.accepted}; "
-                        f"heuristic {r.start_objective:.9g} -> {r.objective:.9g}", r.controls,
-                        f"CasADi {ca.CasadiMeta.version()} (native, SX graph via nlpsol)")
+    message = (f"Ipopt {r.ipopt_status}, {r.iterations} iterations; plan from {r.accepted}; "
+               f"heuristic {r.start_objective:.9g} -> {r.objective:.9g}")
+    return MethodResult(name=POLISH_NAME, termination=termination_from(IPOPT_TERMINATION, r.ipopt_status),
+                        solution=check.solution(), objective=check.objective, bound=None,
+                        bound_certified=False, wall_s=r.wall_s, solver=POLISH_SOLVER, message=message,
+                        controls=r.controls,
+                        interface=f"CasADi {ca.CasadiMeta.version()} (native, SX graph via nlpsol)")
 
 
 @dataclass(frozen=True)

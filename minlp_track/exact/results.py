@@ -9,7 +9,7 @@ back); each backend's table of its own words is in the backend's module.
 How the result records relate
 -----------------------------
 * :class:`minlp_track.planning.base.PlanResult` — a *planner's* answer (the heuristic, or
-  :class:`~minlp_track.exact.loop_planner.ExactPlanner`) as the closed loop consumes it: always a plan,
+  :class:`~minlp_track.methods.exact_planner.ExactPlanner`) as the closed loop consumes it: always a plan,
   with its :class:`SolutionStatus` (feasible or infeasible) and violations.
 * :class:`MethodResult` (here) — one *method's* row for one window in ``minlp-track gap``: a plan
   or none, a bound or none, both statuses; :func:`from_plan` turns a PlanResult into one.
@@ -38,9 +38,13 @@ if TYPE_CHECKING:
     from ..problem.window import Window
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class MethodResult:
     """One method's answer for one window (a row of ``minlp-track gap``).
+
+    Keyword-only: a row is built by name, through the builders below (:func:`skipped`,
+    :func:`failed_row`, :func:`interrupted_row`, :func:`killed_row`, :func:`from_plan`,
+    :func:`from_bound`) or by a driver naming every field it sets.
 
     Attributes
     ----------
@@ -108,8 +112,9 @@ class MethodResult:
 
 def skipped(name: str, reason: str, solver: str = "") -> MethodResult:
     """A report row for a method that did not run on this input, and why."""
-    return MethodResult(name, TerminationCondition.SKIPPED, SolutionStatus.NONE, None, None, False, 0.0,
-                        None, solver, reason)
+    return MethodResult(name=name, termination=TerminationCondition.SKIPPED, solution=SolutionStatus.NONE,
+                        objective=None, bound=None, bound_certified=False, wall_s=0.0, solver=solver,
+                        message=reason)
 
 
 def failed_row(name: str, solver: str, exc: BaseException, wall_s: float = 0.0,
@@ -120,27 +125,51 @@ def failed_row(name: str, solver: str, exc: BaseException, wall_s: float = 0.0,
     the settings it ran with)."""
     text = " ".join(str(exc).split()) or type(exc).__name__
     message = f"failed: {text}" + (f" ({context})" if context else "")
-    return MethodResult(name, TerminationCondition.ERROR, SolutionStatus.NONE, None, None, False, wall_s,
-                        None, solver, message)
+    return MethodResult(name=name, termination=TerminationCondition.ERROR, solution=SolutionStatus.NONE,
+                        objective=None, bound=None, bound_certified=False, wall_s=wall_s, solver=solver,
+                        message=message)
 
 
-def interrupted_row(name: str, solver: str, wall_s: float) -> MethodResult:
-    """A report row for a method stopped by an interrupt before it gave an answer."""
-    return MethodResult(name, TerminationCondition.INTERRUPTED, SolutionStatus.NONE, None, None, False,
-                        wall_s, None, solver, "interrupted before the solver answered (its process was "
-                                              "stopped); no plan, no bound")
+def interrupted_row(name: str, solver: str, wall_s: float, in_process: bool = False) -> MethodResult:
+    """A report row for a method stopped by an interrupt before it gave an answer (``in_process``:
+    a method of this process, not a solver's child process)."""
+    message = ("interrupted before it answered: no plan, no bound" if in_process else
+               "interrupted before the solver answered (its process was stopped); no plan, no bound")
+    return MethodResult(name=name, termination=TerminationCondition.INTERRUPTED, solution=SolutionStatus.NONE,
+                        objective=None, bound=None, bound_certified=False, wall_s=wall_s, solver=solver,
+                        message=message)
+
+
+def killed_row(name: str, solver: str, who: str, time_limit_s: float, wall_s: float, hard_s: float,
+               interface: str = "") -> MethodResult:
+    """The row of a solver call killed past its hard limit
+    (:func:`~minlp_track.exact.solvers.deadline.run_bounded`): a time limit, no plan, no bound;
+    ``who`` is what did not stop ("MAiNGO", "building the model and solving it")."""
+    return MethodResult(name=name, termination=TerminationCondition.TIME_LIMIT, solution=SolutionStatus.NONE,
+                        objective=None, bound=None, bound_certified=False, wall_s=wall_s, solver=solver,
+                        message=f"killed after {hard_s:.1f} s: {who} did not stop at the time limit of "
+                                f"{time_limit_s:g} s", interface=interface)
+
+
+def from_bound(name: str, bound: float, certified: bool, wall_s: float, note: str) -> MethodResult:
+    """A bound alone as a row (a direct computation: ``completed``, a value, no plan)."""
+    return MethodResult(name=name, termination=TerminationCondition.COMPLETED, solution=SolutionStatus.NONE,
+                        objective=None, bound=bound, bound_certified=certified, wall_s=wall_s,
+                        solver="minlp-track", message=note)
 
 
 def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], context: str = "",
-                   interrupt_row: bool = False) -> MethodResult:
+                   interrupt_row: bool = False, in_process: bool = False) -> MethodResult:
     """``call()``'s row — or, when it raises, :func:`failed_row`: the one place where a solver
     failure becomes a report row, so that a failing solver never ends a report (``minlp-track
     gap``, ``export``). With ``interrupt_row`` an interrupt (Ctrl-C, or a signal the command line
-    turns into one) becomes :func:`interrupted_row` too (the caller then stops and reports);
-    otherwise it goes on up. A solver that is not installed
+    turns into one; also as the ``SystemError`` compiled code makes of it) becomes
+    :func:`interrupted_row` too (``in_process``: of a method of this process; the caller then
+    stops and reports); otherwise it goes on up. A solver that is not installed
     (:class:`~minlp_track.core.errors.SolverMissingError`) is no failure of a run: it goes on up, for
     the caller's one-line error with the install hint."""
     from ..core.errors import SolverMissingError
+    from ..core.signals import interrupt_in_chain
 
     t0 = time.perf_counter()
     try:
@@ -148,10 +177,14 @@ def row_or_failure(name: str, solver: str, call: Callable[[], MethodResult], con
     except KeyboardInterrupt:
         if not interrupt_row:
             raise
-        return interrupted_row(name, solver, time.perf_counter() - t0)
+        return interrupted_row(name, solver, time.perf_counter() - t0, in_process)
     except SolverMissingError:
         raise
     except Exception as exc:  # any failure of a solver is reported, never raised
+        if interrupt_in_chain(exc):
+            if not interrupt_row:
+                raise
+            return interrupted_row(name, solver, time.perf_counter() - t0, in_process)
         return failed_row(name, solver, exc, time.perf_counter() - t0, context)
 
 
@@ -197,8 +230,10 @@ def from_plan(result: PlanResult, name: str = HEURISTIC_NAME) -> MethodResult:
     if not result.feasible:
         broken = ", ".join(f"{k} by {v:.3g}" for k, v in result.violations.items() if v > FEASIBILITY_TOL)
         message += f"; no feasible plan found, the least violating one breaks {broken}"
-    return MethodResult(name, TerminationCondition.EVALUATION_LIMIT, result.solution, result.objective,
-                        None, False, result.wall_s, None, "minlp-track", message, result.controls)
+    return MethodResult(name=name, termination=TerminationCondition.EVALUATION_LIMIT,
+                        solution=result.solution, objective=result.objective, bound=None,
+                        bound_certified=False, wall_s=result.wall_s, solver="minlp-track", message=message,
+                        controls=result.controls)
 
 
 @dataclass(frozen=True)
@@ -231,6 +266,6 @@ def recheck(window: Window, controls: NDArray[np.float64]) -> Recheck:
 
 __all__ = [
     "CONTRADICTION_RTOL", "HEURISTIC_NAME", "MethodResult", "Recheck", "bound_contradicts",
-    "collocated_row", "failed_row", "from_plan", "interrupted_row", "recheck", "relative_gap",
-    "row_or_failure", "skipped",
+    "collocated_row", "failed_row", "from_bound", "from_plan", "interrupted_row", "killed_row", "recheck",
+    "relative_gap", "row_or_failure", "skipped",
 ]

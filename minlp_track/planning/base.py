@@ -48,7 +48,7 @@ class PlanResult:
 
 class Planner(Protocol):
     """Anything that plans a window: the heuristic (:class:`NelderMeadPlanner`) and the exact
-    methods (:class:`minlp_track.exact.loop_planner.ExactPlanner`, SCIP or the branch and bound)."""
+    methods (:class:`minlp_track.methods.exact_planner.ExactPlanner`, SCIP or the branch and bound)."""
 
     @property
     def name(self) -> str: ...

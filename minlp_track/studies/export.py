@@ -32,21 +32,33 @@ import numpy as np
 
 from ..core.fileio import atomic_path, move_into
 from ..core.status import TerminationCondition
-from ..exact.branch_bound import branch_and_bound
 from ..exact.formulations.pyomo_literal import FormulationOptions, build_model
 from ..exact.information_bound import information_bound
-from ..exact.results import bound_contradicts
+from ..exact.results import MethodResult, bound_contradicts
+from ..methods import registry
 from ..planning.nelder_mead import NelderMeadPlanner
 from ..problem.objective import evaluate
 from ..problem.window import Window
 
 TABLE = "bounds.csv"
-COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", "variables",
-           "constraints", "primal", "primal_source", "dual", "dual_source", "dual_bnb", "dual_scip",
-           "dual_maingo", "date")
+#: The bound every instance starts from (the table's floor): the information bound, a registered
+#: method without a column of its own.
+FLOOR = "information"
+#: On which model each certified bound of the library (``dual_<name>``, and the floor's) is
+#: computed: all are bounds of the relaxation's problem (the optimum of ``NAME.nl``), none was
+#: computed on the ``.nl`` file itself. The built-in methods of the registry that state one
+#: (:attr:`~minlp_track.methods.registry.MethodSpec.library_model`), in its order.
+BOUND_MODELS = {spec.name: spec.library_model for spec in map(registry.get, registry.BACKENDS)
+                if spec.library_model}
 #: The certifiers whose bounds the table keeps side by side (``dual_<name>``; empty: not run, or no
-#: bound); ``dual`` is the best of them and of the information bound.
-CERTIFIERS = ("bnb", "scip", "maingo")
+#: bound); ``dual`` is the best of them and of the floor. The branch and bound always runs
+#: (:data:`ALWAYS_CERTIFIER`), the others when asked for (:data:`OPTIONAL_CERTIFIERS`).
+CERTIFIERS = tuple(name for name in BOUND_MODELS if name != FLOOR)
+ALWAYS_CERTIFIER = "bnb"
+OPTIONAL_CERTIFIERS = tuple(c for c in CERTIFIERS if c != ALWAYS_CERTIFIER)
+COLUMNS = ("instance", "sense", "uavs", "targets", "horizon_steps", "binaries", "variables",
+           "constraints", "primal", "primal_source", "dual", "dual_source",
+           *(f"dual_{c}" for c in CERTIFIERS), "date")
 
 
 def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
@@ -74,9 +86,10 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
     the best certified bound of the information bound, the branch and bound (run for
     ``time_limit_s`` or to ``gap_tol``) and ``solvers`` (each given ``time_limit_s``), each
     certifier's own bound kept in its ``dual_<name>`` column and in the metadata's ``duals``."""
-    unknown = [s for s in solvers if s not in CERTIFIERS[1:]]
+    unknown = [s for s in solvers if s not in OPTIONAL_CERTIFIERS]
     if unknown:
-        raise ValueError(f"solvers: {unknown!r}; the export runs {', '.join(CERTIFIERS[1:])}")
+        raise ValueError(f"solvers: {unknown!r}; the export runs {', '.join(OPTIONAL_CERTIFIERS)}")
+    registry.resolve(solvers)  # a solver not installed: the install hint, before any work
     out = Path(out_dir)
     if not out.is_dir():
         raise FileNotFoundError(f"{out}: directory does not exist")
@@ -108,7 +121,7 @@ def export_window(window: Window, name: str, out_dir: str | Path, seed: int = 0,
         _write_instance(stage, name, window, model, opt, plan, meta)
         _write_table(stage, rows)
         _commit(stage, out, name)
-    if found.bb.termination is TerminationCondition.INTERRUPTED:  # the row holds a valid bound; stop here
+    if found.interrupted:  # the rows hold what was proved before the interrupt; stop here
         raise KeyboardInterrupt
     return row
 
@@ -338,8 +351,10 @@ class _Found:
     dual: float
     dual_source: str
     dual_meta: dict[str, Any]
-    bb: Any
+    bb: MethodResult
     duals: dict[str, dict[str, Any]]  # certifier → its certified bound's record (absent: none)
+    interrupted: bool = False  # a certifier was interrupted (the ones after it did not run)
+
 
 
 def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
@@ -351,12 +366,13 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
     as_exported = exported_relaxation(window)
     bound = information_bound(as_exported)
     start = plan.controls if plan.feasible else None
-    bb, _ = branch_and_bound(as_exported, time_limit_s, gap_tol, start)
-    rows = [("minlp-track branch and bound", "bnb", bb,
+    certified = _certifier_rows(as_exported, time_limit_s, start, (ALWAYS_CERTIFIER, *solvers), gap_tol)
+    bb = certified[0][1]
+    rows = [("minlp-track branch and bound", ALWAYS_CERTIFIER, bb,
              f"time limit {time_limit_s:g} s, gap tolerance {gap_tol:g}; {bb.nodes} boxes, {bb.termination}")]
     rows += [(r.solver or r.name, c, r, f"{r.name}, time limit {time_limit_s:g} s, started at the "
                                        f"heuristic's plan; {r.nodes} nodes, {r.termination}")
-             for c, r in _certifier_rows(as_exported, time_limit_s, start, solvers)]
+             for c, r in certified[1:]]
     primal, primal_source = (plan.objective, f"minlp-track nelder-mead (seed {seed}), re-checked") \
         if plan.feasible else (None, "")
     point = {"controls": plan.controls.tolist(), "solver": "minlp-track nelder-mead",
@@ -384,29 +400,21 @@ def _best_known(window: Window, seed: int, time_limit_s: float, gap_tol: float,
             dual_source = f"{who} (certified; {rec['termination']} after {rec['time_s']:.0f} s)"
             dual_meta = {"solver": who, "settings": rec["settings"], "time_s": rec["time_s"],
                          "model": BOUND_MODELS[c]}
-    return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb, duals)
+    interrupted = any(r.termination is TerminationCondition.INTERRUPTED for _, r in certified)
+    return _Found(primal, primal_source, point, dual, dual_source, dual_meta, bb, duals, interrupted)
 
 
 def _certifier_rows(window: Window, time_limit_s: float, start: np.ndarray | None,
-                    solvers: tuple[str, ...]) -> list[tuple[str, Any]]:
-    """``(name, MethodResult)`` of each of ``solvers`` on ``window``; a solver that fails is its
-    ``error`` row (:func:`~minlp_track.exact.results.row_or_failure`), never the end of the export."""
-    from functools import partial
-
-    from ..exact.results import row_or_failure
-
-    out: list[tuple[str, Any]] = []
+                    solvers: tuple[str, ...], gap_tol: float = 1e-4) -> list[tuple[str, MethodResult]]:
+    """``(name, MethodResult)`` of each of ``solvers`` on ``window``, through the registry's
+    contract: a solver that fails is its ``error`` row, never the end of the export; after an
+    interrupt (an ``interrupted`` row) the rest do not run."""
+    out: list[tuple[str, MethodResult]] = []
     for c in solvers:
-        if c == "scip":
-            from ..exact.solvers.scip import solve_scip
-
-            out.append((c, row_or_failure("SCIP (tightened MINLP)", "SCIP",
-                                          partial(solve_scip, window, time_limit_s, warm_start=start))))
-        else:
-            from ..exact.solvers.maingo import solve_maingo
-
-            out.append((c, row_or_failure("MAiNGO (tightened MINLP)", "MAiNGO",
-                                          partial(solve_maingo, window, time_limit_s, warm_start=start))))
+        row = registry.get(c).solve(window, time_limit_s=time_limit_s, start=start, gap_tol=gap_tol)
+        out.append((c, row))
+        if row.termination is TerminationCondition.INTERRUPTED:
+            break
     return out
 
 
@@ -421,22 +429,6 @@ OPT_GAP = 1e-4
 RELAXATION = ("NAME.relaxation.window.json, the window without its closed-loop additions: "
               "arc_substeps 0, area_m None, "
               "terminal_loiter false (minlp_track.studies.export.exported_relaxation)")
-
-
-#: On which model each certifier's bound (``dual_<name>``) and the information bound were computed:
-#: all are bounds of the relaxation's problem (the optimum of ``NAME.nl``), none was computed on the
-#: ``.nl`` file itself.
-BOUND_MODELS = {
-    "information": "NAME.relaxation.window.json: the information bound on the evaluator's "
-                   "covariances (minlp_track.exact.information_bound), no MINLP",
-    "bnb": "NAME.relaxation.window.json through the window's evaluator: minlp-track's branch and "
-           "bound on the controls (minlp_track.exact.branch_bound), no MINLP",
-    "scip": "the tightened MINLP of NAME.relaxation.window.json (pyomo_literal tight=True: NAME.nl's "
-            "model plus the reach cuts, hidden measurements fixed to 0 and the objective's "
-            "determinants bounded below by the information bound; same optimum), not NAME.nl",
-    "maingo": "the tightened MINLP of NAME.relaxation.window.json with the explicit covariance "
-              "update in reduced space (minlp_track.exact.solvers.maingo; same optimum), not NAME.nl",
-}
 
 
 def exported_relaxation(window: Window) -> Window:

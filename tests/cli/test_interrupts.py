@@ -7,7 +7,7 @@ import pytest
 
 import minlp_track.exact.branch_bound as bb
 from minlp_track.core.status import TerminationCondition
-from minlp_track.exact.loop_planner import ExactPlanner
+from minlp_track.methods.exact_planner import ExactPlanner
 
 
 def _interrupted_box_bounds(monkeypatch, after: int = 2) -> None:
@@ -43,13 +43,17 @@ def test_an_interrupted_export_keeps_its_row_and_exits_130(tiny, tmp_path, monke
 def test_a_failing_exact_method_keeps_the_heuristic_plan_in_the_closed_loop(tiny, monkeypatch, method):
     """A solver that raises (a crash in its process comes back as an exception) is the plan's
     reason, not the end of the run: the heuristic's plan is flown and its message quotes the failure."""
-    import minlp_track.exact.loop_planner as exact_planner
+    import minlp_track.exact.branch_bound as bb_module
+    import minlp_track.exact.solvers.scip as scip_module
     from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
     def crash(*args, **kwargs):
         raise RuntimeError("the solver process ended with exit code -11")
 
-    monkeypatch.setattr(exact_planner, "solve_scip" if method == "scip" else "branch_and_bound", crash)
+    if method == "scip":
+        monkeypatch.setattr(scip_module, "solve_scip", crash)
+    else:
+        monkeypatch.setattr(bb_module, "branch_and_bound", crash)
     cheap = NelderMeadPlanner(starts=2, max_evaluations=100)
     res = ExactPlanner(method, 5.0, heuristic=cheap).plan(tiny, np.random.default_rng(0))
     heur = cheap.plan(tiny, np.random.default_rng(0))

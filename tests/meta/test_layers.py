@@ -25,7 +25,8 @@ LAYERS = (
     "estimation",  # tracking, fusion, metrics
     "problem",     # the planning window and its evaluator
     "planning",    # the planner interface and the heuristics
-    "exact",       # formulations, bounds, solver drivers, the exact planner
+    "exact",       # formulations, bounds, solver drivers
+    "methods",     # the registry of methods, their contract, the exact planner
     "loop",        # the closed loop, Dask, planners by name
     "examples",    # fixtures (a module, not a folder)
     "studies",     # gap, export, census, experiment, their files

@@ -129,7 +129,7 @@ def test_gap_polish_row_is_a_re_checked_local_value(capsys):
     from minlp_track.studies.gap import run_gap
 
     w = window_at(default_scenario(), 1, 5, 0, options=LoopOptions(horizon_steps=3))
-    report = run_gap(w, 60.0, node_limit=50, polish=True)
+    report = run_gap(w, ("polish", "bnb"), time_limit_s=60.0, node_limit=50)
     row = next(m for m in report.methods if m.name.startswith("heuristic + Ipopt polish"))
     assert row.has_plan and not row.bound_certified and row.bound is None
     assert row.objective == pytest.approx(float(evaluate(w, row.controls).objective[0]), rel=1e-15)

@@ -150,10 +150,10 @@ def test_no_certified_bound_beats_a_feasible_plan(windows, name):
     re-checked by the evaluator); the branch and bound proves the optimum, and no certifier's
     bound exceeds it."""
     w = windows[name]
-    rep = run_gap(w, SAFETY_CAP_S, seed=0, planner=NelderMeadPlanner(starts=2, max_evaluations=120),
-                  scip=True, scip_settings={**read_scip_settings(), "limits/nodes": 60},
-                  maingo=True, maingo_settings={"BAB_maxIterations": 60}, gap_tol=GAP_TOL,
-                  node_limit=20000)
+    rep = run_gap(w, ("bnb", "scip", "maingo"), time_limit_s=SAFETY_CAP_S, seed=0, gap_tol=GAP_TOL,
+                  node_limit=20000, settings={"heuristic": {"starts": 2, "max_evaluations": 120},
+                                              "scip": {**read_scip_settings(), "limits/nodes": 60},
+                                              "maingo": {"BAB_maxIterations": 60}})
     plans = [m for m in rep.methods if m.has_plan]
     assert len(plans) >= 3  # heuristic, branch and bound, SCIP and/or MAiNGO
     for m in plans:
@@ -209,13 +209,19 @@ def test_gap_maingo_from_the_command_line(windows, tmp_path, capsys):
     assert row["solver"].startswith("MAiNGO ")
 
 
-@pytest.mark.parametrize("solver, flag, hint", [("maingo", "--maingo", "minlp-track[maingo]"),
-                                               ("gurobi", "--gurobi", "pip install gurobipy")])
-def test_gap_without_the_solver_is_a_clear_error(windows, tmp_path, capsys, monkeypatch, solver, flag, hint):
-    import importlib
+def _not_installed(monkeypatch, package: str) -> None:
+    """The registry finds ``package`` missing (as on a machine without it)."""
+    from minlp_track.methods import registry
 
-    module = importlib.import_module(f"minlp_track.exact.solvers.{solver}")
-    monkeypatch.setattr(module, f"{solver}_available", lambda: False)
+    real = registry.installed
+    monkeypatch.setattr(registry, "installed", lambda m: m != package and real(m))
+
+
+@pytest.mark.parametrize("solver, flag, hint", [("maingopy", "--maingo", "minlp-track[maingo]"),
+                                               ("gurobipy", "--gurobi", "pip install gurobipy"),
+                                               ("gurobipy", "--method=gurobi", "pip install gurobipy")])
+def test_gap_without_the_solver_is_a_clear_error(windows, tmp_path, capsys, monkeypatch, solver, flag, hint):
+    _not_installed(monkeypatch, solver)
     path = tmp_path / "w.json"
     windows["tiny"].save(path)
     assert main(["gap", "--window", str(path), flag, "--node-limit", "10"]) == 2
@@ -243,7 +249,7 @@ def test_gurobi_and_the_branch_and_bound_never_contradict_each_other(windows):
 
 
 def test_export_maingo_without_maingo_is_a_clear_error(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(maingo, "maingo_available", lambda: False)
+    _not_installed(monkeypatch, "maingopy")
     assert main(["export", "--horizon", "1", "--out", str(tmp_path / "lib"), "--maingo",
                  "--time-limit", "1"]) == 2
     assert "minlp-track[maingo]" in capsys.readouterr().err

@@ -81,8 +81,8 @@ def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path
 @pytest.mark.solver
 @pytest.mark.slow
 def test_gap_report_orders_bound_incumbent_heuristic(tiny):
-    rep = run_gap(tiny, time_limit_s=SAFETY_CAP_S, gap_tol=1e-3, node_limit=5000, scip=True,
-                  scip_settings=scip_nodes(20))
+    rep = run_gap(tiny, ("bnb", "scip"), time_limit_s=SAFETY_CAP_S, gap_tol=1e-3, node_limit=5000,
+                  settings={"scip": scip_nodes(20)})
     assert any("SCIP" in m.name for m in rep.methods)
     bb = next(m for m in rep.methods if m.name.startswith("branch and bound"))
     assert bb.bound_certified and bb.termination in ("gap limit", "optimal")
@@ -195,19 +195,20 @@ def test_ipopt_options_file():
 
 @pytest.mark.parametrize("method", [pytest.param("scip", marks=pytest.mark.solver), "bnb"])
 def test_exact_methods_can_plan_in_the_closed_loop(tiny, method, monkeypatch):
-    import minlp_track.exact.loop_planner as exact_planner
-    from minlp_track.exact.loop_planner import ExactPlanner
+    import minlp_track.exact.branch_bound as bb_module
+    import minlp_track.exact.solvers.scip as scip_module
     from minlp_track.loop.planners import EXACT_PLANNERS
     from minlp_track.loop.simulation import simulate
+    from minlp_track.methods.exact_planner import ExactPlanner, exact_methods
 
-    assert EXACT_PLANNERS == exact_planner.EXACT_METHODS  # the names --planner takes are the ones it flies
+    assert set(EXACT_PLANNERS) <= set(exact_methods())  # the names --planner takes are ones it flies
 
     # node limits (the planner takes only a time limit): the flown plans do not depend on the speed
-    real_bb = exact_planner.branch_and_bound
-    monkeypatch.setattr(exact_planner, "branch_and_bound",
-                        lambda *args, **kwargs: real_bb(*args, **kwargs, max_nodes=2000))
-    monkeypatch.setattr(exact_planner, "solve_scip",
-                        lambda *args, **kwargs: solve_scip(*args, **kwargs, settings=scip_nodes(20)))
+    real_bb = bb_module.branch_and_bound
+    monkeypatch.setattr(bb_module, "branch_and_bound",
+                        lambda *args, **kwargs: real_bb(*args, **{**kwargs, "max_nodes": 2000}))
+    monkeypatch.setattr(scip_module, "solve_scip",
+                        lambda *args, **kwargs: solve_scip(*args[:2], **kwargs, settings=scip_nodes(20)))
     sc = load_scenario(ROOT / "models" / "scenarios" / "one_building.toml")
     cheap = NelderMeadPlanner(starts=3, max_evaluations=150)
     planner = ExactPlanner(method, time_limit_s=SAFETY_CAP_S, heuristic=cheap)

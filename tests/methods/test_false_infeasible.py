@@ -159,10 +159,10 @@ def test_the_lift_rows_written_to_nl_reproduce_the_cip(tmp_path):
 def test_scip_cold_on_the_window_it_called_infeasible_is_not_infeasible():
     """SCIP itself (no confirmation layer, node-limited) no longer says infeasible on the window."""
     from minlp_track.exact.solvers.options import read_scip_settings
-    from minlp_track.exact.solvers.scip import _solve_scip_here
+    from minlp_track.exact.solvers.scip import _ScipBackend, _solve_scip_here
 
     w = load_window(COLD)
-    row = _solve_scip_here(w, SAFETY_CAP_S, {**read_scip_settings(), "limits/nodes": 1}, None, True)
+    row = _solve_scip_here(_ScipBackend({**read_scip_settings(), "limits/nodes": 1}), w, SAFETY_CAP_S, None)
     assert row.termination is not TerminationCondition.INFEASIBLE
     assert row.bound is None or math.isfinite(row.bound)
 
@@ -170,9 +170,10 @@ def test_scip_cold_on_the_window_it_called_infeasible_is_not_infeasible():
 # --- the confirmation layer, with a solver that claims infeasible --------------------------------
 
 def _claim(solver: str = "SCIP 10.0.2") -> MethodResult:
-    return MethodResult(f"{solver.split()[0]} (tightened MINLP)", TerminationCondition.INFEASIBLE,
-                        SolutionStatus.NONE, None, math.inf, True, 0.1, 0, solver,
-                        f"{solver} status 'infeasible'; no plan satisfies (2)-(30)")
+    return MethodResult(name=f"{solver.split()[0]} (tightened MINLP)",
+                        termination=TerminationCondition.INFEASIBLE, solution=SolutionStatus.NONE,
+                        objective=None, bound=math.inf, bound_certified=True, wall_s=0.1, nodes=0,
+                        solver=solver, message=f"{solver} status 'infeasible'; no plan satisfies (2)-(30)")
 
 
 def _not_certified(row: MethodResult) -> None:
@@ -194,7 +195,8 @@ def lying_solvers(monkeypatch):
     import minlp_track.exact.solvers.scip as scip
 
     for module, solver in ((scip, "SCIP 10.0.2"), (maingo, "MAiNGO 0.8"), (gurobi, "Gurobi 12")):
-        monkeypatch.setattr(module, "run_bounded", lambda *a, s=solver, **k: _claim(s))
+        here = f"_solve_{solver.split()[0].lower()}_here"
+        monkeypatch.setattr(module, here, lambda *a, s=solver, **k: _claim(s))
 
 
 def _solve_scip(window: Window, start: np.ndarray | None) -> MethodResult:
@@ -227,8 +229,8 @@ def _export(window: Window, start: np.ndarray | None) -> MethodResult:
 def _gap(window: Window, start: np.ndarray | None) -> MethodResult:
     from minlp_track.studies.gap import run_gap
 
-    report = run_gap(window, 5.0, planner=NelderMeadPlanner(starts=2, max_evaluations=200), scip=True,
-                     branch_bound=False)
+    report = run_gap(window, ("scip",), time_limit_s=5.0,
+                     settings={"heuristic": {"starts": 2, "max_evaluations": 200}})
     assert report.best_bound is None or math.isfinite(report.best_bound)
     return next(m for m in report.methods if m.name.startswith("SCIP"))
 
@@ -257,7 +259,7 @@ def test_a_solver_claiming_infeasible_on_a_feasible_window_is_refuted(request, l
 
 @pytest.mark.solver
 def test_the_exact_planner_keeps_the_heuristic_plan_when_scip_claims_infeasible(cold, lying_solvers):
-    from minlp_track.exact.loop_planner import ExactPlanner
+    from minlp_track.methods.exact_planner import ExactPlanner
 
     cheap = NelderMeadPlanner(starts=2, max_evaluations=200)
     planner = ExactPlanner("scip", time_limit_s=5.0, heuristic=cheap)
@@ -277,7 +279,8 @@ def test_an_unproved_claim_is_unconfirmed_and_uncertified(cold, monkeypatch, ter
     the row says so and certifies nothing."""
     import minlp_track.exact.branch_bound as bb
 
-    stopped = MethodResult("branch and bound", termination, SolutionStatus.NONE, None, 0.01, True, 0.1, 7)
+    stopped = MethodResult(name="branch and bound", termination=termination, solution=SolutionStatus.NONE,
+                           objective=None, bound=0.01, bound_certified=True, wall_s=0.1, nodes=7)
     monkeypatch.setattr(bb, "branch_and_bound", lambda *a, **k: (stopped, None))
     row = confirm_infeasible(cold, _claim(), None, 5.0, Confirmation(evaluations=0))
     assert row.termination is expected
@@ -301,10 +304,15 @@ def test_a_claim_on_an_infeasible_window_is_confirmed_by_the_branch_and_bound(ti
 
 @pytest.mark.parametrize(("row", "claims"), [
     (_claim(), True),
-    (MethodResult("x", TerminationCondition.OPTIMAL, SolutionStatus.NONE, None, math.inf, True, 0.0), True),
-    (MethodResult("x", TerminationCondition.OPTIMAL, SolutionStatus.NONE, None, math.inf, False, 0.0), False),
-    (MethodResult("x", TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, 0.1, True, 0.0), False),
-    (MethodResult("x", TerminationCondition.LOCALLY_INFEASIBLE, SolutionStatus.NONE, None, None, False, 0.0),
+    (MethodResult(name="x", termination=TerminationCondition.OPTIMAL, solution=SolutionStatus.NONE,
+                  objective=None, bound=math.inf, bound_certified=True, wall_s=0.0), True),
+    (MethodResult(name="x", termination=TerminationCondition.OPTIMAL, solution=SolutionStatus.NONE,
+                  objective=None, bound=math.inf, bound_certified=False, wall_s=0.0), False),
+    (MethodResult(name="x", termination=TerminationCondition.TIME_LIMIT, solution=SolutionStatus.NONE,
+                  objective=None, bound=0.1, bound_certified=True, wall_s=0.0), False),
+    (MethodResult(name="x", termination=TerminationCondition.LOCALLY_INFEASIBLE,
+                  solution=SolutionStatus.NONE, objective=None, bound=None, bound_certified=False,
+                  wall_s=0.0),
      False),
 ])
 def test_what_counts_as_a_claim_of_infeasibility(row, claims):
@@ -312,7 +320,8 @@ def test_what_counts_as_a_claim_of_infeasibility(row, claims):
 
 
 def test_other_rows_pass_unchanged(cold):
-    row = MethodResult("x", TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, 0.1, True, 0.0)
+    row = MethodResult(name="x", termination=TerminationCondition.TIME_LIMIT, solution=SolutionStatus.NONE,
+                       objective=None, bound=0.1, bound_certified=True, wall_s=0.0)
     assert confirm_infeasible(cold, row) is row
 
 

@@ -15,14 +15,18 @@ PLAN = np.zeros((1, 1, 2))
 
 
 def _heuristic(objective: float, feasible: bool = True) -> MethodResult:
-    return MethodResult("heuristic", "evaluation limit", "feasible" if feasible else "infeasible",
-                        objective, None, False, 0.1, None, "minlp-track", "", PLAN)
+    return MethodResult(name="heuristic", termination="evaluation limit",
+                        solution="feasible" if feasible else "infeasible", objective=objective, bound=None,
+                        bound_certified=False, wall_s=0.1, nodes=None, solver="minlp-track", message="",
+                        controls=PLAN)
 
 
 def test_a_certified_infeasibility_against_an_accepted_plan_is_reported_as_failed():
     rows = (_heuristic(0.5),
-            MethodResult("SCIP", "infeasible", "none", None, math.inf, True, 1.0),
-            MethodResult("bnb", "gap limit", "feasible", 0.51, 0.49, True, 1.0, controls=PLAN))
+            MethodResult(name="SCIP", termination="infeasible", solution="none", objective=None,
+                         bound=math.inf, bound_certified=True, wall_s=1.0),
+            MethodResult(name="bnb", termination="gap limit", solution="feasible", objective=0.51,
+                         bound=0.49, bound_certified=True, wall_s=1.0, controls=PLAN))
     out = refute_contradicted(rows)
     scip = out[1]
     assert scip.termination is TerminationCondition.ERROR and not scip.bound_certified
@@ -34,8 +38,10 @@ def test_a_certified_infeasibility_against_an_accepted_plan_is_reported_as_faile
 
 def test_a_bound_above_a_feasible_plan_is_refuted_but_one_within_tolerance_is_kept():
     rows = (_heuristic(1.0),
-            MethodResult("A", "optimal", "none", None, 1.0 + 1e-9, True, 1.0),
-            MethodResult("B", "time limit", "none", None, 1.01, True, 1.0))
+            MethodResult(name="A", termination="optimal", solution="none", objective=None, bound=1.0 + 1e-9,
+                         bound_certified=True, wall_s=1.0),
+            MethodResult(name="B", termination="time limit", solution="none", objective=None, bound=1.01,
+                         bound_certified=True, wall_s=1.0))
     out = refute_contradicted(rows)
     assert out[1].bound_certified and not out[2].bound_certified
     assert "bound 1.01" in out[2].message
@@ -43,16 +49,20 @@ def test_a_bound_above_a_feasible_plan_is_refuted_but_one_within_tolerance_is_ke
 
 def test_a_plan_the_evaluator_rejects_refutes_nothing_and_gets_no_gap():
     rows = (_heuristic(0.7, feasible=False),
-            MethodResult("bnb", "time limit", "none", None, 0.9, True, 1.0))
+            MethodResult(name="bnb", termination="time limit", solution="none", objective=None, bound=0.9,
+                         bound_certified=True, wall_s=1.0))
     assert refute_contradicted(rows) == rows
     rep = GapReport(None, rows)  # type: ignore[arg-type]
     assert rep.gap is None and rep.reducible_gap is None
 
 
 def test_the_table_says_infeasible_instead_of_printing_a_gap(tiny):
-    rows = (MethodResult("heuristic", "evaluation limit", SolutionStatus.INFEASIBLE, 0.02, None, False, 0.1,
-                         None, "minlp-track", "breaks separation", PLAN),
-            MethodResult("bnb", "time limit", "none", None, 0.01, True, 1.0))
+    rows = (MethodResult(name="heuristic", termination="evaluation limit",
+                         solution=SolutionStatus.INFEASIBLE, objective=0.02, bound=None,
+                         bound_certified=False, wall_s=0.1, nodes=None, solver="minlp-track",
+                         message="breaks separation", controls=PLAN),
+            MethodResult(name="bnb", termination="time limit", solution="none", objective=None, bound=0.01,
+                         bound_certified=True, wall_s=1.0))
     rep = GapReport(tiny, rows)
     table = rep.table()
     assert "plan infeasible" in table and "heuristic found no feasible plan" in table
@@ -73,7 +83,7 @@ def test_a_window_whose_numbers_overflow_is_refused_before_any_work(tiny):
 
     broken = replace(tiny, process_noise_psd=1e300)  # past the validated range: NaN covariances
     with pytest.raises(ValueError, match="objective overflows"):
-        run_gap(broken, scip=False)
+        run_gap(broken)
     with pytest.raises(ValueError, match="objective overflows"):
         branch_and_bound(broken, max_nodes=10)
     lo, hi = broken.control_bounds()
@@ -88,10 +98,15 @@ def test_scip_settings_without_scip_are_refused_not_ignored(tiny, monkeypatch):
     import pytest
 
     import minlp_track.studies.gap as gap
+    from minlp_track.planning.nelder_mead import NelderMeadPlanner
 
     def no_work(*args, **kwargs):
         raise AssertionError("work started before the options were checked")
 
-    monkeypatch.setattr(gap, "NelderMeadPlanner", no_work)
-    with pytest.raises(ValueError, match="scip_settings: set SCIP, which runs only with scip=True"):
-        gap.run_gap(tiny, scip_settings={"limits/gap": 0.01})
+    monkeypatch.setattr(NelderMeadPlanner, "plan", no_work)
+    with pytest.raises(ValueError, match="settings of 'scip': SCIP runs only when it is among the methods"):
+        gap.run_gap(tiny, settings={"scip": {"limits/gap": 0.01}})
+    with pytest.raises(ValueError, match="heuristic setting 'budget': not a parameter of NelderMeadPlanner"):
+        gap.run_gap(tiny, settings={"heuristic": {"budget": 3}})
+    with pytest.raises(ValueError, match="method 'cplex': no such method"):
+        gap.run_gap(tiny, ("cplex",))

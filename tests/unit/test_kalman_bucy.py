@@ -355,7 +355,7 @@ def test_gap_on_a_saved_window_under_either_rule(window, tmp_path, capsys):
 
 def test_every_method_of_gap_reports_the_evaluator_s_value_under_the_rule(window):
     w = _continuous(replace(window, horizon_steps=1), 3)
-    report = run_gap(w, 600.0, node_limit=300, scip=True, casadi=True)
+    report = run_gap(w, ("bnb", "scip", "ipopt", "bonmin"), time_limit_s=600.0, node_limit=300)
     rows = {m.name: m for m in report.methods}
     plans = [m for m in rows.values() if m.controls is not None and m.has_plan]
     assert len(plans) >= 2

@@ -57,26 +57,33 @@ def test_enums_keep_their_words_in_tables_and_json():
 
 
 def test_method_result_coerces_words_and_refuses_unknown_ones():
-    r = MethodResult("x", "time limit", "feasible", 1.0, 0.5, True, 0.1, controls=np.zeros((1, 1, 2)))
+    r = MethodResult(name="x", termination="time limit", solution="feasible", objective=1.0, bound=0.5,
+                     bound_certified=True, wall_s=0.1, controls=np.zeros((1, 1, 2)))
     assert r.termination is TerminationCondition.TIME_LIMIT and r.solution is SolutionStatus.FEASIBLE
     assert r.has_plan and not r.proved_optimal and not r.proved_infeasible
     with pytest.raises(ValueError):
-        MethodResult("x", "evaluation budget", "feasible", 1.0, None, False, 0.1)
+        MethodResult(name="x", termination="evaluation budget", solution="feasible", objective=1.0,
+                     bound=None, bound_certified=False, wall_s=0.1)
     with pytest.raises(ValueError):
-        MethodResult("x", "optimal", "globally optimal", 1.0, None, False, 0.1)
+        MethodResult(name="x", termination="optimal", solution="globally optimal", objective=1.0,
+                     bound=None, bound_certified=False, wall_s=0.1)
     d = r.to_dict()
     assert d["termination"] == "time limit" and d["solution"] == "feasible" and "status" not in d
     assert json.loads(json.dumps(d)) == d
 
 
 def test_proved_optimal_needs_both_statuses_and_a_plan_needs_controls():
-    opt = MethodResult("x", "optimal", "optimal", 1.0, 1.0, True, 0.1, controls=np.zeros((1, 1, 2)))
+    opt = MethodResult(name="x", termination="optimal", solution="optimal", objective=1.0, bound=1.0,
+                       bound_certified=True, wall_s=0.1, controls=np.zeros((1, 1, 2)))
     assert opt.proved_optimal and opt.has_plan
-    no_controls = MethodResult("x", "optimal", "optimal", 1.0, 1.0, True, 0.1)
+    no_controls = MethodResult(name="x", termination="optimal", solution="optimal", objective=1.0,
+                               bound=1.0, bound_certified=True, wall_s=0.1)
     assert not no_controls.has_plan
-    rejected = MethodResult("x", "optimal", "infeasible", 1.0, 1.0, True, 0.1, controls=np.zeros((1, 1, 2)))
+    rejected = MethodResult(name="x", termination="optimal", solution="infeasible", objective=1.0,
+                            bound=1.0, bound_certified=True, wall_s=0.1, controls=np.zeros((1, 1, 2)))
     assert not rejected.proved_optimal and not rejected.has_plan
-    infeasible = MethodResult("x", "infeasible", "none", None, math.inf, True, 0.1)
+    infeasible = MethodResult(name="x", termination="infeasible", solution="none", objective=None,
+                              bound=math.inf, bound_certified=True, wall_s=0.1)
     assert infeasible.proved_infeasible and not infeasible.has_plan
 
 
@@ -183,6 +190,6 @@ def test_the_status_module_and_the_result_records_sit_below_every_driver():
     graph = import_graph(_package_modules())
     assert not graph["minlp_track.core.status"]
     drivers = {"minlp_track.exact.solvers.scip", "minlp_track.exact.solvers.casadi_local",
-               "minlp_track.exact.branch_bound", "minlp_track.exact.loop_planner",
+               "minlp_track.exact.branch_bound", "minlp_track.methods.exact_planner",
                "minlp_track.exact.information_bound"}
     assert not graph["minlp_track.exact.results"] & (drivers | {"minlp_track.exact"})

@@ -14,17 +14,22 @@ import os
 import tempfile
 import time
 from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ...core.status import SolutionStatus, TerminationCondition, termination_from
+from ...core.status import TerminationCondition, termination_from
 from ...problem.window import Window
-from ..results import MethodResult, recheck
-from .deadline import in_solver_child, run_bounded, silenced
+from ..results import MethodResult, Recheck
+from .deadline import in_solver_child, silenced
 from .options import read_ipopt_options
+from .pyomo_run import Answer, bounded_row, solve_on_model
+
+if TYPE_CHECKING:
+    from ..formulations.pyomo_literal import FormulationOptions
 
 #: Ipopt's return status words (CasADi ``stats()["return_status"]``) → termination.
 IPOPT_TERMINATION: Mapping[str, TerminationCondition] = {
@@ -141,13 +146,8 @@ def solve_casadi(window: Window, method: str = "ipopt", time_limit_s: float = 30
     if method not in CASADI_METHODS:
         raise ValueError(f"method = {method!r}: must be 'ipopt' or 'bonmin'")
 
-    def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(CASADI_LABELS[method], TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None,
-                            None, False, wall_s, None, _solver_name(method), f"killed after {hard_s:.1f} s: "
-                            f"it did not stop at its time limit of {time_limit_s:g} s", None, _interface())
-
-    return run_bounded(_solve_casadi_here, time_limit_s, killed, window, method, time_limit_s, warm_start,
-                       heartbeat=heartbeat)
+    return bounded_row(_CasadiBackend(method), window, time_limit_s, warm_start, heartbeat,
+                       here=_solve_casadi_here, who="it", solver=_solver_name(method), interface=_interface)
 
 
 def _solver_name(method: str) -> str:
@@ -160,61 +160,75 @@ def _interface() -> str:
     return f"CasADi {ca.CasadiMeta.version()}, model imported from AMPL .nl"
 
 
-def _solve_casadi_here(window: Window, method: str, time_limit_s: float,
+def _solve_casadi_here(backend: _CasadiBackend, window: Window, time_limit_s: float,
                        warm_start: NDArray[np.float64] | None) -> MethodResult:
     """:func:`solve_casadi` in this process (no hard limit)."""
+    return solve_on_model(backend, window, time_limit_s, warm_start)
 
-    from ..formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
-    t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode, tight=True)
-    model = build_model(window, opt)
-    if warm_start is not None:
-        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
-    nl, names = _import_nl(model)
-    label = CASADI_LABELS[method]
-    version, iface = _solver_name(method), _interface()
+@dataclass(frozen=True)
+class _CasadiBackend:
+    """Ipopt or Bonmin as a :class:`~minlp_track.exact.solvers.pyomo_run.PyomoBackend`: the model
+    written as ``.nl`` and read by CasADi; the solution's controls clipped into their bounds and
+    re-checked, a value reported as what it is (module docstring)."""
 
-    def row(termination: TerminationCondition, solution: SolutionStatus, message: str,
-            objective: float | None = None, value: float | None = None,
-            controls: NDArray[np.float64] | None = None) -> MethodResult:
-        return MethodResult(label, termination, solution, objective, value, False,
-                            time.perf_counter() - t0, None, version, message + stray, controls, iface)
+    method: str
 
-    stray = ""
+    @property
+    def name(self) -> str:
+        return CASADI_LABELS[self.method]
 
-    try:
-        with away_from_option_files() as stray:
-            solver = _nlpsol(method, nl, max(0.1, time_limit_s - (time.perf_counter() - t0)))
-            value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
-                                                      "lbg": nl.g_lb, "ubg": nl.g_ub})
-    except RuntimeError as exc:
-        text = str(exc).strip()
-        return row(TerminationCondition.ERROR, SolutionStatus.NONE,
-                   f"solver error: {text.splitlines()[-1] if text else repr(exc)}")
-    if method == "ipopt":
-        stray = ""  # Ipopt itself is told not to read ./ipopt.opt
-    termination = termination_from(IPOPT_TERMINATION if method == "ipopt" else BONMIN_TERMINATION, word)
-    by_name = dict(zip(names, xs, strict=False))
-    try:
-        controls = np.array([[[by_name[f"S[{a},{k}]"], by_name[f"delta[{a},{k}]"]] for k in model.K]
-                             for a in model.U])
-    except KeyError:
-        return row(termination, SolutionStatus.NONE, f"{word}; solution has no controls")
-    if not (math.isfinite(value) and abs(value) < 1e40):
-        return row(termination, SolutionStatus.NONE, f"{word}: no solution found")
-    lo, hi = window.control_bounds()
-    controls = np.clip(controls, lo, hi)
-    check = recheck(window, controls)
-    relax = method == "ipopt"
-    local_value = value if relax and termination is TerminationCondition.CONVERGED else None
-    if not relax:
-        message = f"{word}; Bonmin value {value:.6g}, re-evaluated"
-    elif local_value is not None:
-        message = (f"{word}; relaxation value {value:.6g} (a local value, not a bound); its controls "
-                   "re-evaluated as a plan")
-    else:
-        message = f"{word}; no relaxation value (the local solve did not converge); its controls re-evaluated"
-    if not check.feasible:
-        message += f"; the plan violates {check.broken}"
-    return row(termination, check.solution(), message, check.objective, local_value, controls)
+    @property
+    def short(self) -> str:
+        return _solver_name(self.method)
+
+    def options(self, window: Window) -> FormulationOptions:
+        from ..formulations.pyomo_literal import FormulationOptions
+
+        return FormulationOptions(los=window.los_mode, tight=True)
+
+    def prepare(self, model: Any, window: Window, warm: bool) -> None:
+        return None
+
+    def solve(self, model: Any, window: Window, warm: bool, started: float, time_limit_s: float) -> Answer:
+        nl, names = _import_nl(model)
+        solver_name, iface = self.short, _interface()
+        stray = ""
+        try:
+            with away_from_option_files() as stray:
+                solver = _nlpsol(self.method, nl, max(0.1, time_limit_s - (time.perf_counter() - started)))
+                value, xs, word = _solve_quietly(solver, {"x0": nl.x_init, "lbx": nl.x_lb, "ubx": nl.x_ub,
+                                                          "lbg": nl.g_lb, "ubg": nl.g_ub})
+        except RuntimeError as exc:
+            text = str(exc).strip()
+            return Answer(termination=TerminationCondition.ERROR, solver=solver_name, interface=iface,
+                          note=f"solver error: {text.splitlines()[-1] if text else repr(exc)}{stray}")
+        relax = self.method == "ipopt"
+        if relax:
+            stray = ""  # Ipopt itself is told not to read ./ipopt.opt
+        termination = termination_from(IPOPT_TERMINATION if relax else BONMIN_TERMINATION, word)
+        by_name = dict(zip(names, xs, strict=False))
+        if not all(f"{v}[{a},{k}]" in by_name for v in ("S", "delta") for a in model.U for k in model.K):
+            return Answer(termination=termination, solver=solver_name, interface=iface,
+                          note=f"{word}; solution has no controls{stray}")
+        if not (math.isfinite(value) and abs(value) < 1e40):
+            return Answer(termination=termination, solver=solver_name, interface=iface,
+                          note=f"{word}: no solution found{stray}")
+        local_value = value if relax and termination is TerminationCondition.CONVERGED else None
+
+        def describe(check: Recheck) -> str:
+            if not relax:
+                message = f"{word}; Bonmin value {value:.6g}, re-evaluated"
+            elif local_value is not None:
+                message = (f"{word}; relaxation value {value:.6g} (a local value, not a bound); its controls "
+                           "re-evaluated as a plan")
+            else:
+                message = (f"{word}; no relaxation value (the local solve did not converge); its controls "
+                           "re-evaluated")
+            if not check.feasible:
+                message += f"; the plan violates {check.broken}"
+            return message + stray
+
+        return Answer(termination=termination, solver=solver_name, interface=iface, incumbent=value,
+                      bound=local_value, certified=False, value_of=lambda var: float(by_name[var.name]),
+                      describe=describe, clip=True)

@@ -18,19 +18,21 @@ import math
 import os
 import time
 from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import SolutionStatus, TerminationCondition, termination_from
-from ..results import MethodResult, collocated_row, recheck, skipped
-from .confirm import confirm_infeasible
-from .deadline import SolverFailure, call_with_deadline, run_bounded
+from ...core.status import TerminationCondition, termination_from
+from ..results import MethodResult, skipped
+from .deadline import SolverFailure, call_with_deadline
+from .pyomo_run import Answer, global_row, solve_on_model
 
 if TYPE_CHECKING:
     from ...problem.window import Window
+    from ..formulations.pyomo_literal import FormulationOptions
 
 
 #: Gurobi through Pyomo's ``gurobi_direct_minlp``: the names of Pyomo's termination conditions
@@ -151,58 +153,61 @@ def solve_gurobi(window: Window, time_limit_s: float = 60.0, warm_start: NDArray
     if reason is not None:
         return skipped_row(reason)
 
-    def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(NAME, TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None, False,
-                            wall_s, None, "Gurobi", f"killed after {hard_s:.1f} s: Gurobi did not stop at "
-                            f"the time limit of {time_limit_s:g} s")
-
-    row = run_bounded(_solve_gurobi_here, time_limit_s, killed, window, time_limit_s, warm_start, mip_gap,
-                      node_limit, heartbeat=heartbeat)
-    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
+    return global_row(_GurobiBackend(mip_gap, node_limit), window, time_limit_s, warm_start, heartbeat,
+                      here=_solve_gurobi_here, who="Gurobi")
 
 
-def _solve_gurobi_here(window: Window, time_limit_s: float, warm_start: NDArray[np.float64] | None,
-                       mip_gap: float, node_limit: int | None) -> MethodResult:
-    import pyomo.environ  # noqa: F401  (registers the solver plugins)
-    from pyomo.contrib.solver.common.factory import SolverFactory
+def _solve_gurobi_here(backend: _GurobiBackend, window: Window, time_limit_s: float,
+                       warm_start: NDArray[np.float64] | None) -> MethodResult:
+    """:func:`solve_gurobi` in this process (no hard limit)."""
+    return solve_on_model(backend, window, time_limit_s, warm_start)
 
-    from ..formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
-    t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode, tight=True)
-    m = build_model(window, opt)
-    if warm_start is not None:
-        assign_solution(m, window, np.asarray(warm_start, dtype=float), opt)
-    solver = SolverFactory("gurobi_direct_minlp")
-    left = max(1.0, time_limit_s - (time.perf_counter() - t0))
-    res = solver.solve(m, time_limit=left, raise_exception_on_nonoptimal_result=False, load_solutions=False,
-                       warmstart_discrete_vars=warm_start is not None,
-                       solver_options={"MIPGap": mip_gap, "OutputFlag": 0,
-                                       **({} if node_limit is None else {"NodeLimit": node_limit})})
-    wall = time.perf_counter() - t0
-    word = res.termination_condition.name
-    termination = termination_from(GUROBI_TERMINATION, word)
-    nodes = getattr(res.extra_info, "NodeCount", None)
-    if termination is TerminationCondition.ITERATION_LIMIT and node_limit is not None and nodes is not None \
-            and nodes >= node_limit:  # Pyomo reports Gurobi's node limit as an iteration limit
-        termination = TerminationCondition.NODE_LIMIT
-    bound = res.objective_bound
-    bound = None if bound is None or not math.isfinite(bound) else float(bound)
-    version = gurobi_version()
+@dataclass(frozen=True)
+class _GurobiBackend:
+    """Gurobi as a :class:`~minlp_track.exact.solvers.pyomo_run.PyomoBackend`, through Pyomo's
+    ``gurobi_direct_minlp`` (a warm start's binaries start it)."""
 
-    def row(solution: SolutionStatus, objective: float | None, bound: float | None, message: str,
-            controls: NDArray[np.float64] | None = None) -> MethodResult:
-        return MethodResult(NAME, termination, solution, objective, bound, bound is not None, wall,
-                            None if nodes is None else int(nodes), version,
-                            f"Gurobi status {word}; {message}", controls, "gurobi_direct_minlp (Pyomo)")
+    mip_gap: float = 1e-4
+    node_limit: int | None = None
+    name: str = NAME
+    short: str = "Gurobi"
 
-    if termination is TerminationCondition.INFEASIBLE:
-        return row(SolutionStatus.NONE, None, math.inf, "no plan satisfies (2)-(30)")
-    if res.incumbent_objective is None:
-        return row(SolutionStatus.NONE, None, bound, "no solution found")
-    res.solution_loader.load_vars()
-    controls = np.array([[[m.S[a, k].value, m.delta[a, k].value] for k in m.K] for a in m.U])
-    check = recheck(window, controls)
-    message = check.incumbent_note("Gurobi", res.incumbent_objective)
-    return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound, message,
-               controls)
+    def options(self, window: Window) -> FormulationOptions:
+        from ..formulations.pyomo_literal import FormulationOptions
+
+        return FormulationOptions(los=window.los_mode, tight=True)
+
+    def prepare(self, model: Any, window: Window, warm: bool) -> None:
+        return None
+
+    def solve(self, model: Any, window: Window, warm: bool, started: float, time_limit_s: float) -> Answer:
+        import pyomo.environ  # noqa: F401  (registers the solver plugins)
+        from pyomo.contrib.solver.common.factory import SolverFactory
+
+        solver = SolverFactory("gurobi_direct_minlp")
+        left = max(1.0, time_limit_s - (time.perf_counter() - started))
+        limits = {} if self.node_limit is None else {"NodeLimit": self.node_limit}
+        res = solver.solve(model, time_limit=left, raise_exception_on_nonoptimal_result=False,
+                           load_solutions=False, warmstart_discrete_vars=warm,
+                           solver_options={"MIPGap": self.mip_gap, "OutputFlag": 0, **limits})
+        word = res.termination_condition.name
+        termination = termination_from(GUROBI_TERMINATION, word)
+        nodes = getattr(res.extra_info, "NodeCount", None)
+        if termination is TerminationCondition.ITERATION_LIMIT and self.node_limit is not None \
+                and nodes is not None and nodes >= self.node_limit:  # Pyomo's name for Gurobi's node limit
+            termination = TerminationCondition.NODE_LIMIT
+        bound = res.objective_bound
+        bound = None if bound is None or not math.isfinite(bound) else float(bound)
+        value_of = None
+        if res.incumbent_objective is not None:
+            res.solution_loader.load_vars()
+            value_of = _value
+        return Answer(termination=termination, status_note=f"Gurobi status {word}",
+                      incumbent=res.incumbent_objective, bound=bound, certified=bound is not None,
+                      nodes=None if nodes is None else int(nodes), solver=gurobi_version(),
+                      interface="gurobi_direct_minlp (Pyomo)", value_of=value_of)
+
+
+def _value(var: Any) -> float:
+    return float(var.value)

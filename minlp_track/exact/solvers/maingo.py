@@ -54,19 +54,20 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import SolutionStatus, TerminationCondition, termination_from
-from ..results import MethodResult, collocated_row, recheck, skipped
-from .confirm import confirm_infeasible
-from .deadline import run_bounded
+from ...core.status import TerminationCondition, termination_from
+from ..results import MethodResult, skipped
+from .pyomo_run import Answer, global_row, solve_on_model
 
 if TYPE_CHECKING:
     from ...problem.window import Window
+    from ..formulations.pyomo_literal import FormulationOptions
 
 
 #: MAiNGO's return codes (``maingopy.RETCODE`` names) → termination. ``FEASIBLE_POINT`` and
@@ -547,16 +548,8 @@ def solve_maingo(window: Window, time_limit_s: float = 60.0, settings: dict[str,
     if reason is not None:
         return skipped(_name(tight, covariance, reduced), reason, maingo_version())
 
-    def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(_name(tight, covariance, reduced), TerminationCondition.TIME_LIMIT,
-                            SolutionStatus.NONE,
-                            None, None, False, wall_s, None, maingo_version(),
-                            f"killed after {hard_s:.1f} s: MAiNGO did not stop at the time limit of "
-                            f"{time_limit_s:g} s")
-
-    row = run_bounded(_solve_maingo_here, time_limit_s, killed, window, time_limit_s, settings,
-                      warm_start, tight, node_limit, covariance, reduced, heartbeat=heartbeat)
-    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
+    return global_row(_MaingoBackend(settings, tight, node_limit, covariance, reduced), window, time_limit_s,
+                      warm_start, heartbeat, here=_solve_maingo_here, who="MAiNGO", solver=maingo_version())
 
 
 def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,
@@ -576,66 +569,73 @@ def _stop_reason(word: str, solve_s: float, max_time_s: float, iterations: int,
     return TerminationCondition.UNKNOWN
 
 
-def _solve_maingo_here(window: Window, time_limit_s: float, settings: dict[str, Any] | None,
-                       warm_start: NDArray[np.float64] | None, tight: bool,
-                       node_limit: int | None, covariance: str, reduced: bool) -> MethodResult:
+def _solve_maingo_here(backend: _MaingoBackend, window: Window, time_limit_s: float,
+                       warm_start: NDArray[np.float64] | None) -> MethodResult:
     """:func:`solve_maingo` in this process (no hard limit)."""
-    import maingopy as mg
+    return solve_on_model(backend, window, time_limit_s, warm_start)
 
-    from ..formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 
-    t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode, tight=tight, covariance=covariance)  # type: ignore[arg-type]
-    m = build_model(window, opt)
-    bound_for_maingo(m, window)
-    if warm_start is not None:
-        assign_solution(m, window, np.asarray(warm_start, dtype=float), opt)
-        if reduced:
-            settle_definitions(m)
-    model = maingo_model(m, reduced)
-    solver = mg.MAiNGO(model)
-    options = {**DEFAULT_MAINGO_SETTINGS, **(WARM_START_SETTINGS if warm_start is not None else {}),
-               **(settings or {})}
-    if node_limit is not None:
-        options["BAB_maxIterations"] = int(node_limit)
-    left = time_limit_s - (time.perf_counter() - t0)
-    options["maxTime"] = options["maxwTime"] = max(1, int(left))  # CPU and wall seconds, whole
-    for key, val in options.items():
-        if not solver.set_option(key, float(val)):
-            raise ValueError(f"MAiNGO setting {key!r}: MAiNGO does not know it")
-    status = solver.solve()
-    wall = time.perf_counter() - t0
-    word = status.name
-    lbd = solver.get_final_LBD()
-    bound = float(lbd) if math.isfinite(lbd) and abs(lbd) < 1e300 else None
-    iterations = int(solver.get_iterations())
-    has_point = word in ("GLOBALLY_OPTIMAL", "FEASIBLE_POINT")
-    incumbent = float(solver.get_objective_value()) if has_point else None
-    gap_ok = (incumbent is not None and bound is not None
-              and incumbent - bound <= max(options["epsilonA"], options["epsilonR"] * abs(incumbent)))
-    termination = _stop_reason(word, max(float(solver.get_wallclock_solution_time()),
-                                         float(solver.get_cpu_solution_time())), options["maxTime"],
-                               iterations, node_limit, gap_ok)
-    version = maingo_version()
+@dataclass(frozen=True)
+class _MaingoBackend:
+    """MAiNGO as a :class:`~minlp_track.exact.solvers.pyomo_run.PyomoBackend`: the model with finite
+    boxes (:func:`bound_for_maingo`), settled in reduced space, translated by :class:`PyomoToMaingo`."""
 
-    def row(solution: SolutionStatus, objective: float | None, bound: float | None, message: str,
-            controls: NDArray[np.float64] | None = None) -> MethodResult:
-        return MethodResult(_name(tight, covariance, reduced), termination, solution, objective, bound,
-                            bound is not None, wall, iterations, version, f"MAiNGO status {word}; {message}",
-                            controls, "maingopy")
+    settings: dict[str, Any] | None
+    tight: bool = True
+    node_limit: int | None = None
+    covariance: str = "explicit"
+    reduced: bool = True
+    short: str = "MAiNGO"
 
-    if termination is TerminationCondition.INFEASIBLE:
-        return row(SolutionStatus.NONE, None, math.inf, "no plan satisfies (2)-(30)")
-    if incumbent is None:  # MAiNGO holds no point
-        return row(SolutionStatus.NONE, None, bound, "no solution found")
-    point = solver.get_solution_point()
-    values = dict(zip((id(v) for v in model.pyomo_vars), point, strict=True))
+    @property
+    def name(self) -> str:
+        return _name(self.tight, self.covariance, self.reduced)
 
-    def at(var: Any) -> float:
-        return float(values[id(var)]) if id(var) in values else float(var.value)
+    def options(self, window: Window) -> FormulationOptions:
+        from ..formulations.pyomo_literal import FormulationOptions
 
-    controls = np.array([[[at(m.S[a, k]), at(m.delta[a, k])] for k in m.K] for a in m.U])
-    check = recheck(window, controls)
-    message = check.incumbent_note("MAiNGO", incumbent)
-    return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound,
-               message, controls)
+        return FormulationOptions(los=window.los_mode, tight=self.tight,
+                                  covariance=self.covariance)  # type: ignore[arg-type]
+
+    def prepare(self, model: Any, window: Window, warm: bool) -> None:
+        bound_for_maingo(model, window)
+        if warm and self.reduced:
+            settle_definitions(model)
+
+    def solve(self, model: Any, window: Window, warm: bool, started: float, time_limit_s: float) -> Answer:
+        import maingopy as mg
+
+        translated = maingo_model(model, self.reduced)
+        solver = mg.MAiNGO(translated)
+        options = {**DEFAULT_MAINGO_SETTINGS, **(WARM_START_SETTINGS if warm else {}),
+                   **(self.settings or {})}
+        if self.node_limit is not None:
+            options["BAB_maxIterations"] = int(self.node_limit)
+        left = time_limit_s - (time.perf_counter() - started)
+        options["maxTime"] = options["maxwTime"] = max(1, int(left))  # CPU and wall seconds, whole
+        for key, val in options.items():
+            if not solver.set_option(key, float(val)):
+                raise ValueError(f"MAiNGO setting {key!r}: MAiNGO does not know it")
+        status = solver.solve()
+        word = status.name
+        lbd = solver.get_final_LBD()
+        bound = float(lbd) if math.isfinite(lbd) and abs(lbd) < 1e300 else None
+        iterations = int(solver.get_iterations())
+        has_point = word in ("GLOBALLY_OPTIMAL", "FEASIBLE_POINT")
+        incumbent = float(solver.get_objective_value()) if has_point else None
+        gap_ok = (incumbent is not None and bound is not None
+                  and incumbent - bound <= max(options["epsilonA"], options["epsilonR"] * abs(incumbent)))
+        termination = _stop_reason(word, max(float(solver.get_wallclock_solution_time()),
+                                             float(solver.get_cpu_solution_time())), options["maxTime"],
+                                   iterations, self.node_limit, gap_ok)
+        value_of = None
+        if incumbent is not None:  # MAiNGO holds a point: its values, the eliminated variables' settled ones
+            point = solver.get_solution_point()
+            values = dict(zip((id(v) for v in translated.pyomo_vars), point, strict=True))
+
+            def value_of(var: Any) -> float:
+                return float(values[id(var)]) if id(var) in values else float(var.value)
+
+        return Answer(termination=termination, status_note=f"MAiNGO status {word}", incumbent=incumbent,
+                      bound=bound, certified=bound is not None, nodes=iterations, solver=maingo_version(),
+                      interface="maingopy", value_of=value_of)

@@ -10,18 +10,21 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Mapping
-from typing import Any
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ...core.errors import SolverMissingError
-from ...core.status import SolutionStatus, TerminationCondition, termination_from
+from ...core.status import TerminationCondition, termination_from
 from ...problem.window import Window
-from ..results import MethodResult, collocated_row, recheck
-from .confirm import confirm_infeasible
-from .deadline import run_bounded
+from ..results import MethodResult
 from .options import check_scip_settings, read_scip_settings
+from .pyomo_run import Answer, global_row, solve_on_model
+
+if TYPE_CHECKING:
+    from ..formulations.pyomo_literal import FormulationOptions
 
 #: SCIP's status words (``Model.getStatus()``) → termination.
 SCIP_TERMINATION: Mapping[str, TerminationCondition] = {
@@ -113,16 +116,14 @@ def solve_scip(window: Window, time_limit_s: float = 60.0, settings: dict[str, A
         raise SolverMissingError("SCIP is not available: install it with `pip install pyscipopt`")
     if settings is not None:
         check_scip_settings(settings)
+    return global_row(_ScipBackend(settings, tight, covariance), window, time_limit_s, warm_start, heartbeat,
+                      here=_solve_scip_here, who="building the model and solving it", solver="SCIP")
 
-    def killed(wall_s: float, hard_s: float) -> MethodResult:
-        return MethodResult(_name(tight, covariance), TerminationCondition.TIME_LIMIT, SolutionStatus.NONE,
-                            None, None, False, wall_s, None, "SCIP",
-                            f"killed after {hard_s:.1f} s: building the model and solving it did not "
-                            f"stop at the time limit of {time_limit_s:g} s")
 
-    row = run_bounded(_solve_scip_here, time_limit_s, killed, window, time_limit_s, settings, warm_start,
-                      tight, covariance, heartbeat=heartbeat)
-    return confirm_infeasible(window, collocated_row(window, row), warm_start, time_limit_s)
+def _solve_scip_here(backend: _ScipBackend, window: Window, time_limit_s: float,
+                     warm_start: NDArray[np.float64] | None) -> MethodResult:
+    """:func:`solve_scip` in this process (no hard limit)."""
+    return solve_on_model(backend, window, time_limit_s, warm_start)
 
 
 def _name(tight: bool, covariance: str = "inverse") -> str:
@@ -130,57 +131,59 @@ def _name(tight: bool, covariance: str = "inverse") -> str:
     return f"SCIP ({form})" if covariance == "inverse" else f"SCIP ({form}, {covariance} update)"
 
 
-def _solve_scip_here(window: Window, time_limit_s: float, settings: dict[str, Any] | None,
-                     warm_start: NDArray[np.float64] | None, tight: bool,
-                     covariance: str = "inverse") -> MethodResult:
-    """:func:`solve_scip` in this process (no hard limit)."""
-    from ..formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
+@dataclass(frozen=True)
+class _ScipBackend:
+    """SCIP as a :class:`~minlp_track.exact.solvers.pyomo_run.PyomoBackend`: the model goes to
+    Pyomo's persistent SCIP interface, a warm start as a full solution."""
 
-    solver = _scip_solver()
-    t0 = time.perf_counter()
-    opt = FormulationOptions(los=window.los_mode, tight=tight,
-                             covariance=covariance)  # type: ignore[arg-type]
-    model = build_model(window, opt)
-    name = _name(tight, covariance)
-    if warm_start is not None:
-        assign_solution(model, window, np.asarray(warm_start, dtype=float), opt)
-        _add_warm_start(solver, model)
-    else:
-        solver.set_instance(model)  # the translation to SCIP counts against the limit too
-    left = time_limit_s - (time.perf_counter() - t0)
-    if left <= 0:
-        version, iface = scip_versions(solver._solver_model)
-        return MethodResult(name, TerminationCondition.TIME_LIMIT, SolutionStatus.NONE, None, None, False,
-                            time.perf_counter() - t0, 0, version,
-                            f"building the model and handing it to SCIP took "
-                            f"{time.perf_counter() - t0:.1f} s of the {time_limit_s:g} s limit: SCIP did "
-                            "not start", None, iface)
-    res = solver.solve(model, time_limit=left,
-                       solver_options={**(read_scip_settings() if settings is None else settings),
-                                       "display/verblevel": 0},
-                       raise_exception_on_nonoptimal_result=False, load_solutions=False)
-    wall = time.perf_counter() - t0
-    scip = getattr(solver, "_solver_model", None)
-    word = scip.getStatus() if scip is not None else str(res.termination_condition)
-    nodes = int(scip.getNNodes()) if scip is not None else None
-    version, iface = scip_versions(scip) if scip is not None else ("SCIP", "")
-    termination = termination_from(SCIP_TERMINATION, word)
-    status_note = f"SCIP status {word!r}"
-    bound = res.objective_bound
-    bound = None if bound is None or not math.isfinite(bound) else float(bound)
+    settings: dict[str, Any] | None
+    tight: bool = True
+    covariance: str = "inverse"
+    short: str = "SCIP"
 
-    def row(solution: SolutionStatus, objective: float | None, bound: float | None, certified: bool,
-            message: str, controls: NDArray[np.float64] | None = None) -> MethodResult:
-        return MethodResult(name, termination, solution, objective, bound, certified, wall, nodes,
-                            version, f"{status_note}; {message}", controls, iface)
+    @property
+    def name(self) -> str:
+        return _name(self.tight, self.covariance)
 
-    if termination is TerminationCondition.INFEASIBLE:
-        return row(SolutionStatus.NONE, None, math.inf, True, "no plan satisfies (2)-(30)")
-    if res.incumbent_objective is None:
-        return row(SolutionStatus.NONE, None, bound, bound is not None, "no solution found")
-    res.solution_loader.load_vars()
-    controls = np.array([[[model.S[a, k].value, model.delta[a, k].value] for k in model.K] for a in model.U])
-    check = recheck(window, controls)
-    message = check.incumbent_note("SCIP", res.incumbent_objective)
-    return row(check.solution(termination is TerminationCondition.OPTIMAL), check.objective, bound,
-               bound is not None, message, controls)
+    def options(self, window: Window) -> FormulationOptions:
+        from ..formulations.pyomo_literal import FormulationOptions
+
+        return FormulationOptions(los=window.los_mode, tight=self.tight,
+                                  covariance=self.covariance)  # type: ignore[arg-type]
+
+    def prepare(self, model: Any, window: Window, warm: bool) -> None:
+        return None
+
+    def solve(self, model: Any, window: Window, warm: bool, started: float, time_limit_s: float) -> Answer:
+        solver = _scip_solver()
+        if warm:
+            _add_warm_start(solver, model)
+        else:
+            solver.set_instance(model)  # the translation to SCIP counts against the limit too
+        left = time_limit_s - (time.perf_counter() - started)
+        if left <= 0:
+            version, iface = scip_versions(solver._solver_model)
+            return Answer(termination=TerminationCondition.TIME_LIMIT, nodes=0, solver=version,
+                          interface=iface, note=f"building the model and handing it to SCIP took "
+                               f"{time.perf_counter() - started:.1f} s of the {time_limit_s:g} s limit: SCIP "
+                               "did not start")
+        settings = read_scip_settings() if self.settings is None else self.settings
+        res = solver.solve(model, time_limit=left, solver_options={**settings, "display/verblevel": 0},
+                           raise_exception_on_nonoptimal_result=False, load_solutions=False)
+        scip = getattr(solver, "_solver_model", None)
+        word = scip.getStatus() if scip is not None else str(res.termination_condition)
+        version, iface = scip_versions(scip) if scip is not None else ("SCIP", "")
+        bound = res.objective_bound
+        bound = None if bound is None or not math.isfinite(bound) else float(bound)
+        value_of = None
+        if res.incumbent_objective is not None:
+            res.solution_loader.load_vars()
+            value_of = _value
+        return Answer(termination=termination_from(SCIP_TERMINATION, word),
+                      status_note=f"SCIP status {word!r}", incumbent=res.incumbent_objective, bound=bound,
+                      certified=bound is not None, nodes=int(scip.getNNodes()) if scip is not None else None,
+                      solver=version, interface=iface, value_of=value_of)
+
+
+def _value(var: Any) -> float:
+    return float(var.value)
