@@ -1,0 +1,143 @@
+"""``minlp-track gap``: the heuristic against certified bounds on one window (the optimality gap)."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from .console import CliError, Progress
+from .options import (
+    Commands,
+    add_gap_tol,
+    add_node_limit,
+    add_time_limit,
+    add_window_selection,
+    window_from_args,
+)
+from .outputs import distinct_paths, input_file, output_path, writes_outputs
+
+if TYPE_CHECKING:
+    from ..problem.window import Window
+    from ..studies.gap import GapReport
+
+
+def add_parser(sub: Commands) -> None:
+    p = sub.add_parser("gap", help="heuristic vs certified bounds on one window: the optimality gap")
+    add_window_selection(p, "solve")
+    add_time_limit(p, "time limit in s of each exact method (default 60)", default=60.0)
+    add_gap_tol(p, "branch and bound stops at this certified relative gap (default 0.01)", default=None)
+    add_node_limit(p, "branch and bound stops after this many boxes: a bound that does not "
+                      "depend on the machine's speed (the time limit still applies)")
+    p.add_argument("--scip", action="store_true",
+                   help="also SCIP on the tightened MINLP (off by default: on the README's windows "
+                        "it never moved the plan or the bound)")
+    p.add_argument("--no-branch-bound", action="store_true",
+                   help="do not run the branch and bound on the controls")
+    p.add_argument("--maingo", action="store_true",
+                   help="also MAiNGO, a second deterministic global solver, on the tightened MINLP "
+                        "(needs pip install 'minlp-track[maingo]')")
+    p.add_argument("--gurobi", action="store_true",
+                   help="also Gurobi (12+, pip install gurobipy) where the window fits its pip licence "
+                        "(200 variables); skipped with the reason otherwise")
+    p.add_argument("--casadi", action="store_true",
+                   help="also Ipopt (relaxation) and Bonmin through CasADi: local values, not bounds")
+    p.add_argument("--polish", action="store_true",
+                   help="also Ipopt on the smooth piece around the heuristic's plan (native CasADi; local, "
+                        "re-checked; the better plan then starts the exact methods)")
+    p.add_argument("--scip-settings", metavar="FILE.set",
+                   help="SCIP parameters (default: the packaged minlp_track/data/scip.set)")
+    p.add_argument("--json", metavar="FILE", help="the table as JSON")
+    p.set_defaults(func=run)
+
+
+@writes_outputs
+def run(args: argparse.Namespace) -> int:
+    distinct_paths({"--window": args.window, "--scenario": args.scenario,
+                    "--scip-settings": args.scip_settings}, {"--json": args.json})
+    _check_options(args)
+    json_out = output_path(args.json, "--json") if args.json is not None else None
+    settings = _scip_settings(args)
+    say = Progress()
+    win = window_from_args(args, say)
+    report = _run_gap(args, win, settings, say)
+    return _report(report, json_out, say)
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    """Options that would be ignored are refused: the branch and bound's with --no-branch-bound,
+    SCIP's settings without --scip."""
+    if args.no_branch_bound:
+        given = [f"--{k.replace('_', '-')}" for k in ("node_limit", "gap_tol")
+                 if getattr(args, k) is not None]
+        if given:
+            raise CliError(f"{', '.join(given)}: set the branch and bound, which --no-branch-bound "
+                           "switches off")
+    if not args.scip and args.scip_settings is not None:
+        raise CliError("--scip-settings: set SCIP, which runs only with --scip")
+
+
+def _scip_settings(args: argparse.Namespace) -> dict[str, Any]:
+    """``--scip-settings`` (or the packaged file), read once and checked if SCIP runs."""
+    from ..exact.solvers.options import check_scip_settings, read_scip_settings
+
+    try:
+        settings = read_scip_settings(input_file(args.scip_settings, "--scip-settings", reads_once=True)
+                                      if args.scip_settings is not None else None)
+        if args.scip:
+            check_scip_settings(settings, args.scip_settings or "<built-in scip.set>")
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    return settings
+
+
+def _run_gap(args: argparse.Namespace, win: Window, settings: dict[str, Any],
+             say: Callable[[str], None]) -> GapReport:
+    """Every method asked for on the window (:func:`minlp_track.studies.gap.run_gap`)."""
+    from ..core.errors import SolverMissingError
+    from ..studies.gap import run_gap
+
+    gap_tol = 0.01 if args.gap_tol is None else args.gap_tol
+    try:
+        return run_gap(win, args.time_limit, args.seed, scip=args.scip,
+                       progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."),
+                       scip_settings=settings if args.scip else None, casadi=args.casadi,
+                       branch_bound=not args.no_branch_bound, gap_tol=gap_tol,
+                       node_limit=args.node_limit, maingo=args.maingo, gurobi=args.gurobi,
+                       polish=args.polish)
+    except (SolverMissingError, ValueError) as exc:
+        raise CliError(str(exc)) from None
+
+
+def _report(report: GapReport, json_out: Path | None, say: Callable[[str], None]) -> int:
+    """The JSON first, then the table (a second stop signal waits until both are out), then the
+    line about a JSON the disk refused; 130 if a method was interrupted."""
+    from ..core.signals import deferred
+    from ..core.status import TerminationCondition
+
+    with deferred():  # a second stop signal waits until the report is out
+        json_error = _save_json(report, json_out)  # the results first: nothing printed can lose them
+        print(report.table())
+    if json_error is not None:  # the table is out; the one line says which file was lost
+        raise CliError(json_error)
+    if json_out is not None:
+        print(f"wrote {json_out}")
+    if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods):
+        say("minlp-track: interrupted (the table holds what was done)")
+        return 130
+    return 0
+
+
+def _save_json(report: GapReport, path: Path | None) -> str | None:
+    """Write the gap report's JSON; the one-line error naming the file if the disk refused it
+    (printed by the caller after the table, which must not be lost with the file)."""
+    from ..core.fileio import OutputError
+
+    if path is None:
+        return None
+    try:
+        report.save_json(path)
+    except OutputError as exc:
+        return f"--json {exc}"
+    return None
