@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import values
-from .console import CliError
+from .console import CliError, failure_line, sweep_bar
 from .options import (
     Commands,
     add_dask,
@@ -70,8 +70,6 @@ def add_parser(sub: Commands) -> None:
 
 @writes_outputs
 def run(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from ..studies.census import run_census
 
     distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
@@ -80,12 +78,7 @@ def run(args: argparse.Namespace) -> int:
     _windows_free(out)
     spec = _spec(args, sc)
     total = sum(len(spec.sampled_steps) * n for n in spec.uav_counts) * spec.runs * len(spec.horizons)
-    bar = tqdm(total=total, desc="census windows", unit="window")
-
-    def progress(done: int, total: int) -> None:
-        bar.n = done
-        bar.refresh()
-
+    bar, progress = sweep_bar(total, "census windows", "window")
     try:
         ds = run_census(sc, text, spec, out, args.workers, args.scheduler, progress)
     except KeyboardInterrupt:
@@ -128,10 +121,9 @@ def _report(ds: Any, spec: CensusSpec, out: Path) -> int:
     print(census_table(ds))
     errors = ds["error"].values.astype(str)
     for at in zip(*np.nonzero(errors != ""), strict=True):
-        reason = errors[at].strip().splitlines()[0] if errors[at].strip() else "unknown error"
         h, c, r, k, o = (int(v) for v in at)
         print(f"window failed (H = {spec.horizons[h]}, {spec.uav_counts[c]} UAV(s), run {r}, step "
-              f"{spec.sampled_steps[k]}, UAV {o + 1}): {reason}", file=sys.stderr)
+              f"{spec.sampled_steps[k]}, UAV {o + 1}): {failure_line(errors[at])}", file=sys.stderr)
     saved = windows_dir(out)
     n_saved = len(list(saved.glob("*.json"))) if saved.is_dir() else 0
     print(f"wrote {out}" + (f"; {n_saved} window(s) with a certified gap above "

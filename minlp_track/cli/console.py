@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Callable
+from typing import Any
 
 
 class CliError(Exception):
@@ -38,3 +39,22 @@ def step_progress(say: Callable[[str], None], last: int, every_s: float = 10.0) 
             say(f"  step {k} of {last} ({now - t0[0]:.0f} s)")
 
     return progress
+
+
+def sweep_bar(total: int, desc: str, unit: str) -> tuple[Any, Callable[[int, int], None]]:
+    """A progress bar of a sweep (``experiment``, ``census``) and the ``progress(done, total)``
+    that moves it; the caller closes the bar."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, desc=desc, unit=unit)
+
+    def progress(done: int, total: int) -> None:
+        bar.n = done
+        bar.refresh()
+
+    return bar, progress
+
+
+def failure_line(error: str) -> str:
+    """The first line of a failed run's or window's recorded error (``unknown error`` if empty)."""
+    return error.strip().splitlines()[0] if error.strip() else "unknown error"

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .console import CliError
+from .console import CliError, failure_line, sweep_bar
 from .options import (
     Commands,
     add_dask,
@@ -22,6 +24,9 @@ from .options import (
     exact_time_limit,
 )
 from .outputs import distinct_paths, output_path, read_scenario_with_text, writes_outputs
+
+if TYPE_CHECKING:
+    from ..studies.experiment import ExperimentSpec
 
 
 def add_parser(sub: Commands) -> None:
@@ -41,8 +46,6 @@ def add_parser(sub: Commands) -> None:
 
 @writes_outputs
 def run(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from ..studies.experiment import ExperimentSpec, run_experiment
 
     distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
@@ -55,22 +58,22 @@ def run(args: argparse.Namespace) -> int:
                               args.evaluations, exact_time_limit_s, args.horizon)
     except ValueError as exc:
         raise CliError(str(exc)) from None
-    bar = tqdm(total=len(spec.uav_counts) * spec.runs, desc="experiment runs", unit="run")
-
-    def progress(done: int, total: int) -> None:
-        bar.n = done
-        bar.refresh()
-
+    bar, progress = sweep_bar(len(spec.uav_counts) * spec.runs, "experiment runs", "run")
     try:
         ds = run_experiment(sc, text, spec, out, args.workers, args.scheduler, progress)
     except (ValueError, RuntimeError, OSError) as exc:
         raise CliError(str(exc)) from None
     finally:
         bar.close()
+    return _report(ds, spec, out)
+
+
+def _report(ds: Any, spec: ExperimentSpec, out: Path) -> int:
+    """Print the failed runs (stderr) and how many runs the file holds; 1 if any failed."""
     errors = ds["error"].values.astype(str)
     failed = int((errors != "").sum())
     for c, r in zip(*np.nonzero(errors != ""), strict=True):
-        reason = errors[c, r].strip().splitlines()[0] if errors[c, r].strip() else "unknown error"
-        print(f"run {int(r)} with {spec.uav_counts[int(c)]} UAV(s) failed: {reason}", file=sys.stderr)
+        print(f"run {int(r)} with {spec.uav_counts[int(c)]} UAV(s) failed: {failure_line(errors[c, r])}",
+              file=sys.stderr)
     print(f"wrote {out}: {int(ds['done'].values.sum())} of {ds['done'].size} runs done, {failed} failed")
     return 1 if failed else 0
