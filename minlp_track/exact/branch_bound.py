@@ -130,136 +130,21 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..core.signals import interrupt_in_chain
 from ..core.status import SolutionStatus, TerminationCondition
-from ..estimation.tracking import cv_discrete
 from ..kernels import box as kbox
 from ..planning.base import ControlEncoding
 from ..planning.nelder_mead import SearchObjective
-from ..problem.objective import FEASIBILITY_TOL, check_window_numbers, evaluate, objective_values
+from ..problem.objective import check_window_numbers, evaluate, objective_values
 from ..problem.window import Window
-from ..world.dynamics import grown_buildings
 from ..world.entities import Radar
-from ..world.geometry import footprint_distances, packed_footprints
-from ..world.sensing import radar_constants
-from .information_bound import eigenvalue_constants
+from .box_context import BoxContext, box_radar_constants
+from .hull_bound import hull_bound
 from .results import MethodResult, recheck, relative_gap
-from .shadows import ShadowSet, window_shadows
-
-
-def box_radar_constants(radar: Radar) -> NDArray[np.float64]:
-    r"""The numbers of point 2 that depend on the radar alone, in the layout of
-    :mod:`minlp_track.kernels.box` (``RC_*``): :math:`k, \lambda_\theta^4, \lambda_\phi^4,
-    \sigma_r^2` (:func:`minlp_track.world.sensing.radar_constants`), :math:`\kappa = k +
-    \tfrac14(1+\lambda_\theta^4)(1+\lambda_\phi^4)` and the eigenvalue bound's
-    (:func:`minlp_track.exact.information_bound.eigenvalue_constants`)."""
-    k, l4, lp4, sr2 = radar_constants(radar)
-    kappa = k + 0.25 * (1.0 + l4) * (1.0 + lp4)
-    return np.array([k, l4, lp4, sr2, kappa, *eigenvalue_constants(radar)], dtype=float)
-
-
-@dataclass(frozen=True, eq=False)
-class BoxContext:
-    """Everything about a window the box bound needs, computed once, as the arrays the compiled
-    box bound (:func:`minlp_track.kernels.box.box_bounds`) reads."""
-
-    window: Window
-    xy0: NDArray[np.float64]  # (U, 2)
-    heading0: NDArray[np.float64]  # (U,)
-    altitude: NDArray[np.float64]  # (U,)
-    targets: NDArray[np.float64]  # (n_samples, J, 3) predicted positions at the measurement times
-    radar: NDArray[np.float64]  # (U, 8): box_radar_constants per UAV
-    range_max: NDArray[np.float64]  # (U,), inf without a range limit
-    comm_r2: float  # squared comms radius of UAV 0
-    dz_uav2: NDArray[np.float64]  # (U,) squared altitude difference to UAV 0
-    shadows: ShadowSet  # disc index a n_samples + k: UAV a at measurement time k+1
-    footprints: tuple[NDArray[np.float64], ...]  # packed: the buildings grown as the arc check grows
-    # them, then the buildings themselves
-    inside_mask: NDArray[np.bool_]  # (U, 2 buildings): the footprints a disc may not lie inside (point 5)
-    inside_pad: NDArray[np.float64]  # (U, 2 buildings): how deep it may (1e-9 in grown ones, the
-    # tolerance in the buildings themselves)
-    loiter_mask: NDArray[np.bool_]  # (U, 2 buildings): the grown buildings a loiter circle must clear
-    loiter_limits: NDArray[np.float64]  # (U, 2) loiter speed (the least) and turn (the largest)
-    area: NDArray[np.float64]  # (2, 2) lo, hi (zeros without an area)
-    kalman: tuple[NDArray[np.float64], ...]  # (p0 (J, 4, 4), phi, qd, gamma (J, H)) of the recursion
-    weights: NDArray[np.float64]  # (U, H, 2) branching weight per unit of control width
-    tangent: bool = True  # also the tangent bound ("The tangent bound" in the module docstring)
-    # the continuous rule: (continuous, n, q, phi_h, qd_h); targets and shadows are then at its
-    # measurement times (the window's sampling_window)
-    sampling: tuple[Any, ...] = (False, 1, 0.0, np.eye(4), np.zeros((4, 4)))
-
-    @classmethod
-    def of(cls, window: Window, tangent: bool = True) -> BoxContext:
-        """The context of ``window``; under the continuous rule without the tangent bound (it is of
-        the discrete rule) and with the information at the rule's measurement times."""
-        uavs, n_h, tol, margin = window.uavs, window.horizon_steps, FEASIBILITY_TOL, window.arc_margin_m
-        geometry = window.sampling_window()  # where the measurements are taken
-        n_sub = window.integration_subintervals
-        phi_h, qd_h = cv_discrete(window.dt_s / n_sub, window.process_noise_psd)
-        sampling = (window.continuous, n_sub, float(window.process_noise_psd),
-                    np.ascontiguousarray(phi_h), np.ascontiguousarray(qd_h))
-        alt = np.array([u.altitude_m for u in uavs], dtype=float)
-        n_bld = len(window.buildings)
-        # point 5: per UAV the buildings it cannot fly over, grown as the arc check grows them
-        # (when it is on), else the buildings taller than it (when it flies above the tolerance)
-        grown = np.array([[b.height_m + margin > u.altitude_m for b in window.buildings] for u in uavs],
-                         dtype=bool).reshape(len(uavs), n_bld)
-        tall = np.array([[b.height_m - u.altitude_m > tol for b in window.buildings] for u in uavs],
-                        dtype=bool).reshape(len(uavs), n_bld)
-        use_grown = np.logical_and(grown.any(axis=1), window.arc_substeps > 0)
-        # a sample inside a grown building proves that a chord of the arc check crosses its
-        # boundary only if the UAV started outside it: a UAV that starts inside may stay inside
-        # without crossing a face (then only the building itself is screened, as a tall one)
-        xy0 = np.array([u.xy_m for u in uavs], dtype=float).reshape(-1, 2)
-        starts_out = footprint_distances(xy0, grown_buildings(window.buildings, margin)) > 1e-9
-        by_grown = grown & use_grown[:, None] & starts_out
-        by_tall = tall & (alt > tol)[:, None] & ~by_grown
-        inside = np.concatenate([by_grown, by_tall], axis=1)
-        pad = np.concatenate([np.full(by_grown.shape, 1e-9), np.full(by_tall.shape, tol)], axis=1)
-        loiter = np.concatenate([grown & bool(window.terminal_loiter), np.zeros_like(tall)], axis=1)
-        w = np.zeros((window.n_uavs, n_h, 2))
-        for a, u in enumerate(uavs):
-            step = u.speed_max_mps * window.dt_s
-            for i in range(n_h):
-                # how much one unit of width widens the sum of the position discs' radii (point 1)
-                w[a, i, 0] = 0.5 * window.dt_s * (n_h - i)
-                w[a, i, 1] = step * (0.25 * (n_h - i) + 0.5 * sum(n_h - m for m in range(i + 1, n_h)))
-        return cls(
-            window, np.array([u.xy_m for u in uavs], dtype=float).reshape(-1, 2),
-            np.array([u.heading_rad for u in uavs], dtype=float), alt,
-            np.array(np.swapaxes(window.sample_xyz, 0, 1), dtype=float, order="C"),
-            np.array([box_radar_constants(u.radar) for u in uavs]),
-            np.array([math.inf if u.radar.range_max_m is None else u.radar.range_max_m for u in uavs],
-                     dtype=float),
-            uavs[0].comm_radius_m ** 2,
-            np.array([(u.altitude_m - uavs[0].altitude_m) ** 2 for u in uavs], dtype=float),
-            ShadowSet.of([per_k for per_u in window_shadows(geometry) for per_k in per_u]),
-            packed_footprints(grown_buildings(window.buildings, margin) + window.buildings),
-            inside, pad, loiter,
-            np.array([[u.speed_min_mps, u.heading_change_max_rad] for u in uavs], dtype=float),
-            np.zeros((2, 2)) if window.area_m is None else np.array(window.area_m, dtype=float),
-            tuple(np.array(x, dtype=float, order="C") for x in (window.track_cov, *window.transition,
-                                                                window.gamma)), w,
-            tangent and not window.continuous, sampling)
-
-    def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64], cutoff: float = math.inf) -> tuple[
-            NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
-        """:func:`minlp_track.kernels.box.box_bounds` on boxes ``(N, U, H, 2)`` (contiguous): bounds,
-        infeasibility and split scores; the tangent bound is skipped for boxes whose first bound
-        reaches ``cutoff``."""
-        w, sh = self.window, self.shadows
-        screens = (self.inside_mask, self.inside_pad, self.loiter_mask, self.loiter_limits,
-                   w.area_m is not None, self.area, w.separation_min_m - FEASIBILITY_TOL, FEASIBILITY_TOL)
-        return kbox.box_bounds(lo, hi, float(w.dt_s), self.xy0, self.heading0, self.altitude,
-                               self.targets, self.radar, self.range_max, bool(w.comm_limited),
-                               self.comm_r2, self.dz_uav2, screens, self.footprints,
-                               (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman,
-                               w.determinant == "full", self.tangent, cutoff, self.sampling)
 
 
 def tangent_terms(ctx: BoxContext, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> tuple[
@@ -537,7 +422,8 @@ def branch_and_bound(
     window: Window, time_limit_s: float = 60.0, gap_tol: float = 1e-2,
     warm_start: NDArray[np.float64] | None = None, max_nodes: int | None = None,
     batch: int = 64, progress: Callable[[float, float, float, int], None] | None = None,
-    max_open: int = 4_000_000, local_search: bool = True, tangent: bool = True,
+    max_open: int = 4_000_000, local_search: bool = True, tangent: bool = True, hull: bool = False,
+    hull_nodes: int = 2000, hull_iterations: int = 6,
 ) -> tuple[MethodResult, BranchBoundTrace]:
     """Best-first branch and bound over the control box (see the module docstring).
 
@@ -572,6 +458,15 @@ def branch_and_bound(
         Whether each box's bound is also the tangent bound (second order in the box's width;
         "The tangent bound" in the module docstring), the larger of the two counting; without it,
         only the dominating-information bound, as before it existed.
+    hull, hull_nodes, hull_iterations:
+        Whether to compute, before the search, the decomposition bound of
+        :func:`minlp_track.exact.hull_bound.hull_bound` (``hull_nodes`` boxes per UAV and iterate,
+        ``hull_iterations`` iterates, started from the warm start): the certified bound is then the
+        larger of the open boxes' least bound and it (both bound the same optimum), and its
+        combined per-UAV plan is offered as incumbent (kept only if the evaluator accepts it and
+        it is better). Its time counts as search time. Without it (the default) the search is the
+        one it was before the hull bound existed. Of the discrete integration rule only (ignored
+        under the Kalman–Bucy rule).
 
     Returns
     -------
@@ -608,10 +503,13 @@ def branch_and_bound(
     termination = TerminationCondition.TIME_LIMIT
     last_report = -math.inf
     t0 = time.perf_counter()  # the search's clock: after the set-up and the root's bound (module docstring)
+    root = -math.inf  # the hull bound, if asked for
     try:
+        if hull and not window.continuous:
+            root = _hull_root(window, warm_start, incumbent, boxes, hull_nodes, hull_iterations)
         while True:
             wall = time.perf_counter() - t0
-            bound = min(boxes.least(), incumbent.f)
+            bound = min(max(boxes.least(), root), incumbent.f)
             if wall - last_report >= 1.0 or not len(boxes):
                 last_report = wall
                 trace.append((wall, incumbent.f, bound, len(boxes)))
@@ -637,7 +535,7 @@ def branch_and_bound(
             raise
         termination = TerminationCondition.INTERRUPTED
     wall = time.perf_counter() - t0
-    bound = min(boxes.least(), incumbent.f)
+    bound = min(max(boxes.least(), root), incumbent.f)
     trace.append((wall, incumbent.f, bound, len(boxes)))
     result = _result(window, termination, incumbent, bound, time.perf_counter() - t_start, nodes, len(boxes),
                      gap_tol)
@@ -662,6 +560,23 @@ def _set_up(window: Window, warm_start: NDArray[np.float64] | None, max_nodes: i
     keep = slice(0, 0 if inf0[0] else 1)
     boxes.push(lo0.ravel()[None][keep], hi0.ravel()[None][keep], lb0[keep], score0[keep])
     return ctx, incumbent, boxes
+
+
+def _hull_root(window: Window, warm_start: NDArray[np.float64] | None, incumbent: _Incumbent,
+               boxes: _OpenBoxes, nodes: int, iterations: int) -> float:
+    """The decomposition bound of the window (:func:`minlp_track.exact.hull_bound.hull_bound`,
+    from the warm start): its combined per-UAV plan offered to the incumbent; where it proves that
+    no plan is feasible (a UAV with no plan it can fly alone) and none is known, the open boxes
+    are dropped (the search then reports the window infeasible). Returns the bound."""
+    res = hull_bound(window, start=warm_start, node_limit_per_uav=nodes, iterations=iterations)
+    if res.plan is not None and res.plan_feasible:
+        incumbent.consider(res.plan[None])
+    if res.bound > incumbent.f + 1e-9 * abs(incumbent.f):  # a certificate refuted: a bug, never a result
+        raise RuntimeError(f"hull bound {res.bound:.9g} above the objective {incumbent.f:.9g} of a plan the "
+                           "evaluator accepts")
+    if res.bound == math.inf:
+        boxes.size = 0
+    return res.bound
 
 
 def _interrupted_in_set_up(wall: float) -> MethodResult:

@@ -124,10 +124,11 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..kernels import box as kbox
 from ..kernels import hull as khull
 from ..problem.objective import CONSTRAINTS, FEASIBILITY_TOL, WindowArrays, evaluate
 from ..problem.window import Window
-from .branch_bound import BoxContext, position_discs
+from .box_context import BoxContext
 
 _GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 LOITER_CONSTRAINT = CONSTRAINTS[7]  # "terminal loiter circle"
@@ -381,7 +382,7 @@ def uav_problems(window: Window, batch: int = 32, grid_levels: int = 8, ctx: Box
                          "discrete integration rule only")
     ctx = BoxContext.of(window) if ctx is None else ctx
     lo0, hi0 = (np.asarray(v, dtype=float) for v in window.control_bounds())
-    centres, radii = position_discs(ctx, lo0[None], hi0[None])
+    centres, radii = kbox.disc_table(lo0[None], hi0[None], ctx.xy0, ctx.heading0, float(window.dt_s))
     owner = (np.ascontiguousarray(centres[0, 0]), np.ascontiguousarray(radii[0, 0]))
     return [UavProblem(window, ctx, a, owner, (centres[0, a], radii[0, a]), batch, grid_levels,
                        grid_refinements) for a in range(window.n_uavs)]

@@ -17,7 +17,7 @@ what it shares with the box before it (:func:`box_bounds`), the shadow test refu
 far outside a wedge before computing angles (:func:`disc_hidden`), the inside test looks at the
 half-planes before the distance (:func:`first_bad_step`) — change no result.
 
-Array layouts (built by :class:`minlp_track.exact.branch_bound.BoxContext`):
+Array layouts (built by :class:`minlp_track.exact.box_context.BoxContext`):
 
 - boxes ``lo, hi (N, U, H, 2)``; discs ``centres (U, H, 2)``, ``radii (U, H)`` per box;
 - ``radar (U, 8)``: the constants of :func:`variance_lower_bounds` (indices ``RC_*``);
@@ -58,7 +58,7 @@ _MU = np.array(MU_GRID)
 _ONE_MU = 1.0 + _MU
 _TWO_PI = 2 * math.pi
 
-# the columns of the per-UAV radar constants (exact.branch_bound.box_radar_constants)
+# the columns of the per-UAV radar constants (exact.box_context.box_radar_constants)
 RC_K, RC_L4, RC_LP4, RC_SR2, RC_KAPPA, RC_RADIAL, RC_LP2, RC_T4 = range(8)
 # the columns of a shadow's row (exact.shadows.ShadowSet.wedge)
 W_OX, W_OY, W_AX, W_AY, W_LO, W_HI, W_REJECT_LO, W_REJECT_HI = range(8)
