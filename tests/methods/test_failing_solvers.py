@@ -325,7 +325,7 @@ def test_an_interrupted_solver_is_a_row_and_the_rest_are_not_started(tiny, tmp_p
         raise KeyboardInterrupt
 
     monkeypatch.setattr(scip_driver, "solve_scip", interrupted)
-    monkeypatch.setattr("minlp_track.exact.solvers.scip.solve_scip", interrupted)
+    monkeypatch.setattr("minlp_track.studies.gap.solve_scip", interrupted)
     monkeypatch.setattr(cl, "_solve_casadi_here", _segfault)
     rc, data, _ = _gap(tmp_path, tiny, "--scip", "--casadi")
     out = capsys.readouterr()
