@@ -42,3 +42,14 @@ def test_complexity_ceiling_is_enforced():
            "minlp_track/_probe.py", "-"]
     result = subprocess.run(cmd, cwd=ROOT, input=probe, capture_output=True, text=True)
     assert result.returncode == 1 and f"({ceiling + 1} > {ceiling})" in result.stdout, result.stdout
+
+
+def test_no_source_file_holds_control_characters():
+    """A docstring written without its ``r`` prefix once turned ``\\frac``, ``\\tau`` and ``\\big``
+    into a form feed, a tab and a backspace in the source (and in the rendered maths)."""
+    bad = []
+    for p in sorted((ROOT / "minlp_track").rglob("*.py")):
+        for lineno, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
+            if any(c in line for c in "\x08\x0b\x0c\t"):
+                bad.append(f"{p.relative_to(ROOT)}:{lineno}")
+    assert not bad, "control characters in: " + ", ".join(bad)

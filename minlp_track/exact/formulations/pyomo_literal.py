@@ -451,13 +451,13 @@ def _kalman_bucy_block(m: pyo.ConcreteModel, window: Window, opt: FormulationOpt
     r"""Σ per target over each step as the solution of the Kalman–Bucy equations (12)–(14),
     collocated (the continuous rule of :mod:`minlp_track.problem.objective` with one sub-interval):
 
-    .. math:: rac{d\Sigma_{jk}}{d	au} = \Delta t\,ig(F\Sigma_{jk} + \Sigma_{jk}F^	op + ar Q
-              - \Sigma_{jk}H^	op ar S_{jk} H\Sigma_{jk}ig),\quad 	au \in [0, 1],\qquad
-              ar S_{jk} = S_{jk}/\Delta t,
+    .. math:: \frac{d\Sigma_{jk}}{d\tau} = \Delta t\,\big(F\Sigma_{jk} + \Sigma_{jk}F^\top + \bar Q
+              - \Sigma_{jk}H^\top \bar S_{jk} H\Sigma_{jk}\big),\quad \tau \in [0, 1],\qquad
+              \bar S_{jk} = S_{jk}/\Delta t,
 
     with :math:`S_{jk}` the fused information (10) of the step's end (:func:`_fused_information`,
     the lifted :math:`W = R^{-1}` of :func:`_measurement_lift`) held over the step, written with
-    (14) substituted (:math:`K R K^	op = \Sigma H^	op ar R^{-1} H \Sigma`). ``Sig[j, k, r, c,
+    (14) substituted (:math:`K R K^\top = \Sigma H^\top \bar R^{-1} H \Sigma`). ``Sig[j, k, r, c,
     τ]`` (r ≤ c: the matrix is symmetric) on the ``pyomo.dae`` ContinuousSet ``tau``, its
     derivative ``dSig``, the ODE ``c12_14_riccati``, the continuity ``c13_start`` (step k starts
     where step k − 1 ended; step 1 at the track's covariance) and ``c13_end`` tying ``Sp`` (Σ at
