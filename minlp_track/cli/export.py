@@ -7,7 +7,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .console import CliError
-from .options import Commands, add_time_limit, add_window_selection, window_from_args
+from .options import (
+    Commands,
+    add_methods,
+    add_time_limit,
+    add_window_selection,
+    resolved_methods,
+    window_from_args,
+)
 from .outputs import free_names, free_prefix, make_output_dir, output_dir, writes_outputs
 
 if TYPE_CHECKING:
@@ -21,11 +28,15 @@ def add_parser(sub: Commands) -> None:
     p.add_argument("--out", default="exported",
                    help="directory, created if absent (default ./exported; the committed library is "
                         "models/instances, whose better known bounds are never replaced by worse ones)")
+    add_methods(p, "certifiers to run besides the branch and bound (which always runs), comma separated, "
+                   "each bound in the table's dual_NAME column: " + ", ".join(_optional_certifiers()))
     add_time_limit(p, "time of the branch and bound (and of SCIP and MAiNGO if asked for) for the "
                       "table's certified dual bounds, in s each (default 60)", default=60.0)
-    p.add_argument("--scip", action="store_true", help="also SCIP: its bound in the table's dual_scip")
+    p.add_argument("--scip", action="store_true",
+                   help="also SCIP: its bound in the table's dual_scip (alias of --method scip)")
     p.add_argument("--maingo", action="store_true",
-                   help="also MAiNGO (pip install 'minlp-track[maingo]'): its bound in dual_maingo")
+                   help="also MAiNGO (pip install 'minlp-track[maingo]'): its bound in dual_maingo (alias of "
+                        "--method maingo)")
     p.set_defaults(func=run)
 
 
@@ -42,8 +53,7 @@ def run(args: argparse.Namespace) -> int:
     free_prefix(out, f"{name}.", f"--out {args.out}")  # NAME.nl, NAME.sol, ...: before the solvers run
     make_output_dir(out, "--out")
     try:
-        solvers = tuple(s for s, on in (("scip", args.scip), ("maingo", args.maingo)) if on)
-        row = export_window(win, name, out, args.seed, args.time_limit, solvers=solvers)
+        row = export_window(win, name, out, args.seed, args.time_limit, solvers=_certifiers(args))
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
     except OSError as exc:  # the library's files are staged in a hidden folder: name the file, not it
@@ -54,9 +64,24 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _optional_certifiers() -> tuple[str, ...]:
+    """The certifiers ``--method`` chooses among (:data:`minlp_track.studies.export.OPTIONAL_CERTIFIERS`,
+    from the registry)."""
+    from ..methods import registry
+
+    return tuple(s.name for s in map(registry.get, registry.BACKENDS) if s.library_model
+                 and s.name not in ("information", "bnb"))
+
+
+def _certifiers(args: argparse.Namespace) -> tuple[str, ...]:
+    """The certifiers asked for besides the branch and bound: ``--method`` and the alias flags."""
+    chosen = [*(args.method or ()), *(c for c in ("scip", "maingo") if getattr(args, c))]
+    return tuple(c for c in dict.fromkeys(chosen) if c != "bnb")
+
+
 def _check_library(args: argparse.Namespace, out: Path) -> None:
     """Before any work: the library's table and bounds file are free to write and the table
-    reads, the instance name is valid, MAiNGO is installed if asked for."""
+    reads, the instance name is valid, every certifier asked for is one and is installed."""
     from ..core.errors import SolverMissingError
     from ..studies.export import SOLU, TABLE, check_instance_name, check_table
 
@@ -66,12 +91,15 @@ def _check_library(args: argparse.Namespace, out: Path) -> None:
             check_instance_name(args.name)
         if out.is_dir():
             check_table(out)
-        if args.maingo:  # before the window is built
-            from ..exact.solvers.maingo import require_maingo
-
-            require_maingo()
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
+    from ..studies.export import OPTIONAL_CERTIFIERS
+
+    wrong = [c for c in _certifiers(args) if c not in OPTIONAL_CERTIFIERS]
+    if wrong:
+        raise CliError(f"--method {wrong[0]}: not a certifier of the library (its certifiers: bnb, always, "
+                       f"and {', '.join(OPTIONAL_CERTIFIERS)})")
+    resolved_methods(_certifiers(args))  # before the window is built
 
 
 def _exportable_window(args: argparse.Namespace) -> Window:

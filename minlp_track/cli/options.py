@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import TypeAlias
 
-from ..loop.planners import EXACT_PLANNERS, PLANNER_NAMES
+from ..loop.planners import PLANNER_NAMES, TIMED_PLANNERS
 from ..problem.window import Window
 from ..world.entities import Scenario
 from . import values
@@ -22,10 +22,9 @@ from .outputs import input_file, read_scenario
 
 #: The exact planner's time limit per plan when --exact-time-limit is not given (s).
 EXACT_TIME_LIMIT_S = 10.0
-#: What ``--planner`` accepts.
+#: What ``--planner`` accepts: the registry's methods that fly the loop (``TIMED_PLANNERS``, those
+#: of them with a time limit per plan, take ``--exact-time-limit``).
 PLANNER_CHOICES = PLANNER_NAMES
-#: The planners that take ``--exact-time-limit`` (per plan).
-TIMED_PLANNERS = (*EXACT_PLANNERS, "polish")
 #: The window chosen when neither ``--window`` nor these options are given.
 WINDOW_DEFAULTS = {"horizon": 5, "uavs": 1, "step": 5}
 
@@ -90,6 +89,23 @@ def add_planner_budget(p: Options) -> None:
     p.add_argument("--exact-time-limit", type=values.positive_seconds("--exact-time-limit"), default=None,
                    help=f"time limit per plan of a planner {' / '.join(TIMED_PLANNERS)} "
                         f"(default {EXACT_TIME_LIMIT_S:g} s)")
+
+
+def add_methods(p: Options, help: str) -> None:
+    """``--method scip,maingo`` (repeatable): methods of the registry by name."""
+    p.add_argument("--method", metavar="NAMES", type=values.method_names, action="extend", help=help)
+
+
+def resolved_methods(names: Sequence[str], option: str = "--method") -> None:
+    """Before any work: every method named can run here, else one line naming it with the install
+    hint (:func:`minlp_track.methods.registry.resolve`)."""
+    from ..core.errors import SolverMissingError
+    from ..methods import registry
+
+    try:
+        registry.resolve(names)
+    except (SolverMissingError, ValueError) as exc:
+        raise CliError(f"{option}: {exc}") from None
 
 
 def add_time_limit(p: Options, help: str, default: float | None) -> None:

@@ -30,6 +30,22 @@ def checked_number(name: str, check: Callable[[float], bool], rule: str,
     return parse
 
 
+def method_names(text: str) -> list[str]:
+    """``scip,maingo`` → registered method names (argparse type of ``--method``): an unknown one is
+    refused naming it and the methods there are."""
+    from ..methods import registry
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    known = registry.names()
+    if not names:
+        raise argparse.ArgumentTypeError(f"--method {text!r}: name a method ({', '.join(known)})")
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise argparse.ArgumentTypeError(f"--method {text!r}: {unknown[0]!r} is no method; the methods are "
+                                         f"{', '.join(known)} (minlp-track methods lists them)")
+    return names
+
+
 def positive_seconds(name: str) -> Callable[[str], float]:
     """A finite number of seconds > 0 (nan and inf would never stop), at most a year."""
     return checked_number(name, lambda v: 0 < v <= TIME_LIMIT_MAX_S,

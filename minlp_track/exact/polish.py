@@ -38,6 +38,8 @@ def _polish_row(window: Window, plan: np.ndarray, time_limit_s: float) -> Method
     check = recheck(window, r.controls)
     message = (f"Ipopt {r.ipopt_status}, {r.iterations} iterations; plan from {r.accepted}; "
                f"heuristic {r.start_objective:.9g} -> {r.objective:.9g}")
+    if not check.feasible:  # (from a plan the evaluator rejects: there is no piece to polish)
+        message += f"; the plan violates {check.broken}"
     return MethodResult(name=POLISH_NAME, termination=termination_from(IPOPT_TERMINATION, r.ipopt_status),
                         solution=check.solution(), objective=check.objective, bound=None,
                         bound_certified=False, wall_s=r.wall_s, solver=POLISH_SOLVER, message=message,

@@ -4,7 +4,8 @@ plan, each with a certified dual bound. SCIP also flies the closed loop
 (:class:`~minlp_track.methods.exact_planner.ExactPlanner`).
 
 Their settings are the solver's own parameters: SCIP's (``{"limits/nodes": 100}``; default the
-packaged ``scip.set``), MAiNGO's (over the driver's defaults); Gurobi takes none.
+packaged ``scip.set``), MAiNGO's (over the driver's defaults, e.g. ``{"BAB_maxIterations": 100}``),
+Gurobi's ``MIPGap`` and ``NodeLimit``.
 """
 
 from __future__ import annotations
@@ -74,8 +75,23 @@ def _maingo_skip(window: Window) -> str | None:
 def _gurobi(window: Window, request: Request) -> MethodResult:
     from ..exact.solvers.gurobi import solve_gurobi
 
+    options = {_GUROBI_SETTINGS[k]: v for k, v in request.settings.items()}
     return solve_gurobi(window, request.time_limit_s, warm_start=request.start,
-                        heartbeat=request.heartbeat("Gurobi"))
+                        heartbeat=request.heartbeat("Gurobi"), **options)
+
+
+#: Gurobi's settings: its parameter → the driver's argument.
+_GUROBI_SETTINGS = {"MIPGap": "mip_gap", "NodeLimit": "node_limit"}
+
+
+def _check_gurobi(settings: Mapping[str, Any]) -> None:
+    for key, val in settings.items():
+        if key not in _GUROBI_SETTINGS:
+            raise ValueError(f"Gurobi setting {key!r}: the driver sets only {', '.join(_GUROBI_SETTINGS)}")
+        kind: type = int if key == "NodeLimit" else float
+        numeric = isinstance(val, int) if kind is int else isinstance(val, int | float)
+        if isinstance(val, bool) or not numeric or not val > 0:
+            raise ValueError(f"Gurobi setting {key!r} = {val!r}: must be a positive {kind.__name__}")
 
 
 #: Gurobi 12 is the first to solve MINLPs with general nonlinear functions.
@@ -135,6 +151,7 @@ GUROBI = MethodSpec(
             "dual bound)",
     requires=("pyomo", "gurobipy"), distributions=("gurobipy", "Pyomo"),
     install_hint="install it with `pip install gurobipy` (12 or later)", probe=_gurobi_probe,
+    check_settings=_check_gurobi,
     skip_reason=_formulation_reason, in_process=False, announce=_ANNOUNCE.replace("{short}", "Gurobi"))
 
 SPECS = (SCIP, MAINGO, GUROBI)

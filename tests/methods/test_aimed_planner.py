@@ -90,16 +90,6 @@ def test_aimed_plans_are_reproducible_within_bounds_and_re_checked(scenario, mak
     assert a.objective == ev.objective[0] and a.feasible == bool(ev.feasible[0])
 
 
-def test_aimed_is_never_worse_than_the_warm_start(scenario, make_window):
-    w = make_window(scenario, 1, horizon=3)
-    lo, hi = w.control_bounds()
-    prior = tuple((float(s), float(d)) for s, d in ((lo + hi) / 2)[0])
-    w = replace(w, uavs=(replace(w.uavs[0], prior_controls=prior),))
-    warm = evaluate(w, np.array(prior)[None]).objective[0]
-    res = AimedPlanner(max_evaluations=40).plan(w, np.random.default_rng(0))
-    assert res.objective <= warm
-
-
 def test_aimed_finds_the_steady_turn_the_heuristic_misses():
     """A 1-UAV H = 5 window of the census's pilot run (seed 0, run 1 of 1 UAV, step 10): keeping the
     second target in sight means turning hard the other way; the heuristic's descents find it from

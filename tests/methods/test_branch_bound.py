@@ -26,7 +26,7 @@ from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import load_window
 from minlp_track.world.dynamics import rollout_arrays
-from minlp_track.world.entities import Building, Radar
+from minlp_track.world.entities import Radar
 from minlp_track.world.scenario import load_scenario
 from minlp_track.world.sensing import expected_ground_covariance
 
@@ -176,22 +176,11 @@ def test_time_limit_returns_what_it_had(scenario, monkeypatch):
     assert (again.bound, again.objective) == (res.bound, res.objective)
 
 
-def test_node_and_memory_limits_say_so(scenario):
+def test_a_memory_limit_says_so(scenario):
+    """(The node limit, for every method: tests/methods/test_conformance.py.)"""
     w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
-    res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
-    assert res.termination == "node limit" and res.nodes == 100  # the limit exactly, not whole batches
-    again, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=100)
-    assert (again.bound, again.objective, again.nodes) == (res.bound, res.objective, res.nodes)
     res, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_open=500)
     assert res.termination == "memory limit" and res.bound <= res.objective
-
-
-def test_an_unavoidable_wall_is_proved_infeasible(tiny):
-    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
-    uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
-    w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
-    res, _ = branch_and_bound(w, SAFETY_CAP_S, max_nodes=2000)
-    assert res.termination == "infeasible" and res.solution == "none" and res.objective is None
 
 
 def test_interrupt_keeps_a_valid_bound(tiny, monkeypatch):

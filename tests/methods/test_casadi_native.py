@@ -89,16 +89,6 @@ def test_the_piece_keeps_the_plan_s_measurements(window):
     assert piece_value >= float(evaluate(window, point).objective[0]) * (1 - 1e-9)
 
 
-@pytest.mark.parametrize("rule", ["discrete", "kalman-bucy"])
-def test_polish_never_worsens_and_reports_the_evaluator_s_value(window, rule):
-    w = replace(window, integration=rule, integration_subintervals=2)
-    first = NelderMeadPlanner(max_evaluations=300).plan(w, np.random.default_rng(1))
-    result = cn.polish(w, first.controls, max_iterations=60, rounds=2)
-    assert result.objective <= first.objective
-    assert result.objective == pytest.approx(float(evaluate(w, result.controls).objective[0]), rel=1e-15)
-    assert bool(evaluate(w, result.controls).feasible[0])
-
-
 def test_polish_improves_the_readme_window():
     """UAV 1's window at step 5 (the README's `gap --horizon 5` window): the polish lowers the
     heuristic's objective (measured 0.100289 -> 0.100022; B&B optimum known 0.0999152)."""

@@ -16,16 +16,15 @@ import pytest
 
 from minlp_track import load_scenario
 from minlp_track.cli import main
-from minlp_track.core.status import SolutionStatus, TerminationCondition
+from minlp_track.core.status import TerminationCondition
 from minlp_track.exact.branch_bound import branch_and_bound
 from minlp_track.exact.formulations.pyomo_literal import FormulationOptions, assign_solution, build_model
 from minlp_track.exact.results import bound_contradicts
 from minlp_track.exact.solvers.options import read_scip_settings
-from minlp_track.exact.solvers.scip import solve_scip
 from minlp_track.examples import hidden_window, synthetic_window
 from minlp_track.loop.simulation import LoopOptions
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
-from minlp_track.problem.objective import evaluate, no_information_objective
+from minlp_track.problem.objective import evaluate
 from minlp_track.studies.gap import run_gap
 
 maingo = pytest.importorskip("minlp_track.exact.solvers.maingo")
@@ -127,22 +126,6 @@ def test_every_variable_gets_a_valid_finite_bound(tiny):
 
 
 @pytest.mark.solver
-def test_three_certifiers_prove_the_analytic_optimum_and_agree(windows):
-    w = windows["hidden"]
-    known = no_information_objective(w)
-    plan = NelderMeadPlanner(starts=2, max_evaluations=80).plan(w, np.random.default_rng(0))
-    assert plan.objective == pytest.approx(known, rel=1e-12)
-    scip = solve_scip(w, SAFETY_CAP_S, {**read_scip_settings(), "limits/nodes": 1000})
-    mg = maingo.solve_maingo(w, SAFETY_CAP_S, node_limit=1000)
-    bb, _ = branch_and_bound(w, SAFETY_CAP_S, GAP_TOL, plan.controls, max_nodes=5000)
-    for row in (scip, mg):
-        assert row.termination is TerminationCondition.OPTIMAL and row.solution is SolutionStatus.OPTIMAL
-        assert row.objective == pytest.approx(known, rel=1e-9)
-    for bound in (scip.bound, mg.bound, bb.bound):
-        assert known * (1 - GAP_TOL) <= bound <= known * (1 + 1e-9)
-
-
-@pytest.mark.solver
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["tiny", "later"])
 def test_no_certified_bound_beats_a_feasible_plan(windows, name):
@@ -171,15 +154,11 @@ def test_no_certified_bound_beats_a_feasible_plan(windows, name):
 
 
 @pytest.mark.solver
-def test_gurobi_certifies_where_the_window_fits_and_is_skipped_with_the_reason_where_not(windows, world):
+def test_gurobi_is_skipped_with_the_reason_where_the_window_exceeds_its_licence(windows, world):
     gurobi = pytest.importorskip("minlp_track.exact.solvers.gurobi")
     if not gurobi.gurobi_available():
         pytest.skip("gurobipy 12+ not installed")
-    w = windows["hidden"]
-    row = gurobi.solve_gurobi(w, SAFETY_CAP_S, node_limit=1000)
-    known = no_information_objective(w)
-    assert row.bound_certified and row.bound <= known * (1 + 1e-9)
-    assert row.objective == pytest.approx(known, rel=1e-9)
+    # (where it fits, the analytic optimum: tests/methods/test_conformance.py)
     big = synthetic_window(world, 1, 3, LoopOptions(horizon_steps=2))
     skipped = gurobi.solve_gurobi(big, SAFETY_CAP_S)
     assert skipped.objective is None and not skipped.bound_certified
@@ -219,7 +198,7 @@ def _not_installed(monkeypatch, package: str) -> None:
 
 @pytest.mark.parametrize("solver, flag, hint", [("maingopy", "--maingo", "minlp-track[maingo]"),
                                                ("gurobipy", "--gurobi", "pip install gurobipy"),
-                                               ("gurobipy", "--method=gurobi", "pip install gurobipy")])
+                                               ("gurobipy", "--method=bnb,gurobi", "pip install gurobipy")])
 def test_gap_without_the_solver_is_a_clear_error(windows, tmp_path, capsys, monkeypatch, solver, flag, hint):
     _not_installed(monkeypatch, solver)
     path = tmp_path / "w.json"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +17,6 @@ from minlp_track.exact.solvers.scip import solve_scip
 from minlp_track.loop.simulation import LoopOptions
 from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.studies.gap import run_gap
-from minlp_track.world.entities import Building
 
 ROOT = Path(__file__).resolve().parents[2]
 # Node and iteration limits decide these tests' outcomes, never the machine's speed: the time limits
@@ -35,32 +33,6 @@ def test_one_gap_formula():
     assert relative_gap(10.0, 8.0) == pytest.approx(0.2)
     assert relative_gap(10.0, None) is None
     assert relative_gap(0.0, 0.0) == 0.0
-
-
-@pytest.mark.solver
-@pytest.mark.slow
-def test_scip_under_a_node_limit_says_so_and_its_bound_is_below_the_heuristic(tiny):
-    res = solve_scip(tiny, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(10))
-    assert res.termination == "node limit" and res.nodes == 10  # SCIP needs hundreds of nodes here
-    assert res.bound_certified and res.bound is not None
-    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(tiny, np.random.default_rng(0))
-    assert res.bound <= heur.objective + 1e-9
-    if res.objective is not None:  # a re-evaluated incumbent sits between the two
-        assert res.bound <= res.objective + 1e-6 * abs(res.objective)
-
-
-@pytest.mark.solver
-def test_an_unavoidable_wall_is_reported_infeasible_by_scip(tiny):
-    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
-    uav = replace(tiny.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
-    w = replace(tiny, uavs=(uav,), buildings=box, area_m=None)
-    res = solve_scip(w, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(1000))
-    assert res.termination == "infeasible" and res.solution == "none"
-    heur = NelderMeadPlanner(starts=4, max_evaluations=200).plan(w, np.random.default_rng(0))
-    assert not heur.feasible and heur.violations["(8)-(9) buildings"] > 0
-    from minlp_track.exact.results import from_plan
-
-    assert "breaks (8)-(9) buildings by" in from_plan(heur).message  # the row names the constraint
 
 
 def test_missing_solver_gets_an_install_hint(tiny, monkeypatch, capsys, tmp_path):
@@ -141,17 +113,12 @@ def test_export_writes_standard_files_and_one_table_row_per_instance(tiny, tmp_p
 
 @pytest.mark.solver
 @pytest.mark.slow
-def test_warm_started_scip_never_reports_worse_than_the_heuristic(scenario):
+def test_scip_s_tightened_bound_starts_at_the_information_bound(scenario):
+    """(Its warm start, node limit and re-check: tests/methods/test_conformance.py.)"""
     from minlp_track.loop.simulation import window_at
 
     w = window_at(scenario, 1, 5, 0, planner=NelderMeadPlanner(starts=3, max_evaluations=200),
                   options=LoopOptions(horizon_steps=1))
-    heur = NelderMeadPlanner(starts=4, max_evaluations=400).plan(w, np.random.default_rng(0))
-    for tight in (False, True):
-        res = solve_scip(w, SAFETY_CAP_S, scip_nodes(20), warm_start=heur.controls, tight=tight)
-        assert res.termination == "node limit"
-        assert res.objective is not None and res.objective <= heur.objective * (1 + 1e-9)
-        assert res.bound <= res.objective + 1e-9
     tight_bound = solve_scip(w, SAFETY_CAP_S, scip_nodes(20), tight=True).bound
     from minlp_track.exact.information_bound import information_bound
 
@@ -170,18 +137,10 @@ def test_scip_settings_files(tmp_path):
         read_scip_settings(f)
 
 
-@pytest.mark.solver
-@pytest.mark.slow
-def test_casadi_local_solves_are_never_called_bounds(tiny):
+def test_casadi_takes_ipopt_and_bonmin_only(tiny):
+    """(That their values are never bounds, and re-checked: tests/methods/test_conformance.py.)"""
     from minlp_track.exact.solvers.casadi_local import solve_casadi
 
-    for method in ("ipopt", "bonmin"):
-        res = solve_casadi(tiny, method, time_limit_s=SAFETY_CAP_S)  # converges in ~1 s
-        assert not res.bound_certified
-        assert res.termination == "converged" and res.objective is not None  # the evaluator's number
-        from minlp_track.problem.objective import evaluate
-
-        assert res.objective == pytest.approx(float(evaluate(tiny, res.controls).objective[0]))
     with pytest.raises(ValueError, match="method = 'knitro'"):
         solve_casadi(tiny, "knitro")
 
@@ -220,29 +179,6 @@ def test_exact_methods_can_plan_in_the_closed_loop(tiny, method, monkeypatch):
     assert res.objective <= heur.objective * (1 + 1e-12)
     with pytest.raises(ValueError, match="method = 'cplex'"):
         ExactPlanner("cplex")
-
-
-@pytest.mark.solver
-def test_scip_finds_and_proves_an_analytically_known_optimum(tiny):
-    """A UAV behind the building from the target's view at every point it can reach: nothing can
-    be measured, so the optimum is the no-information objective, for every plan. SCIP must find
-    it and prove it (the tightened model fixes the hidden measurements by the shadow test), and
-    bound <= optimum <= heuristic for every method."""
-    from minlp_track.exact.branch_bound import branch_and_bound
-    from minlp_track.exact.shadows import sight_possible
-    from minlp_track.examples import hidden_window
-    from minlp_track.problem.objective import no_information_objective
-
-    w = hidden_window(tiny)
-    assert not sight_possible(w).any()
-    known = no_information_objective(w)
-    res = solve_scip(w, time_limit_s=SAFETY_CAP_S, settings=scip_nodes(1000))
-    assert res.termination == "optimal" and res.solution == "optimal"
-    assert res.objective == pytest.approx(known, rel=1e-9) and res.bound == pytest.approx(known, rel=1e-6)
-    heur = NelderMeadPlanner(starts=3, max_evaluations=150).plan(w, np.random.default_rng(0))
-    assert heur.objective == pytest.approx(known, rel=1e-12)
-    bb, _ = branch_and_bound(w, SAFETY_CAP_S, 1e-9, heur.controls, max_nodes=5000)
-    assert bb.bound <= known * (1 + 1e-12) and bb.bound >= known * (1 - 1e-9)
 
 
 def test_ctrl_c_in_the_gap_job_keeps_what_it_has_and_runs_nothing_more(tiny, monkeypatch):

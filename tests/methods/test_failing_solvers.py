@@ -324,8 +324,7 @@ def test_an_interrupted_solver_is_a_row_and_the_rest_are_not_started(tiny, tmp_p
     def interrupted(*args: Any, **kwargs: Any) -> Any:
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(scip_driver, "solve_scip", interrupted)
-    monkeypatch.setattr("minlp_track.studies.gap.solve_scip", interrupted)
+    monkeypatch.setattr(scip_driver, "solve_scip", interrupted)  # where the registry's SCIP looks it up
     monkeypatch.setattr(cl, "_solve_casadi_here", _segfault)
     rc, data, _ = _gap(tmp_path, tiny, "--scip", "--casadi")
     out = capsys.readouterr()

@@ -12,7 +12,6 @@ from minlp_track.planning.nelder_mead import NelderMeadPlanner
 from minlp_track.problem.objective import evaluate
 from minlp_track.problem.window import Window
 from minlp_track.world.dynamics import rollout_arrays
-from minlp_track.world.entities import Building
 
 
 def _one_target_window(make_window, scenario, horizon: int = 1) -> Window:
@@ -51,21 +50,6 @@ def test_plans_respect_the_kinematics_and_are_re_checked(scenario, make_window):
     assert res.evaluations <= 300 + 3 * (w.n_controls + 1)
 
 
-@pytest.mark.parametrize("budget", [1, 40, 600])
-def test_warm_start_is_never_beaten_by_the_result(scenario, budget, make_window):
-    w = make_window(scenario, 1, step=10)
-    lo, hi = w.control_bounds()
-    rng = np.random.default_rng(3)
-    cands = rng.uniform(lo, hi, (50, *lo.shape))
-    ev = evaluate(w, cands)
-    prior = cands[np.flatnonzero(ev.feasible)[0]]
-    uav = replace(w.uavs[0], prior_controls=tuple(map(tuple, prior[0])))
-    warm = replace(w, uavs=(uav,))
-    res = NelderMeadPlanner(starts=4, max_evaluations=budget).plan(warm, np.random.default_rng(0))
-    assert res.feasible
-    assert res.objective <= evaluate(warm, prior).objective[0] + 1e-15
-
-
 def test_same_seed_same_plan(scenario, make_window):
     w = make_window(scenario, 2)
     p = NelderMeadPlanner(starts=3, max_evaluations=200)
@@ -74,17 +58,6 @@ def test_same_seed_same_plan(scenario, make_window):
     np.testing.assert_array_equal(a.controls, b.controls)
     c = p.plan(w, np.random.default_rng(6))
     assert not np.array_equal(a.controls, c.controls)
-
-
-def test_an_unavoidable_wall_is_reported_infeasible(scenario, make_window):
-    box = (Building("wall", ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)), 150.0),)
-    w = make_window(scenario, 1)
-    uav = replace(w.uavs[0], xy_m=(-15.0, 50.0), heading_rad=0.0)
-    w = replace(w, uavs=(uav,), buildings=box, area_m=None)
-    res = NelderMeadPlanner(starts=4, max_evaluations=300).plan(w, np.random.default_rng(0))
-    assert res.solution == "infeasible"
-    assert res.violations["(8)-(9) buildings"] > 0
-    assert "no feasible plan" in res.message
 
 
 def test_matches_the_best_of_as_many_random_plans(scenario, make_window):

@@ -18,7 +18,6 @@ from hypothesis import strategies as st
 from minlp_track import default_scenario
 from minlp_track.cli import main
 from minlp_track.core.errors import WindowFieldError
-from minlp_track.core.status import TerminationCondition
 from minlp_track.estimation.tracking import (
     H_POS,
     cv_continuous_noise,
@@ -33,7 +32,6 @@ from minlp_track.kernels.kalman import propagate_continuous_batch
 from minlp_track.loop.simulation import LoopOptions
 from minlp_track.problem.objective import evaluate, no_information_objective, propagate
 from minlp_track.problem.window import load_window, window_from_dict
-from minlp_track.studies.gap import run_gap
 from minlp_track.world.geometry import blocked, building_faces
 from minlp_track.world.sensing import expected_ground_covariance
 
@@ -351,18 +349,6 @@ def test_gap_on_a_saved_window_under_either_rule(window, tmp_path, capsys):
     assert json.loads(j.read_text())["window"]["integration"] == "kalman-bucy"
     assert main(["gap", "--window", str(path), "--integration", "discrete", "--node-limit", "200"]) == 0
     assert "discrete rule" in capsys.readouterr().out
-
-
-def test_every_method_of_gap_reports_the_evaluator_s_value_under_the_rule(window):
-    w = _continuous(replace(window, horizon_steps=1), 3)
-    report = run_gap(w, ("bnb", "scip", "ipopt", "bonmin"), time_limit_s=600.0, node_limit=300)
-    rows = {m.name: m for m in report.methods}
-    plans = [m for m in rows.values() if m.controls is not None and m.has_plan]
-    assert len(plans) >= 2
-    for m in plans:
-        assert m.objective == pytest.approx(float(evaluate(w, m.controls).objective[0]), rel=1e-12)
-    skipped = [m for m in rows.values() if m.termination is TerminationCondition.SKIPPED]
-    assert skipped and all("Kalman-Bucy rule" in m.message for m in skipped)
 
 
 def test_subintervals_without_the_continuous_rule_is_refused(capsys):

@@ -625,9 +625,11 @@ class _MaingoBackend:
         incumbent = float(solver.get_objective_value()) if has_point else None
         gap_ok = (incumbent is not None and bound is not None
                   and incumbent - bound <= max(options["epsilonA"], options["epsilonR"] * abs(incumbent)))
+        # the node limit, from node_limit or from the settings
+        limit = int(options["BAB_maxIterations"]) if "BAB_maxIterations" in options else None
         termination = _stop_reason(word, max(float(solver.get_wallclock_solution_time()),
                                              float(solver.get_cpu_solution_time())), options["maxTime"],
-                                   iterations, self.node_limit, gap_ok)
+                                   iterations, limit, gap_ok)
         value_of = None
         if incumbent is not None:  # MAiNGO holds a point: its values, the eliminated variables' settled ones
             point = solver.get_solution_point()
