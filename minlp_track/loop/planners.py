@@ -15,8 +15,15 @@ from ..methods import registry
 from ..methods.registry import Capability, PlannerOptions
 from ..planning.base import Planner
 
-#: The planners the closed loop can fly, in the registry's order.
-PLANNER_NAMES = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP))
+
+def planner_names() -> tuple[str, ...]:
+    """The planners the closed loop can fly now, in the registry's order (a method registered from
+    outside the package with :attr:`~minlp_track.methods.registry.Capability.FLIES_LOOP` too)."""
+    return tuple(s.name for s in registry.specs(Capability.FLIES_LOOP))
+
+
+#: The built-in planners the closed loop can fly (``--planner``'s choices).
+PLANNER_NAMES = planner_names()
 #: The exact methods among them (a certified bound behind the heuristic's warm start).
 EXACT_PLANNERS = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP | Capability.CERTIFIED_BOUND))
 #: Those of them that take a time limit per plan (``--exact-time-limit``).
@@ -25,10 +32,11 @@ TIMED_PLANNERS = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP | Ca
 
 def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
                  exact_time_limit_s: float = 10.0) -> Planner:
-    """The planner called ``name`` (:data:`PLANNER_NAMES`) with the heuristic's ``starts`` and
+    """The planner called ``name`` (:func:`planner_names`) with the heuristic's ``starts`` and
     ``evaluations`` (per plan) and, for a planner of :data:`TIMED_PLANNERS`, its time limit per plan."""
-    if name not in PLANNER_NAMES:
-        raise ValueError(f"planner = {name!r}: must be one of {', '.join(PLANNER_NAMES)}")
+    names = planner_names()
+    if name not in names:
+        raise ValueError(f"planner = {name!r}: must be one of {', '.join(names)}")
     factory = registry.get(name).planner
     assert factory is not None  # (every FLIES_LOOP method has one: MethodSpec checks)
     return factory(PlannerOptions(starts=starts, evaluations=evaluations, time_limit_s=exact_time_limit_s))

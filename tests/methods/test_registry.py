@@ -150,3 +150,24 @@ def test_availability_reads_as_a_sentence():
     assert str(Availability.available()) == "available"
     assert str(Availability.limited("the pip licence")) == "limited: the pip licence"
     assert not Availability.missing("pip install x").usable
+
+
+def test_a_registered_planner_flies_the_loop_by_name():
+    from minlp_track.loop.planners import PLANNER_NAMES, make_planner, planner_names
+    from minlp_track.planning.nelder_mead import NelderMeadPlanner
+
+    def cheap(options):
+        return NelderMeadPlanner(starts=1, max_evaluations=options.evaluations, name="cheap")
+
+    spec = MethodSpec(name="cheap", label="one descent", short="cheap",
+                      capabilities=Capability.PLAN | Capability.FLIES_LOOP, run=_constant_plan, planner=cheap,
+                      summary="one Nelder-Mead descent")
+    with pytest.raises(ValueError, match="planner = 'cheap': must be one of heuristic, aimed"):
+        make_planner("cheap")
+    registry.register(spec)
+    try:
+        assert planner_names()[-1] == "cheap" and "cheap" not in PLANNER_NAMES  # (the built-in choices)
+        planner = make_planner("cheap", evaluations=30)
+        assert planner.name == "cheap" and planner.max_evaluations == 30
+    finally:
+        registry.unregister("cheap")
