@@ -7,6 +7,11 @@ heuristic polished by Ipopt (:class:`~minlp_track.exact.polish.PolishPlanner`), 
 methods (the branch and bound, SCIP) behind the heuristic's warm start
 (:class:`~minlp_track.methods.exact_planner.ExactPlanner`). Each makes its own planner; none is
 loaded before it is asked for.
+
+Any other name is an outside planner (:mod:`minlp_track.loop.plugins`): ``module:attribute`` or
+an entry point of the group ``minlp_track.planners``, checked against the
+:class:`~minlp_track.planning.base.Planner` protocol when it is made, its answers checked and
+re-evaluated in the loop.
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ from __future__ import annotations
 from ..methods import registry
 from ..methods.registry import Capability, PlannerOptions
 from ..planning.base import Planner
+from . import plugins
 
 
 def planner_names() -> tuple[str, ...]:
@@ -33,10 +39,33 @@ TIMED_PLANNERS = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP | Ca
 def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
                  exact_time_limit_s: float = 10.0) -> Planner:
     """The planner called ``name`` (:func:`planner_names`) with the heuristic's ``starts`` and
-    ``evaluations`` (per plan) and, for a planner of :data:`TIMED_PLANNERS`, its time limit per plan."""
+    ``evaluations`` (per plan) and, for a planner of :data:`TIMED_PLANNERS`, its time limit per plan;
+    an outside planner (``module:attribute`` or an entry point's name, :mod:`~minlp_track.loop.plugins`)
+    is made as it says, wrapped in :class:`~minlp_track.loop.plugins.PluginPlanner`. A
+    :class:`ValueError` ``planner = 'name': ...`` says why a name gives no planner."""
     names = planner_names()
     if name not in names:
-        raise ValueError(f"planner = {name!r}: must be one of {', '.join(names)}")
+        if plugins.is_outside_name(name):
+            return plugins.make_plugin(name)
+        raise ValueError(f"planner = {name!r}: {planner_rule()}")
     factory = registry.get(name).planner
     assert factory is not None  # (every FLIES_LOOP method has one: MethodSpec checks)
     return factory(PlannerOptions(starts=starts, evaluations=evaluations, time_limit_s=exact_time_limit_s))
+
+
+def is_planner_name(name: str) -> bool:
+    """Whether ``name`` may name a planner (a registry planner, ``module:attribute``, an entry
+    point's name); whether it gives one, :func:`make_planner` says (it imports the module)."""
+    return name in planner_names() or plugins.is_outside_name(name)
+
+
+def planner_rule() -> str:
+    """What a planner's name must be, in words (the errors of the specs)."""
+    installed = ", ".join(plugins.entry_points()) or "none installed"
+    return (f"must be one of {', '.join(planner_names())}, module:attribute, or an entry point of "
+            f"{plugins.ENTRY_POINT_GROUP} ({installed})")
+
+
+def planner_source(name: str) -> plugins.PlannerSource | None:
+    """Where the outside planner ``name`` comes from (None for a registry planner)."""
+    return None if name in planner_names() else plugins.describe(name)

@@ -36,7 +36,9 @@ goes on; an interrupt is never a failed window: it ends the census.
 Each window is also kept as the JSON of :meth:`~minlp_track.problem.window.Window.to_dict`, and every
 window whose certified gap (of the flown planner) exceeds ``save_above`` is written beside the
 file, in ``<name>.windows/``, so that
-``minlp-track gap --window FILE`` re-solves it.
+``minlp-track gap --window FILE`` re-solves it. A census that flies or compares outside
+planners (:mod:`minlp_track.loop.plugins`) names each in the attribute ``planner_source``: its
+``module:attribute`` and version (JSON, :func:`~minlp_track.studies.experiment.planner_source_json`).
 """
 
 from __future__ import annotations
@@ -57,11 +59,11 @@ from numpy.typing import NDArray
 from ..core.fileio import atomic_path, holding_output_lock, remove_stale_temporaries
 from ..core.signals import deferred, interrupt_in_chain
 from ..loop.dist import dask_client
-from ..loop.planners import PLANNER_NAMES, make_planner
+from ..loop.planners import is_planner_name, make_planner, planner_rule, planner_source
 from ..planning.base import PlanResult
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
-from .experiment import spawn_run_seeds
+from .experiment import planner_source_json, spawn_run_seeds
 from .results_files import LayoutError, check_layout, file_scenario_and_spec
 
 #: Attributes every census file carries.
@@ -80,7 +82,8 @@ class CensusSpec:
 
     ``node_limit`` (boxes per window; reproducible) or ``time_limit_s`` (s per window) bounds the
     branch and bound — exactly one of them. ``planner`` flies the loop; ``compare`` are planned on
-    the same windows (each a name of :data:`~minlp_track.planning.base.PLANNER_NAMES`, with ``starts``
+    the same windows (each a name :func:`~minlp_track.loop.planners.make_planner` takes: a registry
+    planner, or an outside one, ``module:attribute`` or an entry point's name; with ``starts``
     and ``evaluations``, and ``exact_time_limit_s`` per plan for an exact one). ``save_above``:
     windows whose certified gap exceeds it are saved as JSON.
     """
@@ -116,10 +119,8 @@ class CensusSpec:
             (self.time_limit_s is None or (math.isfinite(self.time_limit_s) and self.time_limit_s > 0),
              "time_limit_s", self.time_limit_s, "must be a finite number of seconds > 0"),
             (0.0 <= self.gap_tol < 1.0, "gap_tol", self.gap_tol, "must be in [0, 1)"),
-            (self.planner in PLANNER_NAMES, "planner", self.planner,
-             f"must be one of {', '.join(PLANNER_NAMES)}"),
-            (all(p in PLANNER_NAMES for p in self.compare), "compare", self.compare,
-             f"each must be one of {', '.join(PLANNER_NAMES)}"),
+            (is_planner_name(self.planner), "planner", self.planner, planner_rule()),
+            (all(map(is_planner_name, self.compare)), "compare", self.compare, f"each {planner_rule()}"),
             (len(set(self.planners)) == len(self.planners), "compare", self.compare,
              "must not repeat a planner or name the flown one"),
             (self.starts >= 1, "starts", self.starts, "must be >= 1"),
@@ -556,7 +557,10 @@ def run_census(
     on, those finished on Dask workers but not yet read included.
     """
     path = Path(out)
+    sources = {n: s for n in spec.planners if (s := planner_source(n)) is not None}  # made once: checked
     ds = _prepare(scenario, scenario_toml, spec, path)
+    if sources:
+        ds.attrs["planner_source"] = planner_source_json(sources)
     done = ds["done"].values.astype(bool)  # a window that failed is tried again, as experiment's runs are
     runs = []
     for h, horizon in enumerate(spec.horizons):

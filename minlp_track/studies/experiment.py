@@ -21,6 +21,9 @@ and the truth, averaged over the UAVs.
 
 Seeds: one ``SeedSequence(seed)`` spawns one child per (UAVs, run) in a fixed order; a run's seed
 is drawn from its child and stored in the file, so any run can be repeated alone.
+
+An outside planner (:mod:`minlp_track.loop.plugins`) is named in the file's attribute
+``planner_source``: its ``module:attribute`` and version (:func:`planner_source_json`).
 """
 
 from __future__ import annotations
@@ -42,7 +45,7 @@ from ..core.signals import deferred, interrupt_in_chain
 from ..core.status import SolutionStatus
 from ..estimation.metrics import gospa, ospa
 from ..loop.dist import dask_client
-from ..loop.planners import PLANNER_NAMES, make_planner
+from ..loop.planners import is_planner_name, make_planner, planner_rule, planner_source
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
 from .results_files import check_layout, file_scenario_and_spec
@@ -72,11 +75,18 @@ class ExperimentSpec:
             raise ValueError(f"runs = {self.runs!r}: must be >= 1")
         if self.steps < 1:
             raise ValueError(f"steps = {self.steps!r}: must be >= 1")
-        if self.planner not in PLANNER_NAMES:
-            raise ValueError(f"planner = {self.planner!r}: must be one of {', '.join(PLANNER_NAMES)}")
+        if not is_planner_name(self.planner):
+            raise ValueError(f"planner = {self.planner!r}: {planner_rule()}")
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
+
+
+def planner_source_json(sources: dict[str, Any]) -> str:
+    """The ``planner_source`` attribute of a sweep flying (or comparing) outside planners: per
+    planner name, its ``module:attribute``, version ("" if none) and entry point ("" if none)
+    (:class:`~minlp_track.loop.plugins.PlannerSource`)."""
+    return json.dumps({name: asdict(s) for name, s in sources.items()}, sort_keys=True)
 
 
 def spec_from_json(text: str) -> ExperimentSpec:
@@ -290,6 +300,7 @@ def run_experiment(
     path = Path(out)
     if max(spec.uav_counts) > len(scenario.uavs):
         raise ValueError(f"uav_counts = {spec.uav_counts!r}: the scenario defines {len(scenario.uavs)} UAVs")
+    source = planner_source(spec.planner)  # an outside planner is made once here, before any work
     remove_stale_temporaries(path)  # left by a killed write of an earlier sweep into this file
     if path.exists():
         ds = _open_results(path)
@@ -299,6 +310,8 @@ def run_experiment(
         ds["error"] = ds["error"].astype(object)
     else:
         ds = _empty_dataset(scenario, scenario_toml, spec)
+    if source is not None:
+        ds.attrs["planner_source"] = planner_source_json({spec.planner: source})
     seeds = run_seeds(spec)
     todo = [(c, r) for c in range(len(spec.uav_counts)) for r in range(spec.runs)
             if not int(ds["done"].values[c, r])]
