@@ -69,7 +69,7 @@ def _closure(fn: Callable[..., Any]) -> dict[str, Any]:
     return {name: cell.cell_contents for name, cell in zip(code.co_freevars, cells, strict=False)}
 
 
-def _describe_type(fn: Callable[..., Any] | None) -> str:
+def _describe_type(fn: Any) -> str:
     """A short description of an argparse ``type``: what the option's value must be."""
     if fn is None:
         return "text"
