@@ -27,6 +27,7 @@ from .options import (
     add_uav_counts,
     check_uav_count,
     exact_time_limit,
+    made_planners,
 )
 from .outputs import distinct_paths, free_names, output_path, read_scenario_with_text, writes_outputs
 
@@ -105,6 +106,7 @@ def _spec(args: argparse.Namespace, sc: Scenario) -> CensusSpec:
     if args.compare and args.planner in args.compare:
         raise CliError(f"--compare {','.join(args.compare)}: names the flown --planner {args.planner}")
     limit = exact_time_limit(args, compare=args.compare or ())
+    made_planners(args, args.compare or ())
     node_limit = CENSUS_NODE_LIMIT if args.time_limit is None and args.node_limit is None else args.node_limit
     try:
         return CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),

@@ -22,6 +22,7 @@ from .options import (
     add_seed,
     add_uav_counts,
     exact_time_limit,
+    made_planners,
 )
 from .outputs import distinct_paths, output_path, read_scenario_with_text, writes_outputs
 
@@ -50,6 +51,7 @@ def run(args: argparse.Namespace) -> int:
 
     distinct_paths({"--scenario": args.scenario}, {"--out": args.out})
     exact_time_limit_s = exact_time_limit(args)
+    made_planners(args)
     sc, text = read_scenario_with_text(args.scenario)
     out = output_path(args.out, "--out", (".nc",))
     try:

@@ -72,7 +72,24 @@ def add_run_steps(p: Options) -> None:
 
 
 def add_planner(p: Options, help: str | None = None) -> None:
-    p.add_argument("--planner", choices=PLANNER_CHOICES, default="heuristic", help=help)
+    """``--planner``: a registry planner (:data:`PLANNER_CHOICES`) or an outside one."""
+    p.add_argument("--planner", type=values.planner_name("--planner"), default="heuristic", metavar="PLANNER",
+                   help=f"{', '.join(PLANNER_CHOICES)}, or an outside planner (docs: Planners)"
+                        + (f"; {help}" if help else ""))
+
+
+def made_planners(args: argparse.Namespace, compare: Sequence[str] = ()) -> None:
+    """Before any work: every outside planner of ``--planner`` and ``compare`` (``--compare``)
+    imports and is a planner, else one line naming the option, the value and why
+    (:class:`~minlp_track.loop.plugins.PlannerLoadError`)."""
+    from ..loop.planners import planner_source
+    from ..loop.plugins import PlannerLoadError
+
+    for option, name in [("--planner", args.planner), *(("--compare", n) for n in compare)]:
+        try:
+            planner_source(name)
+        except PlannerLoadError as exc:
+            raise CliError(f"{option} {name!r}: {exc.reason}") from None
 
 
 def add_heuristic_budget(p: Options, starts_help: str, evaluations_help: str) -> None:

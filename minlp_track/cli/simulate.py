@@ -12,6 +12,7 @@ import numpy as np
 
 from ..core.status import SolutionStatus
 from . import values
+from .console import CliError
 from .options import (
     Commands,
     add_horizon,
@@ -54,6 +55,7 @@ def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from ..loop.planners import make_planner
+    from ..loop.plugins import PlannerFailure, PlannerLoadError
     from ..loop.simulation import LoopOptions, check_contact_margin, simulate
 
     distinct_paths({"--scenario": args.scenario},
@@ -67,12 +69,18 @@ def run(args: argparse.Namespace) -> int:
     steps = args.steps if args.steps is not None else sc.time.run_steps
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
-    planner = make_planner(args.planner, args.starts, args.evaluations, exact_time_limit_s)
+    try:
+        planner = make_planner(args.planner, args.starts, args.evaluations, exact_time_limit_s)
+    except PlannerLoadError as exc:
+        raise CliError(f"--planner {args.planner!r}: {exc.reason}") from None
     options = LoopOptions(horizon_steps=args.horizon)
     with tqdm(total=steps, desc=f"simulate {args.uavs} UAV(s)", unit="step",
               disable=args.quiet or None) as bar:
-        result = simulate(sc, args.uavs, steps, args.seed, planner, options,
-                          random_starts=args.random_starts, progress=lambda k: bar.update(1))
+        try:
+            result = simulate(sc, args.uavs, steps, args.seed, planner, options,
+                              random_starts=args.random_starts, progress=lambda k: bar.update(1))
+        except PlannerFailure as exc:  # an outside planner's failure: the run has no result
+            raise CliError(f"--planner {args.planner}: {exc}") from None
     print(f"{sc.name}: {args.uavs} UAV(s), {steps} steps of {result.dt_s:g} s, seed {args.seed}")
     _print_run(result)
     _save_outputs(sc, result, outputs)

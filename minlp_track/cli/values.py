@@ -7,7 +7,7 @@ import argparse
 import math
 from collections.abc import Callable
 
-from ..loop.planners import PLANNER_NAMES
+from ..loop.planners import is_planner_name, planner_rule
 from ..world.scenario import HORIZON_STEPS_MAX, RUN_STEPS_MAX
 
 #: The longest time limit accepted (SCIP refuses more than 1e20 s; no run here needs a year).
@@ -116,10 +116,27 @@ def horizons(text: str) -> tuple[int, ...]:
     return tuple(dict.fromkeys(parse(part) for part in text.split(",")))
 
 
+def planner_name(name: str) -> Callable[[str], str]:
+    """A planner's name (argparse type): the registry's, ``module:attribute`` or an entry point's
+    (:mod:`minlp_track.loop.plugins`); the module is imported only by the command, before its work
+    (:func:`~minlp_track.cli.options.made_planners`)."""
+
+    def parse(text: str) -> str:
+        """a planner's name, module:attribute or an entry point's name"""
+        if not is_planner_name(text):
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: {planner_rule()}")
+        return text
+
+    return parse
+
+
 def planner_list(text: str) -> tuple[str, ...]:
-    """``heuristic,scip`` → planner names (argparse type)."""
+    """``heuristic,scip`` → planners' names (argparse type), each one ``--planner`` takes.
+
+    Each is checked as :func:`planner_name` checks one."""
     out = tuple(dict.fromkeys(p.strip() for p in text.split(",")))
-    bad = [p for p in out if p not in PLANNER_NAMES]
+    bad = [p for p in out if not is_planner_name(p)]
     if bad or not out:
-        raise argparse.ArgumentTypeError(f"--compare {text!r}: planners are {', '.join(PLANNER_NAMES)}")
+        what = f"{bad[0]!r} is no planner: it " if bad else "name planners: each "
+        raise argparse.ArgumentTypeError(f"--compare {text!r}: {what}{planner_rule()}")
     return out

@@ -42,12 +42,13 @@ def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
     ``evaluations`` (per plan) and, for a planner of :data:`TIMED_PLANNERS`, its time limit per plan;
     an outside planner (``module:attribute`` or an entry point's name, :mod:`~minlp_track.loop.plugins`)
     is made as it says, wrapped in :class:`~minlp_track.loop.plugins.PluginPlanner`. A
-    :class:`ValueError` ``planner = 'name': ...`` says why a name gives no planner."""
+    :class:`~minlp_track.loop.plugins.PlannerLoadError` (a :class:`ValueError`, ``planner = 'name':
+    ...``) says why a name gives no planner."""
     names = planner_names()
     if name not in names:
         if plugins.is_outside_name(name):
             return plugins.make_plugin(name)
-        raise ValueError(f"planner = {name!r}: {planner_rule()}")
+        raise plugins.PlannerLoadError(name, planner_rule())
     factory = registry.get(name).planner
     assert factory is not None  # (every FLIES_LOOP method has one: MethodSpec checks)
     return factory(PlannerOptions(starts=starts, evaluations=evaluations, time_limit_s=exact_time_limit_s))
@@ -67,5 +68,6 @@ def planner_rule() -> str:
 
 
 def planner_source(name: str) -> plugins.PlannerSource | None:
-    """Where the outside planner ``name`` comes from (None for a registry planner)."""
+    """Where the outside planner ``name`` comes from (None for a registry planner); it is made
+    once, as a check (:class:`~minlp_track.loop.plugins.PlannerLoadError` if it cannot be)."""
     return None if name in planner_names() else plugins.describe(name)

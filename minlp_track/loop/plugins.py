@@ -55,6 +55,14 @@ from ..problem.window import Window
 ENTRY_POINT_GROUP = "minlp_track.planners"
 
 
+class PlannerLoadError(ValueError):
+    """A name gives no planner: ``planner = 'name': reason`` (:attr:`name`, :attr:`reason`)."""
+
+    def __init__(self, name: str, reason: str) -> None:
+        self.name, self.reason = name, reason
+        super().__init__(f"planner = {name!r}: {reason}")
+
+
 class PlannerFailure(RuntimeError):
     """An outside planner raised or answered with a malformed plan (the message says which)."""
 
@@ -122,45 +130,45 @@ def missing_protocol(obj: Any) -> str | None:
 
 def load(name: str) -> tuple[Planner, PlannerSource]:
     """The planner called ``name`` (``module:attribute`` or an entry point's name) and where it came
-    from; a :class:`ValueError` ``planner = 'name': ...`` saying what went wrong otherwise: the
-    module does not import (the import error quoted), the attribute is missing, the object is no
-    planner (what it lacks), its class or factory raises."""
-    where = f"planner = {name!r}"
+    from; a :class:`PlannerLoadError` (a :class:`ValueError`, ``planner = 'name': ...``) saying what
+    went wrong otherwise: the module does not import (the import error quoted), the attribute is
+    missing, the object is no planner (what it lacks), its class or factory raises."""
+    where = ""
     entry = ""
     if is_reference(name):
         reference = name
     else:
         found = entry_points().get(name)
         if found is None:
-            raise ValueError(f"{where}: no such planner")
+            raise PlannerLoadError(name, "no such planner")
         reference, entry = found.value.replace(" ", ""), name
         if not is_reference(reference):
-            raise ValueError(f"{where}: the entry point's value {found.value!r} is not module:attribute")
-        where = f"{where} (entry point {reference!r})"
+            raise PlannerLoadError(name, f"the entry point's value {found.value!r} is not module:attribute")
+        where = f"entry point {reference!r}: "
     module_name, _, attr = reference.partition(":")
     try:
         module = _import(module_name)
     except Exception as exc:  # any error of the module's own code: it does not import
-        raise ValueError(f"{where}: module {module_name!r} does not import: {type(exc).__name__}: {exc}"
-                         ) from None
+        raise PlannerLoadError(name, f"{where}module {module_name!r} does not import: "
+                                     f"{type(exc).__name__}: {exc}") from None
     obj: Any = module
     for part in attr.split("."):
         if not hasattr(obj, part):
-            raise ValueError(f"{where}: module {module_name!r} has no attribute {attr!r}")
+            raise PlannerLoadError(name, f"{where}module {module_name!r} has no attribute {attr!r}")
         obj = getattr(obj, part)
     if isinstance(obj, type) or (callable(obj) and missing_protocol(obj) is not None):
         kind = "class" if isinstance(obj, type) else "factory"
         try:
             made = obj()
         except Exception as exc:
-            raise ValueError(f"{where}: the {kind} raised {type(exc).__name__}: {exc} when called with no "
-                             "arguments") from None
+            raise PlannerLoadError(name, f"{where}the {kind} raised {type(exc).__name__}: {exc} when "
+                                         "called with no arguments") from None
     else:
         made, kind = obj, "object"
     lacks = missing_protocol(made)
     if lacks is not None:
         what = {"class": "its instance", "factory": "what the factory returned"}.get(kind, "the object")
-        raise ValueError(f"{where}: not a planner: {what} ({type(made).__name__}) lacks {lacks}")
+        raise PlannerLoadError(name, f"{where}not a planner: {what} ({type(made).__name__}) lacks {lacks}")
     return made, PlannerSource(reference, _version(module), entry)
 
 

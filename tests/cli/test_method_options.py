@@ -113,7 +113,8 @@ def test_the_choices_are_the_registry_s():
     assert set(TIMED_PLANNERS) == {"polish", "bnb", "scip"}
     sub = next(a for a in build_parser()._actions if a.dest == "command")
     simulate = sub.choices["simulate"]
-    assert next(a for a in simulate._actions if a.dest == "planner").choices == flies
+    planner = next(a for a in simulate._actions if a.dest == "planner")  # (outside planners too: no choices)
+    assert planner.help.startswith(", ".join(flies) + ", or an outside planner")
     export = next(a for a in sub.choices["export"]._actions if a.dest == "method")
     assert export.help.endswith(", ".join(OPTIONAL_CERTIFIERS))
     gap = next(a for a in sub.choices["gap"]._actions if a.dest == "method")
