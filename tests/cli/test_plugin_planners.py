@@ -157,3 +157,41 @@ def test_the_worked_example_gives_the_pages_numbers(tmp_path, monkeypatch, capsy
     ds = open_census(tmp_path / "randsearch.nc")
     assert _recheck(ds) == 12
     assert json.loads(ds.attrs["planner_source"])["randsearch:RandomSearch"]["version"] == "0.1"
+
+
+def test_on_dask_the_workers_import_the_planner_and_a_worker_that_cannot_fails_the_run(
+        outside, tmp_path, monkeypatch, capsys):
+    """A local cluster's workers import the module from the current folder, as the command does; a
+    worker without the module (deleted once the command has checked it) fails the run with the
+    import error, recorded, and the census ends (no hang)."""
+    pytest.importorskip("distributed")
+    from minlp_track.studies import census as census_mod
+
+    assert main(["census", *TINY, "--compare", f"{outside}:Straight", "--workers", "1", "--out", "a.nc"]) == 0
+    assert _recheck(open_census(Path("a.nc"))) == 6
+    capsys.readouterr()
+
+    gone = f"gone_{outside}"
+    shutil.copy(SOURCE, tmp_path / f"{gone}.py")
+    checked = census_mod.planner_source
+
+    def check_then_delete(name: str):
+        source = checked(name)
+        if name.startswith(gone):
+            (tmp_path / f"{gone}.py").unlink()
+            shutil.rmtree(tmp_path / "__pycache__", ignore_errors=True)
+        return source
+
+    monkeypatch.setattr(census_mod, "planner_source", check_then_delete)
+    try:
+        argv = ["census", *TINY, "--planner", f"{gone}:Straight", "--workers", "1", "--out", "b.nc"]
+        assert main(argv) == 1
+    finally:
+        sys.modules.pop(gone, None)
+    err = capsys.readouterr().err
+    assert f"PlannerLoadError: planner = '{gone}:Straight': module '{gone}' does not import: " \
+           f"ModuleNotFoundError: No module named '{gone}'" in err
+    ds = open_census(Path("b.nc"))
+    errors = ds["error"].values.astype(str)
+    assert not ds["done"].values.any() and int((errors != "").sum()) == 6  # both runs' windows
+    assert all("does not import" in e for e in errors[errors != ""])
