@@ -38,6 +38,7 @@ the import error, which the sweep records as the run's or window's reason.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import importlib.metadata
 import os
@@ -109,6 +110,14 @@ def _version(module: Any) -> str:
         v = getattr(m, "__version__", None)
         if isinstance(v, str) and v:
             return v
+    return _distribution_version(top)
+
+
+@functools.lru_cache(maxsize=64)
+def _distribution_version(top: str) -> str:
+    """The version of the distribution that installs the top-level module ``top`` ("": none).
+    Cached: the look-up reads every installed distribution's file list (a fifth of a second), and
+    the census makes a compared planner once per window."""
     for dist in importlib.metadata.packages_distributions().get(top, []):
         try:
             return importlib.metadata.version(dist)
