@@ -28,6 +28,7 @@ from .options import (
     check_uav_count,
     exact_time_limit,
     made_planners,
+    plan_time_limit,
 )
 from .outputs import distinct_paths, free_names, output_path, read_scenario_with_text, writes_outputs
 
@@ -111,7 +112,8 @@ def _spec(args: argparse.Namespace, sc: Scenario) -> CensusSpec:
     try:
         return CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),
                           args.seed, node_limit, args.time_limit, args.gap_tol, args.planner,
-                          tuple(args.compare or ()), args.starts, args.evaluations, args.save_above, limit)
+                          tuple(args.compare or ()), args.starts, args.evaluations, args.save_above, limit,
+                          plan_time_limit(args, args.compare or ()))
     except ValueError as exc:
         raise CliError(str(exc)) from None
 

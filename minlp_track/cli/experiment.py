@@ -23,6 +23,7 @@ from .options import (
     add_uav_counts,
     exact_time_limit,
     made_planners,
+    plan_time_limit,
 )
 from .outputs import distinct_paths, output_path, read_scenario_with_text, writes_outputs
 
@@ -57,7 +58,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         steps = args.steps if args.steps is not None else sc.time.run_steps
         spec = ExperimentSpec(args.uavs, args.runs, steps, args.seed, args.planner, args.starts,
-                              args.evaluations, exact_time_limit_s, args.horizon)
+                              args.evaluations, exact_time_limit_s, args.horizon,
+                              plan_time_limit_s=plan_time_limit(args))
     except ValueError as exc:
         raise CliError(str(exc)) from None
     bar, progress = sweep_bar(len(spec.uav_counts) * spec.runs, "experiment runs", "run")

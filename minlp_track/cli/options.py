@@ -106,6 +106,9 @@ def add_planner_budget(p: Options) -> None:
     p.add_argument("--exact-time-limit", type=values.positive_seconds("--exact-time-limit"), default=None,
                    help=f"time limit per plan of a planner {' / '.join(TIMED_PLANNERS)} "
                         f"(default {EXACT_TIME_LIMIT_S:g} s)")
+    p.add_argument("--plan-time-limit", type=values.positive_seconds("--plan-time-limit"), default=None,
+                   help="an outside planner's time limit per plan: a plan that takes longer fails "
+                        "(checked when it returns; default none)")
 
 
 def add_methods(p: Options, help: str) -> None:
@@ -182,6 +185,17 @@ def exact_time_limit(args: argparse.Namespace, compare: Sequence[str] | None = N
         where = "with --planner" if compare is None else "when --planner or --compare names"
         raise CliError(f"--exact-time-limit: applies only {where} {' or '.join(TIMED_PLANNERS)}")
     return EXACT_TIME_LIMIT_S if args.exact_time_limit is None else float(args.exact_time_limit)
+
+
+def plan_time_limit(args: argparse.Namespace, compare: Sequence[str] = ()) -> float | None:
+    """``--plan-time-limit``, refused unless ``--planner`` or ``compare`` (``--compare``) names an
+    outside planner (the only ones it applies to)."""
+    from ..loop.planners import is_outside
+
+    if args.plan_time_limit is not None and not any(map(is_outside, [args.planner, *compare])):
+        raise CliError("--plan-time-limit: applies only to an outside planner (module:attribute or an "
+                       "entry point's name)")
+    return None if args.plan_time_limit is None else float(args.plan_time_limit)
 
 
 def integration_choice(args: argparse.Namespace, window: Window | None = None) -> tuple[str, int]:

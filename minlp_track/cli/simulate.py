@@ -24,6 +24,7 @@ from .options import (
     add_uavs,
     check_uav_count,
     exact_time_limit,
+    plan_time_limit,
 )
 from .outputs import PICTURE_SUFFIXES, distinct_paths, output_path, read_scenario, writes_outputs
 
@@ -70,7 +71,8 @@ def run(args: argparse.Namespace) -> int:
     for warning in check_contact_margin(sc, args.uavs):
         print(f"warning: UAVs out of contact could collide within one step: {warning}", file=sys.stderr)
     try:
-        planner = make_planner(args.planner, args.starts, args.evaluations, exact_time_limit_s)
+        planner = make_planner(args.planner, args.starts, args.evaluations, exact_time_limit_s,
+                               plan_time_limit(args))
     except PlannerLoadError as exc:
         raise CliError(f"--planner {args.planner!r}: {exc.reason}") from None
     options = LoopOptions(horizon_steps=args.horizon)

@@ -37,17 +37,18 @@ TIMED_PLANNERS = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP | Ca
 
 
 def make_planner(name: str, starts: int = 8, evaluations: int = 1200,
-                 exact_time_limit_s: float = 10.0) -> Planner:
+                 exact_time_limit_s: float = 10.0, plan_time_limit_s: float | None = None) -> Planner:
     """The planner called ``name`` (:func:`planner_names`) with the heuristic's ``starts`` and
     ``evaluations`` (per plan) and, for a planner of :data:`TIMED_PLANNERS`, its time limit per plan;
     an outside planner (``module:attribute`` or an entry point's name, :mod:`~minlp_track.loop.plugins`)
-    is made as it says, wrapped in :class:`~minlp_track.loop.plugins.PluginPlanner`. A
+    is made as it says, wrapped in :class:`~minlp_track.loop.plugins.PluginPlanner` with the time
+    limit per plan ``plan_time_limit_s`` (None: none; the registry's planners have theirs). A
     :class:`~minlp_track.loop.plugins.PlannerLoadError` (a :class:`ValueError`, ``planner = 'name':
     ...``) says why a name gives no planner."""
     names = planner_names()
     if name not in names:
         if plugins.is_outside_name(name):
-            return plugins.make_plugin(name)
+            return plugins.make_plugin(name, plan_time_limit_s)
         raise plugins.PlannerLoadError(name, planner_rule())
     factory = registry.get(name).planner
     assert factory is not None  # (every FLIES_LOOP method has one: MethodSpec checks)
@@ -71,3 +72,8 @@ def planner_source(name: str) -> plugins.PlannerSource | None:
     """Where the outside planner ``name`` comes from (None for a registry planner); it is made
     once, as a check (:class:`~minlp_track.loop.plugins.PlannerLoadError` if it cannot be)."""
     return None if name in planner_names() else plugins.describe(name)
+
+
+def is_outside(name: str) -> bool:
+    """Whether ``name`` names an outside planner (not one of the registry's)."""
+    return name not in planner_names() and plugins.is_outside_name(name)

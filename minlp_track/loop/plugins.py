@@ -26,7 +26,10 @@ be a :class:`~minlp_track.planning.base.PlanResult` whose controls have the wind
 ``(U, H, 2)`` and are finite. The controls are then re-checked by the window's evaluator
 (:func:`~minlp_track.planning.base.result_from_evaluation`): the objective, the feasibility and
 the violations recorded are the evaluator's, never the planner's own bookkeeping, and the plan's
-time is measured around the call. A planner that raises, or answers with a malformed plan, raises
+time is measured around the call. With a time limit per plan (``plan_time_limit_s``, ``--plan-time-limit``),
+a plan that took longer fails: the limit is checked when the plan returns (a Python function cannot
+be stopped safely from outside: a planner that never returns is not stopped; give it a budget of
+its own). A planner that raises, answers with a malformed plan or takes too long, raises
 :class:`PlannerFailure` naming it, the step and the UAV: the experiment records the run as
 failed with that reason and goes on, the census the run (the flown planner) or the window (a
 compared one), as they record any other failure.
@@ -187,6 +190,7 @@ class PluginPlanner:
 
     inner: Planner
     source: PlannerSource
+    time_limit_s: float | None = None
 
     @property
     def name(self) -> str:
@@ -202,6 +206,8 @@ class PluginPlanner:
         except Exception as exc:
             raise PlannerFailure(f"{who}: raised {type(exc).__name__}: {exc}") from exc
         wall_s = time.perf_counter() - t0
+        if self.time_limit_s is not None and wall_s > self.time_limit_s:
+            raise PlannerFailure(f"{who}: took {wall_s:.3g} s, the limit per plan is {self.time_limit_s:g} s")
         if not isinstance(res, PlanResult):
             raise PlannerFailure(f"{who}: returned {type(res).__name__}, not a PlanResult")
         try:
@@ -226,9 +232,10 @@ class PluginPlanner:
         return f"PluginPlanner({self.source.full_name}{version})"
 
 
-def make_plugin(name: str) -> PluginPlanner:
-    """The outside planner called ``name``, wrapped (:func:`load`)."""
-    return PluginPlanner(*load(name))
+def make_plugin(name: str, time_limit_s: float | None = None) -> PluginPlanner:
+    """The outside planner called ``name``, wrapped (:func:`load`), with a time limit per plan
+    (None: none)."""
+    return PluginPlanner(*load(name), time_limit_s)
 
 
 def describe(name: str) -> PlannerSource:

@@ -49,7 +49,7 @@ import time
 import tomllib
 import traceback
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -63,7 +63,7 @@ from ..loop.planners import is_planner_name, make_planner, planner_rule, planner
 from ..planning.base import PlanResult
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
-from .experiment import planner_source_json, spawn_run_seeds
+from .experiment import check_plan_time_limit, planner_source_json, spawn_run_seeds, spec_json
 from .results_files import LayoutError, check_layout, file_scenario_and_spec
 
 #: Attributes every census file carries.
@@ -85,7 +85,8 @@ class CensusSpec:
     the same windows (each a name :func:`~minlp_track.loop.planners.make_planner` takes: a registry
     planner, or an outside one, ``module:attribute`` or an entry point's name; with ``starts``
     and ``evaluations``, and ``exact_time_limit_s`` per plan for an exact one). ``save_above``:
-    windows whose certified gap exceeds it are saved as JSON.
+    windows whose certified gap exceeds it are saved as JSON. ``plan_time_limit_s``: the outside
+    planners' time limit per plan (None: none; :mod:`minlp_track.loop.plugins`).
     """
 
     uav_counts: tuple[int, ...]
@@ -103,6 +104,7 @@ class CensusSpec:
     evaluations: int = 1200
     save_above: float = 0.05
     exact_time_limit_s: float = 10.0
+    plan_time_limit_s: float | None = None
 
     def __post_init__(self) -> None:
         checks = [
@@ -133,6 +135,7 @@ class CensusSpec:
         for ok, name, value, rule in checks:
             if not ok:
                 raise ValueError(f"{name} = {value!r}: {rule}")
+        check_plan_time_limit(self.plan_time_limit_s, self.planners)
 
     @property
     def planners(self) -> tuple[str, ...]:
@@ -145,7 +148,7 @@ class CensusSpec:
         return tuple(range(0, self.steps, self.every))
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), sort_keys=True)
+        return spec_json(self)
 
 
 def census_spec_from_json(text: str) -> CensusSpec:
@@ -165,7 +168,7 @@ def _plan_record(res: PlanResult) -> dict[str, Any]:
 
 
 def _planner(spec: CensusSpec, name: str) -> Any:
-    return make_planner(name, spec.starts, spec.evaluations, spec.exact_time_limit_s)
+    return make_planner(name, spec.starts, spec.evaluations, spec.exact_time_limit_s, spec.plan_time_limit_s)
 
 
 def census_run(scenario_toml: str, spec_json: str, horizon: int, n_uavs: int, seed: int

@@ -45,7 +45,7 @@ from ..core.signals import deferred, interrupt_in_chain
 from ..core.status import SolutionStatus
 from ..estimation.metrics import gospa, ospa
 from ..loop.dist import dask_client
-from ..loop.planners import is_planner_name, make_planner, planner_rule, planner_source
+from ..loop.planners import is_outside, is_planner_name, make_planner, planner_rule, planner_source
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
 from .results_files import check_layout, file_scenario_and_spec
@@ -67,6 +67,8 @@ class ExperimentSpec:
     exact_time_limit_s: float = 10.0
     horizon_steps: int | None = None
     large_det_m4: float = LARGE_DET_M4
+    plan_time_limit_s: float | None = None
+    """An outside planner's time limit per plan (None: none; not in the file's spec when None)."""
 
     def __post_init__(self) -> None:
         if not self.uav_counts or any(n < 1 for n in self.uav_counts):
@@ -77,9 +79,30 @@ class ExperimentSpec:
             raise ValueError(f"steps = {self.steps!r}: must be >= 1")
         if not is_planner_name(self.planner):
             raise ValueError(f"planner = {self.planner!r}: {planner_rule()}")
+        check_plan_time_limit(self.plan_time_limit_s, (self.planner,))
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), sort_keys=True)
+        return spec_json(self)
+
+
+def check_plan_time_limit(limit_s: float | None, planners: Sequence[str]) -> None:
+    """A spec's ``plan_time_limit_s``: None, or a finite number of seconds > 0 for a spec naming an
+    outside planner (the only ones it applies to); a :class:`ValueError` otherwise."""
+    if limit_s is None:
+        return
+    if not (math.isfinite(limit_s) and limit_s > 0):
+        raise ValueError(f"plan_time_limit_s = {limit_s!r}: must be a finite number of seconds > 0")
+    if not any(map(is_outside, planners)):
+        raise ValueError(f"plan_time_limit_s = {limit_s!r}: applies only to outside planners (none named)")
+
+
+def spec_json(spec: Any) -> str:
+    """A spec as its file stores it: ``plan_time_limit_s`` only when set (the files written before
+    it existed keep their spec, and resume)."""
+    data = asdict(spec)
+    if data.get("plan_time_limit_s") is None:
+        data.pop("plan_time_limit_s", None)
+    return json.dumps(data, sort_keys=True)
 
 
 def planner_source_json(sources: dict[str, Any]) -> str:
@@ -125,7 +148,8 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
 
     spec = spec_from_json(spec_json)
     scenario = scenario_from_dict(tomllib.loads(scenario_toml), "<experiment scenario>")
-    planner = make_planner(spec.planner, spec.starts, spec.evaluations, spec.exact_time_limit_s)
+    planner = make_planner(spec.planner, spec.starts, spec.evaluations, spec.exact_time_limit_s,
+                           spec.plan_time_limit_s)
     run = simulate(scenario, n_uavs, spec.steps, seed, planner, LoopOptions(horizon_steps=spec.horizon_steps),
                    random_starts=True)
     metric = paper_metric(run.det_uav, spec.large_det_m4)

@@ -95,3 +95,15 @@ class Boasts(_Altered):
 
     def alter(self, res: PlanResult) -> Any:
         return PlanResult(self.name, res.solution, -1e9, {}, res.controls, res.xy, 1, 0.0)
+
+
+class Sleeps(Straight):
+    """Takes at least 50 ms per plan (for a time limit far below it)."""
+
+    name = "sleeps"
+
+    def plan(self, window: Any, rng: np.random.Generator) -> PlanResult:
+        import time
+
+        time.sleep(0.05)
+        return super().plan(window, rng)

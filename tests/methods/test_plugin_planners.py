@@ -157,3 +157,20 @@ def test_the_sweeps_make_the_planner_before_any_work(outside, tmp_path):
     with pytest.raises(PlannerLoadError, match="not a planner"):
         run_experiment(sc, default_scenario_text(), spec, tmp_path / "x.nc")
     assert not (tmp_path / "x.nc").exists()
+
+
+def test_a_plan_over_the_time_limit_fails_and_the_limit_applies_only_to_outside_planners(outside, window):
+    rng = np.random.default_rng(0)
+    with pytest.raises(PlannerFailure, match=f"planner {outside}:Sleeps at step 2, UAV U1: took .* s, the "
+                                             "limit per plan is 0.001 s"):
+        make_planner(f"{outside}:Sleeps", plan_time_limit_s=0.001).plan(window, rng)
+    slow = make_planner(f"{outside}:Sleeps", plan_time_limit_s=1e6).plan(window, rng)
+    assert slow.wall_s >= 0.05  # (measured around the call: the sleep counted)
+    with pytest.raises(ValueError, match=r"plan_time_limit_s = 3\.0: applies only to outside planners"):
+        ExperimentSpec((1,), 1, 2, 0, plan_time_limit_s=3.0)
+    with pytest.raises(ValueError, match=r"plan_time_limit_s = nan: must be a finite number of seconds > 0"):
+        CensusSpec((1,), 1, 2, 1, (2,), compare=(f"{outside}:Sleeps",), plan_time_limit_s=float("nan"))
+    spec = CensusSpec((1,), 1, 2, 1, (2,), compare=(f"{outside}:Sleeps",), plan_time_limit_s=3.0)
+    assert '"plan_time_limit_s": 3.0' in spec.to_json()
+    assert "plan_time_limit_s" not in CensusSpec((1,), 1, 2, 1, (2,)).to_json()  # (the files of before)
+    assert "plan_time_limit_s" not in ExperimentSpec((1,), 1, 2, 0).to_json()

@@ -195,3 +195,15 @@ def test_on_dask_the_workers_import_the_planner_and_a_worker_that_cannot_fails_t
     errors = ds["error"].values.astype(str)
     assert not ds["done"].values.any() and int((errors != "").sum()) == 6  # both runs' windows
     assert all("does not import" in e for e in errors[errors != ""])
+
+
+def test_the_plan_time_limit_fails_slow_plans_and_is_refused_without_an_outside_planner(outside, capsys):
+    assert main(["census", *TINY, "--compare", f"{outside}:Sleeps", "--plan-time-limit", "0.001",
+                 "--out", "c.nc"]) == 1
+    errors = open_census(Path("c.nc"))["error"].values.astype(str)
+    failed = errors[errors != ""]
+    assert failed.size == 6 and all("the limit per plan is 0.001 s" in e for e in failed)
+    capsys.readouterr()
+    assert main(["simulate", "--steps", "1", "--plan-time-limit", "3"]) == 2
+    assert capsys.readouterr().err.strip() == ("minlp-track: error: --plan-time-limit: applies only to an "
+                                               "outside planner (module:attribute or an entry point's name)")
