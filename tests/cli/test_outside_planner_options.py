@@ -207,3 +207,22 @@ def test_the_plan_time_limit_fails_slow_plans_and_is_refused_without_an_outside_
     assert main(["simulate", "--steps", "1", "--plan-time-limit", "3"]) == 2
     assert capsys.readouterr().err.strip() == ("minlp-track: error: --plan-time-limit: applies only to an "
                                                "outside planner (module:attribute or an entry point's name)")
+
+
+def test_an_entry_points_name_is_a_planner_on_the_command_line(outside, tmp_path, monkeypatch, capsys):
+    dist = tmp_path / "cli_planners_dist-0.3.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: cli-planners-dist\nVersion: 0.3\n",
+                                   encoding="utf-8")
+    (dist / "entry_points.txt").write_text(f"[minlp_track.planners]\nstraight-cli = {outside}:Straight\n",
+                                           encoding="utf-8")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    assert main(["census", *TINY, "--compare", "straight-cli", "--out", "c.nc"]) == 0
+    ds = open_census(Path("c.nc"))
+    assert list(ds["planner"].values) == ["heuristic", "straight-cli"]
+    assert _recheck(ds) == 6
+    assert json.loads(ds.attrs["planner_source"]) == {
+        "straight-cli": {"full_name": f"{outside}:Straight", "version": "2.5", "entry_point": "straight-cli"}}
+    capsys.readouterr()
+    assert main(["census", *TINY, "--compare", "straight-clj", "--out", "d.nc"]) == 2
+    assert "(straight-cli)" in capsys.readouterr().err  # the installed entry points are named
