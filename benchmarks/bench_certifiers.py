@@ -11,7 +11,7 @@ MAiNGO runs on the tightened model with the explicit covariance update and on th
 with the inverse update (``FormulationOptions.covariance``); SCIP on the tightened model.
 
 Per window and method: the certified bound, its gap to the best plan any method found, the
-termination, wall time and nodes. The table is what the README quotes.
+termination, wall time and nodes. The table is what docs/results.md quotes.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 Run: ``python -m benchmarks.bench_polish [--rules discrete,kalman-bucy] [--seeds 0] [--steps 10,20,30]
 [--uavs 2,3] [--sets readme,files,runs] [--nl]``
 
-Windows: the README's (UAV 1 at step 5 of the default scenario's seed-0 run, H = 5: its optimum
+Windows: the main job's (UAV 1 at step 5 of the default scenario's seed-0 run, H = 5: its optimum
 0.0999152 is certified by the branch and bound); all first 2 and 3 UAVs at their file starts
 (H = 3 and 5, :func:`minlp_track.examples.synthetic_window`); and the windows the loop really
 flies, UAV 1's at ``--steps`` of runs of ``--uavs`` UAVs from random starts (one run per seed) —
@@ -44,7 +44,7 @@ def windows(uavs: Sequence[int], steps: Sequence[int], seeds: Sequence[int],
     out = []
     if "readme" in sets:
         w = window_at(sc, 1, 5, 0, options=LoopOptions(horizon_steps=5))
-        out.append(("README: U1 step 5, 1 UAV, H 5", w))
+        out.append(("main job: U1 step 5, 1 UAV, H 5", w))
     for n in (2, 3) if "files" in sets else ():
         for h in (3, 5):
             w = synthetic_window(sc, n, 5, LoopOptions(horizon_steps=h))

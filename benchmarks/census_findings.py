@@ -1,4 +1,4 @@
-"""What the bad windows of a census have in common: the table behind the README's findings.
+"""What the bad windows of a census have in common: the table behind the findings in docs/results.md.
 
 Run: ``python -m benchmarks.census_findings census.nc [--planner heuristic] [--bad 0.05]``
 

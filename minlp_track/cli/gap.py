@@ -45,7 +45,7 @@ def add_parser(sub: Commands) -> None:
                       "depend on the machine's speed (the time limit still applies)")
     p.add_argument("--scip", action="store_true",
                    help="also SCIP on the tightened MINLP (alias of --method scip; off by default: on the "
-                        "README's windows it never moved the plan or the bound)")
+                        "windows of docs/results.md it never moved the plan or the bound)")
     p.add_argument("--no-branch-bound", action="store_true",
                    help="do not run the branch and bound on the controls (drops bnb from the methods)")
     p.add_argument("--maingo", action="store_true",

@@ -64,7 +64,7 @@ class AimedPlanner:
     """Multi-start Nelder–Mead with starts aimed at the targets and a per-UAV polish: the census's
     answer to where the paper's heuristic fails.
 
-    What the census shows (``minlp-track census``, README "The census"): where the heuristic is
+    What the census shows (``minlp-track census``, docs/results.md, "The census"): where the heuristic is
     proved far from the optimum, the better plan mostly sees a target the heuristic's never sees,
     or sees it once more — one sighting of a target whose covariance has grown cuts its
     determinant several times over — and in windows of several UAVs the joint descent in

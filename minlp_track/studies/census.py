@@ -762,7 +762,7 @@ def _pct(v: float) -> str:
 
 
 def census_table(ds: Any) -> str:
-    """The summary as a Markdown table (the README's form)."""
+    """The summary as a Markdown table (the form of docs/results.md)."""
     levels = " | ".join(f"≤ {100 * lvl:g} %" for lvl in GAP_LEVELS)
     worse = " | ".join(f"proved > {100 * lvl:g} % worse" for lvl in EXCESS_LEVELS)
     lines = [f"| H | planner | UAVs in window | windows | certified {levels} | median gap | worst gap | "

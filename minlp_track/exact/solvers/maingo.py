@@ -38,7 +38,7 @@ its root bound from 0.0013 to −6e5 on the smallest window). The eliminated var
 stay as rows, loosened by :data:`BOUND_SLACK`. Measured on one-step windows
 (``benchmarks/bench_certifiers.py``): 3.5–4.2× the nodes per second of the inverse update, the
 same bounds; no formulation tried moves MAiNGO's bound past the tightened model's starting bound
-where a target is visible (README, "Three certifiers").
+where a target is visible (docs/results.md, "Three certifiers").
 
 The dual bound
 --------------
