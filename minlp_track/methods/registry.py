@@ -294,10 +294,16 @@ class MethodSpec:
         request = Request(time_limit_s=limit, start=start if takes_start else None, settings=chosen,
                           node_limit=node_limit if self.has(Capability.NODE_LIMIT) else None,
                           gap_tol=gap_tol, seed=seed, progress=progress)
-        if self.announce:
-            request.say(self.announce.format(time_limit_s=limit, gap_pct=100 * gap_tol))
-        return row_or_failure(self.label, self.solver, partial(self.run, window, request),
+        said = self.announce.format(time_limit_s=limit, gap_pct=100 * gap_tol) if self.announce else ""
+        return row_or_failure(self.label, self.solver, partial(self._announced, window, request, said),
                               settings_text(chosen), interrupt_row=True, in_process=self.in_process)
+
+    def _announced(self, window: Window, request: Request, announcement: str) -> MethodResult:
+        """The run, after its progress line: a signal that lands while the line is printed is the
+        row's interrupt too (outside the protected call it escaped and the report was lost)."""
+        if announcement:
+            request.say(announcement)
+        return self.run(window, request)
 
 
 def settings_text(settings: Mapping[str, Any] | None, limit: int = 6) -> str:

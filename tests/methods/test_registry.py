@@ -135,6 +135,19 @@ def test_a_method_that_raises_is_its_error_row_and_an_interrupt_its_interrupted_
     assert row.termination is TerminationCondition.INTERRUPTED and "before it answered" in row.message
 
 
+def test_a_signal_while_the_method_announces_itself_is_its_interrupted_row(tiny):
+    """The progress line is printed inside the protected call: a signal that lands while it is
+    printed (a terminal's SIGINT, the StopSignal of SIGTERM) is the row's interrupt, not an
+    exception that loses the report (seen: gap's table lost to a SIGTERM during 'branch and
+    bound on the controls (time limit ...)')."""
+    def stop_while_saying(_line):
+        raise KeyboardInterrupt
+
+    bnb = registry.get("bnb")
+    row = bnb.solve(tiny, time_limit_s=1.0, node_limit=5, progress=stop_while_saying)
+    assert row.termination is TerminationCondition.INTERRUPTED
+
+
 def test_bad_specs_are_refused():
     with pytest.raises(ValueError, match="name = 'a b'"):
         MethodSpec(name="a b", label="x", short="x", capabilities=Capability.PLAN, run=_constant_plan,
