@@ -35,7 +35,7 @@ import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,6 +49,9 @@ from ..loop.planners import is_outside, is_planner_name, make_planner, planner_r
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
 from .results_files import check_layout, file_scenario_and_spec
+
+if TYPE_CHECKING:
+    from ..loop.simulation import RunResult
 
 LARGE_DET_M4 = (500.0**2) ** 2
 
@@ -152,7 +155,14 @@ def run_one(scenario_toml: str, spec_json: str, n_uavs: int, seed: int) -> dict[
                            spec.plan_time_limit_s)
     run = simulate(scenario, n_uavs, spec.steps, seed, planner, LoopOptions(horizon_steps=spec.horizon_steps),
                    random_starts=True)
-    metric = paper_metric(run.det_uav, spec.large_det_m4)
+    return run_arrays(run, n_uavs, spec.large_det_m4)
+
+
+def run_arrays(run: RunResult, n_uavs: int, large_det_m4: float) -> dict[str, Any]:
+    """What the experiment records of a flown run, as plain arrays: the paper's metric
+    (:func:`paper_metric`), RMSE, NEES, OSPA and GOSPA per step, the best tracks, the positions,
+    the measurements, the plans flown infeasible and the building entries."""
+    metric = paper_metric(run.det_uav, large_det_m4)
     n_j, n_k = metric.shape
     best = np.where(np.isnan(run.det_uav), np.inf, run.det_uav).argmin(axis=0)  # (J, K+1)
     rmse, nees = np.full(n_k, np.nan), np.full(n_k, np.nan)
@@ -344,8 +354,9 @@ def run_experiment(
     if progress is not None:
         progress(finished, total)
 
-    def record(c: int, r: int, res: dict[str, Any] | None, err: str) -> None:
+    def record(key: tuple[int, ...], res: dict[str, Any] | None, err: str) -> None:
         with deferred():  # a stop signal waits until the run is recorded and the file written
+            c, r = key
             _record(c, r, res, err)
 
     def _record(c: int, r: int, res: dict[str, Any] | None, err: str) -> None:
@@ -371,44 +382,66 @@ def run_experiment(
         if progress is not None:
             progress(finished, total)
 
-    args = [(c, r, scenario_toml, spec.to_json(), spec.uav_counts[c], int(seeds[c, r])) for c, r in todo]
-    if workers is None and scheduler is None:
-        _run_serial(args, record)
-    else:
-        _run_on_dask(args, workers, scheduler, record)
+    tasks = [Task((c, r), (scenario_toml, spec.to_json(), spec.uav_counts[c], int(seeds[c, r])),
+                  spec.uav_counts[c]) for c, r in todo]
+    run_tasks(run_one, tasks, record, workers, scheduler)
     return ds
 
 
-def _run_serial(args: Sequence[tuple[Any, ...]],
-                record: Callable[[int, int, dict[str, Any] | None, str], None]) -> None:
-    for c, r, *rest in args:
+@dataclass(frozen=True)
+class Task:
+    """One run of a sweep: its ``key`` (its place in the file: ``(case, run)`` for the experiment),
+    the task function's picklable ``args``, and its Dask ``priority`` (its number of UAVs)."""
+
+    key: tuple[int, ...]
+    args: tuple[Any, ...]
+    priority: int
+
+
+#: How a sweep records a task's answer: ``record(key, result, "")`` or ``record(key, None, error)``.
+Recorder = Callable[[tuple[int, ...], "dict[str, Any] | None", str], None]
+
+
+def run_tasks(task: Callable[..., dict[str, Any]], tasks: Sequence[Task], record: Recorder,
+              workers: int | None = None, scheduler: str | None = None) -> None:
+    """Run ``task(*t.args)`` for every task and ``record`` each answer (or error) as it arrives:
+    in this process, or with ``workers`` (a local Dask cluster) or ``scheduler`` (an existing
+    one's address) on Dask. A failed task is recorded with its reason and the rest goes on; an
+    interrupt ends the sweep (on Dask the tasks finished but not yet read are recorded first)."""
+    if workers is None and scheduler is None:
+        _run_serial(task, tasks, record)
+    else:
+        _run_on_dask(task, tasks, workers, scheduler, record)
+
+
+def _run_serial(task: Callable[..., dict[str, Any]], tasks: Sequence[Task], record: Recorder) -> None:
+    for t in tasks:
         try:
-            res = run_one(*rest)
+            res = task(*t.args)
         except Exception as exc:
             if interrupt_in_chain(exc):  # an interrupt ends the experiment, never fails a run
                 raise KeyboardInterrupt from exc
-            record(c, r, None, f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}")
+            record(t.key, None, f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}")
             continue
-        record(c, r, res, "")
+        record(t.key, res, "")
 
 
-def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler: str | None,
-                 record: Callable[[int, int, dict[str, Any] | None, str], None]) -> None:
+def _run_on_dask(task: Callable[..., dict[str, Any]], tasks: Sequence[Task], workers: int | None,
+                 scheduler: str | None, record: Recorder) -> None:
     from dask.distributed import as_completed
 
     with dask_client(workers, scheduler) as client:
         # the runs with most UAVs first (Dask runs higher priorities first): the longest jobs do
         # not end up as the sweep's tail on one worker while the others idle
-        futures = {client.submit(run_one, *a[2:], pure=False, priority=int(a[4])): (a[0], a[1])
-                   for a in args}
+        futures = {client.submit(task, *t.args, pure=False, priority=int(t.priority)): t.key for t in tasks}
         try:
             for fut in as_completed(futures):
-                c, r = futures.pop(fut)
-                _record_future(fut, c, r, record)
+                key = futures.pop(fut)
+                _record_future(fut, key, record)
         except KeyboardInterrupt:  # the runs finished but not yet read are kept too
-            for fut, (c, r) in futures.items():
+            for fut, key in futures.items():
                 if fut.status == "finished":
-                    _record_future(fut, c, r, record, HARVEST_TIMEOUT_S)
+                    _record_future(fut, key, record, HARVEST_TIMEOUT_S)
             raise
 
 
@@ -416,8 +449,7 @@ def _run_on_dask(args: Sequence[tuple[Any, ...]], workers: int | None, scheduler
 HARVEST_TIMEOUT_S = 5.0
 
 
-def _record_future(fut: Any, c: int, r: int, record: Callable[[int, int, dict[str, Any] | None, str], None],
-                   timeout_s: float | None = None) -> None:
+def _record_future(fut: Any, key: tuple[int, ...], record: Recorder, timeout_s: float | None = None) -> None:
     """Record a finished task's run, or its error in one line (the worker's traceback stays on the
     worker); an interrupt (a worker stopped by Ctrl-C) ends the experiment instead."""
     try:
@@ -427,6 +459,6 @@ def _record_future(fut: Any, c: int, r: int, record: Callable[[int, int, dict[st
             raise KeyboardInterrupt from exc
         if timeout_s is not None:  # harvesting after a stop signal: what does not come is not kept
             return
-        record(c, r, None, f"{type(exc).__name__}: {exc}")
+        record(key, None, f"{type(exc).__name__}: {exc}")
         return
-    record(c, r, res, "")
+    record(key, res, "")
