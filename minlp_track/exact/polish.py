@@ -53,14 +53,23 @@ class PolishPlanner:
     Nelder–Mead), then :func:`~minlp_track.exact.solvers.casadi_native.polish` of its plan (at most
     ``rounds`` Ipopt solves of ``max_iterations`` iterations, ``time_limit_s`` in all). The plan
     returned is the evaluator's verdict on the better of the two; the heuristic's plan is kept
-    when it is infeasible (there is no piece around it to polish)."""
+    when it is infeasible (there is no piece around it to polish), and when the evaluator does not
+    find the polished plan feasible and at least as good (the polish's own contract; checked here
+    again, so that the planner is never worse than its first plan whatever the polish answers).
+
+    ``name`` is the planner's name (``"polish"``; ``"aimed-polish"`` around the aimed planner,
+    :mod:`minlp_track.methods.polish`), ``first_label`` the first planner's name in its messages."""
 
     heuristic: Any = None  # a Planner; default NelderMeadPlanner()
     time_limit_s: float = 10.0
     rounds: int = 3
     max_iterations: int = 200
+    name: str = "polish"
+    first_label: str = "heuristic"
 
     def __post_init__(self) -> None:
+        if not (isinstance(self.name, str) and self.name):
+            raise ValueError(f"name = {self.name!r}: must be a non-empty string")
         if not self.time_limit_s > 0:
             raise ValueError(f"time_limit_s = {self.time_limit_s!r}: must be > 0")
         for name in ("rounds", "max_iterations"):
@@ -68,22 +77,23 @@ class PolishPlanner:
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"{name} = {v!r}: must be an integer >= 1")
 
-    @property
-    def name(self) -> str:
-        return "polish"
-
     def plan(self, window: Window, rng: np.random.Generator) -> PlanResult:
         t0 = time.perf_counter()
         first = (self.heuristic or NelderMeadPlanner()).plan(window, rng)
         if not first.feasible:
             return PlanResult(self.name, first.solution, first.objective, first.violations, first.controls,
                               first.xy, first.evaluations, time.perf_counter() - t0,
-                              "heuristic plan kept: infeasible, nothing to polish")
+                              f"{self.first_label} plan kept: infeasible, nothing to polish")
         result = polish(window, first.controls, self.max_iterations, self.time_limit_s, self.rounds)
         out = result_from_evaluation(
             self.name, window, result.controls, first.evaluations, time.perf_counter() - t0,
             f"polish: {result.accepted} (Ipopt {result.ipopt_status}, {result.iterations} iterations); "
-            f"heuristic {first.objective:.9g} -> {result.objective:.9g}")
+            f"{self.first_label} {first.objective:.9g} -> {result.objective:.9g}")
+        if not (out.feasible and out.objective <= first.objective):  # the evaluator keeps the better plan
+            out = PlanResult(self.name, first.solution, first.objective, first.violations, first.controls,
+                             first.xy, first.evaluations, time.perf_counter() - t0,
+                             f"{self.first_label} plan kept: the evaluator finds the polished plan "
+                             f"{'worse' if out.feasible else 'infeasible'} ({out.objective:.9g})")
         out.extra.update({"heuristic_objective": first.objective,
                           "ipopt_iterations": float(result.iterations), "polish_wall_s": result.wall_s})
         return out

@@ -333,13 +333,14 @@ def distribution_version(name: str) -> str | None:
 
 #: The built-in methods, in the order reports list them, and the module that declares each (its
 #: ``SPECS``). The order is the gap report's: the heuristic first (the report measures it), the
-#: information bound, the polish (whose plan, when better, starts the exact methods), the branch
-#: and bound, the global solvers, the local solves.
+#: information bound, the polish (whose plan, when better, starts the exact methods), the aimed
+#: planner polished, the branch and bound, the global solvers, the local solves.
 BACKENDS: dict[str, str] = {
     "heuristic": "minlp_track.methods.heuristics",
     "aimed": "minlp_track.methods.heuristics",
     "information": "minlp_track.methods.bounds",
     "polish": "minlp_track.methods.polish",
+    "aimed-polish": "minlp_track.methods.polish",
     "bnb": "minlp_track.methods.bounds",
     # "hull": the hull bound (minlp_track.exact.hull_bound) registers here, in its own module of
     # this package, once it is part of the branch and bound's reports.

@@ -109,8 +109,8 @@ def test_the_choices_are_the_registry_s():
     from minlp_track.studies.export import OPTIONAL_CERTIFIERS
 
     flies = tuple(s.name for s in registry.specs(Capability.FLIES_LOOP))
-    assert PLANNER_NAMES == flies == ("heuristic", "aimed", "polish", "bnb", "scip")
-    assert set(TIMED_PLANNERS) == {"polish", "bnb", "scip"}
+    assert PLANNER_NAMES == flies == ("heuristic", "aimed", "polish", "aimed-polish", "bnb", "scip")
+    assert set(TIMED_PLANNERS) == {"polish", "aimed-polish", "bnb", "scip"}
     sub = next(a for a in build_parser()._actions if a.dest == "command")
     simulate = sub.choices["simulate"]
     planner = next(a for a in simulate._actions if a.dest == "planner")  # (outside planners too: no choices)

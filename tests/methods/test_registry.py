@@ -23,19 +23,20 @@ def test_every_built_in_method_is_declared_by_its_module_in_report_order():
         assert spec.label and spec.short and spec.summary
         assert spec.has(Capability.FLIES_LOOP) == (spec.planner is not None)
     gap_order = [n for n in registry.names() if n != "aimed"]
-    assert gap_order == ["heuristic", "information", "polish", "bnb", "scip", "maingo", "gurobi", "ipopt",
-                         "bonmin"]
+    assert gap_order == ["heuristic", "information", "polish", "aimed-polish", "bnb", "scip", "maingo",
+                         "gurobi", "ipopt", "bonmin"]
 
 
 def test_the_labels_are_the_drivers_row_names():
     from minlp_track.exact.branch_bound import BRANCH_AND_BOUND_NAME
-    from minlp_track.exact.polish import POLISH_NAME
+    from minlp_track.exact.polish import POLISH_NAME, POLISH_SOLVER
     from minlp_track.exact.results import HEURISTIC_NAME
     from minlp_track.exact.solvers.casadi_local import CASADI_LABELS
 
     assert registry.get("heuristic").label == HEURISTIC_NAME
     assert registry.get("bnb").label == BRANCH_AND_BOUND_NAME
     assert registry.get("polish").label == POLISH_NAME
+    assert registry.get("polish").solver == registry.get("aimed-polish").solver == POLISH_SOLVER
     assert {n: registry.get(n).label for n in CASADI_LABELS} == CASADI_LABELS
 
 
