@@ -338,7 +338,12 @@ class _OpenBoxes:
     """The open boxes, best first: their corners in a store grown by doubling, and a binary heap
     of ``(bound, row)`` in two arrays (:func:`minlp_track.kernels.box.heap_push`: Python's
     ``heapq`` algorithm, so the same order). ``pending`` is the least bound of boxes taken off
-    the heap whose children are not yet stored (so the certified bound never skips them)."""
+    the heap whose children are not yet stored (so the certified bound never skips them).
+
+    When the open list is full, :meth:`shed` keeps its best half and forgets the rest; ``floor``
+    is the least bound of the boxes forgotten while the incumbent did not prune them, so the
+    certified bound is the least of the heap's top, ``pending`` and ``floor``: the search goes on
+    raising it until it reaches the floor (:meth:`floor_reached`)."""
 
     def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64], capacity: int = 1024) -> None:
         self.lo = np.empty((capacity, lo.size))
@@ -349,20 +354,57 @@ class _OpenBoxes:
         self.n = 0  # rows stored
         self.size = 0  # boxes on the heap
         self.pending = math.inf
+        self.floor = math.inf  # the least bound of the boxes shed (:meth:`shed`)
+        self.shed_count = 0  # how many boxes were shed in all
 
     def __len__(self) -> int:
         return self.size
 
     def least(self) -> float:
-        return min(float(self.keys[0]) if self.size else math.inf, self.pending)
+        return min(float(self.keys[0]) if self.size else math.inf, self.pending, self.floor)
+
+    def floor_reached(self) -> bool:
+        """Whether the certified bound can no longer rise: boxes were shed and every open box's
+        bound is at least the least bound among them."""
+        return self.floor < math.inf and (not self.size or float(self.keys[0]) >= self.floor)
+
+    def shed(self, keep: int, cutoff: float) -> None:
+        """Keep the ``keep`` open boxes of least bound (and, among those, only the ones below
+        ``cutoff``: the incumbent prunes the others), forget the rest — their least bound becomes
+        the ``floor`` the certified bound cannot pass — and store the kept ones afresh (the rows of
+        branched boxes, never reused, are reclaimed). Sorted by (bound, row), the kept boxes are a
+        heap of the same order as before."""
+        keys, rows = self.keys[:self.size], self.rows[:self.size]
+        live = keys < cutoff
+        keys, rows = keys[live], rows[live]
+        order = np.lexsort((rows, keys))
+        if len(order) > keep:
+            self.floor = min(self.floor, float(keys[order[keep]]))
+            self.shed_count += len(order) - keep
+            order = order[:keep]
+        kept = rows[order]
+        capacity = max(2 * len(kept), 1024)
+        for name in ("lo", "hi", "score"):
+            old = getattr(self, name)
+            new = np.empty((capacity, old.shape[1]))
+            new[:len(kept)] = old[kept]
+            setattr(self, name, new)
+        new_keys = np.empty(capacity)
+        new_keys[:len(kept)] = keys[order]
+        self.keys = new_keys
+        self.rows = np.empty(capacity, dtype=np.int64)
+        self.rows[:len(kept)] = np.arange(len(kept))
+        self.n = self.size = len(kept)
 
     def reserve(self, more: int) -> None:
         """Room for ``more`` rows (and heap entries)."""
         if self.n + more > len(self.lo):
-            grow = max(len(self.lo), more)
-            self.lo = np.concatenate([self.lo, np.empty_like(self.lo[:grow])])
-            self.hi = np.concatenate([self.hi, np.empty_like(self.hi[:grow])])
-            self.score = np.concatenate([self.score, np.empty_like(self.score[:grow])])
+            grow = max(len(self.lo), more)  # (rows of their own: a slice [:grow] of fewer rows was
+            # fewer rows than the heap's arrays got, and the compiled push wrote past the store)
+            room = np.empty((grow, self.lo.shape[1]))
+            self.lo = np.concatenate([self.lo, room])
+            self.hi = np.concatenate([self.hi, room])
+            self.score = np.concatenate([self.score, room])
             self.keys = np.concatenate([self.keys, np.empty(grow)])
             self.rows = np.concatenate([self.rows, np.empty(grow, dtype=np.int64)])
 
@@ -381,21 +423,32 @@ class _OpenBoxes:
         return take, take_lb
 
 
-def _stop_reason(n_open: int, incumbent: float, bound: float, wall: float, nodes: int,
+def _shed_if_full(boxes: _OpenBoxes, max_open: int, incumbent: float, root: float, bound: float) -> float:
+    """Shed a full open list (its better half kept: :meth:`_OpenBoxes.shed`); the certified bound
+    after it (``bound`` if nothing was shed)."""
+    if len(boxes) < max_open:
+        return bound
+    boxes.shed(max(max_open // 2, 1), incumbent)
+    return min(max(boxes.least(), root), incumbent)
+
+
+def _stop_reason(boxes: _OpenBoxes, incumbent: float, bound: float, wall: float, nodes: int,
                  limits: tuple[float, float, int | None, int]) -> TerminationCondition | None:
-    """Why the search stops now (None: go on); ``limits`` = (time, gap, nodes, open boxes)."""
-    time_limit_s, gap_tol, max_nodes, max_open = limits
-    if not n_open:
-        return TerminationCondition.OPTIMAL if math.isfinite(incumbent) else TerminationCondition.INFEASIBLE
+    """Why the search stops now (None: go on); ``limits`` = (time, gap, nodes, open boxes). A
+    full open list is shed (:meth:`_OpenBoxes.shed`), not a stop; the memory limit is reached
+    when the bound cannot rise above the shed boxes' floor any more."""
+    time_limit_s, gap_tol, max_nodes, _ = limits
     gap = relative_gap(incumbent, bound) if math.isfinite(incumbent) else None
+    if not len(boxes) and boxes.floor >= incumbent:  # nothing open, nothing shed that could beat it
+        return TerminationCondition.OPTIMAL if math.isfinite(incumbent) else TerminationCondition.INFEASIBLE
     if gap is not None and gap <= gap_tol:
         return TerminationCondition.GAP_LIMIT
+    if boxes.floor_reached():
+        return TerminationCondition.MEMORY_LIMIT
     if wall >= time_limit_s:
         return TerminationCondition.TIME_LIMIT
     if max_nodes is not None and nodes >= max_nodes:
         return TerminationCondition.NODE_LIMIT
-    if n_open >= max_open:
-        return TerminationCondition.MEMORY_LIMIT
     return None
 
 
@@ -438,12 +491,15 @@ def branch_and_bound(
         bound, so that the one-time compilation of the box bound's kernels on a fresh machine —
         tens of seconds, announced on stderr — does not eat into it; the result's ``wall_s``
         includes everything), after ``max_nodes`` branched boxes (node limit: a bound that does not
-        depend on the machine's speed), with ``max_open`` boxes open (memory limit; the store
-        keeps 3 D + 2 numbers, 24 D + 16 bytes, for every box ever stored, D the number of
-        controls, and a branched box's row is not reused, so about two stored boxes per open one;
-        with the store's doubling and the copy it makes as it grows, measured 540 bytes an open box
-        at rest and 690 at the peak for D = 10, one UAV at H = 5: about 2.8 GB at the default), or
-        on Ctrl-C (interrupted); whatever it had is returned.
+        depend on the machine's speed), or on Ctrl-C (interrupted); whatever it had is returned.
+        ``max_open`` bounds the open list: when it holds that many boxes, the better half is kept
+        and the rest forgotten, the least bound among them a floor under which the certified bound
+        stays (:meth:`_OpenBoxes.shed`); the search goes on and stops at the memory limit only
+        when its bound has reached that floor. The store keeps 3 D + 2 numbers, 24 D + 16 bytes,
+        for every box stored since the last shedding (D the number of controls; a branched box's
+        row is reused only at a shedding), about two stored boxes per open one; with the store's
+        doubling and the copy it makes as it grows, measured 540 bytes an open box at rest and 690
+        at the peak for D = 10, one UAV at H = 5: about 2.8 GB at the default.
     warm_start:
         A plan ``(U, H, 2)`` to start from (kept as incumbent if the evaluator accepts it).
     batch:
@@ -515,7 +571,8 @@ def branch_and_bound(
                 trace.append((wall, incumbent.f, bound, len(boxes)))
                 if progress is not None:
                     progress(wall, incumbent.f, bound, len(boxes))
-            stop = _stop_reason(len(boxes), incumbent.f, bound, wall, nodes, limits)
+            bound = _shed_if_full(boxes, max_open, incumbent.f, root, bound)
+            stop = _stop_reason(boxes, incumbent.f, bound, wall, nodes, limits)
             if stop is not None:
                 termination = stop
                 break
@@ -537,7 +594,7 @@ def branch_and_bound(
     wall = time.perf_counter() - t0
     bound = min(max(boxes.least(), root), incumbent.f)
     trace.append((wall, incumbent.f, bound, len(boxes)))
-    result = _result(window, termination, incumbent, bound, time.perf_counter() - t_start, nodes, len(boxes),
+    result = _result(window, termination, incumbent, bound, time.perf_counter() - t_start, nodes, boxes,
                      gap_tol)
     return result, BranchBoundTrace(tuple(trace))
 
@@ -589,7 +646,7 @@ def _interrupted_in_set_up(wall: float) -> MethodResult:
 
 
 def _result(window: Window, termination: TerminationCondition, incumbent: _Incumbent, bound: float,
-            wall: float, nodes: int, n_open: int, gap_tol: float) -> MethodResult:
+            wall: float, nodes: int, boxes: _OpenBoxes, gap_tol: float) -> MethodResult:
     """The run's row: its certified bound (``+inf`` where every box is proved to hold no feasible
     plan) and its incumbent re-checked by the evaluator."""
 
@@ -607,8 +664,11 @@ def _result(window: Window, termination: TerminationCondition, incumbent: _Incum
     # infeasible cannot happen (only feasible points are kept), but it would say so if it did
     solution = check.solution(termination is TerminationCondition.OPTIMAL)
     gap = relative_gap(check.objective, bound)
-    message = (f"{nodes} boxes branched, {n_open} open; certified gap "
+    message = (f"{nodes} boxes branched, {len(boxes)} open; certified gap "
                f"{100 * (gap or 0.0):.3g} % (tolerance {100 * gap_tol:g} %)")
+    if boxes.shed_count:
+        message += (f"; {boxes.shed_count} boxes shed when the open list was full (their least bound "
+                    f"{boxes.floor:.6g} caps the certified bound)")
     if not check.feasible:
         message += f"; violates {check.broken}"
     return row(solution, check.objective, bound, message, incumbent.x)
