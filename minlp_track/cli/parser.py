@@ -11,11 +11,11 @@ from collections.abc import Sequence
 
 from ..core.errors import ScenarioError, WindowFileError
 from ..core.version import __version__
-from . import census, experiment, export, gap, methods, plot, scenario, simulate, window
+from . import census, compare, experiment, export, gap, methods, plot, scenario, simulate, window
 from .console import CliError
 
 #: The commands in the order ``--help`` lists them.
-COMMANDS = (scenario, simulate, window, gap, export, methods, experiment, census, plot)
+COMMANDS = (scenario, simulate, window, gap, export, methods, experiment, census, compare, plot)
 
 
 def build_parser() -> argparse.ArgumentParser:
