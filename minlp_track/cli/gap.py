@@ -63,8 +63,28 @@ def add_parser(sub: Commands) -> None:
                         "polish)")
     p.add_argument("--scip-settings", metavar="FILE.set",
                    help="SCIP parameters (default: the packaged minlp_track/data/scip.set)")
+    p.add_argument("--planner", metavar="NAMES", type=_planner_names, action="extend",
+                   help="also run these planners on the window, comma separated or repeated: any the "
+                        "closed loop flies (the registry's, module:attribute, an entry point; docs: "
+                        "Planners), each with a generator of --seed, its plan re-evaluated and its gap "
+                        "to the best certified bound reported")
     p.add_argument("--json", metavar="FILE", help="the table as JSON")
     p.set_defaults(func=run)
+
+
+def _planner_names(text: str) -> list[str]:
+    """``aimed,mymod:Planner`` → planners' names (argparse type of ``--planner``), each checked by
+    its syntax (:func:`~minlp_track.loop.planners.is_planner_name`); made before any work by
+    :func:`_made_planners`."""
+    from ..loop.planners import is_planner_name, planner_rule
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    if not names:
+        raise argparse.ArgumentTypeError(f"--planner {text!r}: name a planner: {planner_rule()}")
+    bad = [n for n in names if not is_planner_name(n)]
+    if bad:
+        raise argparse.ArgumentTypeError(f"--planner {text!r}: {bad[0]!r} is no planner: it {planner_rule()}")
+    return names
 
 
 @writes_outputs
@@ -73,6 +93,7 @@ def run(args: argparse.Namespace) -> int:
                     "--scip-settings": args.scip_settings}, {"--json": args.json})
     methods = _methods(args)
     _check_options(args, methods)
+    _made_planners(args)
     json_out = output_path(args.json, "--json") if args.json is not None else None
     settings = _scip_settings(args, methods)
     say = Progress()
@@ -109,6 +130,23 @@ def _check_options(args: argparse.Namespace, methods: tuple[str, ...]) -> None:
     resolved_methods(methods)
 
 
+def _made_planners(args: argparse.Namespace) -> None:
+    """Before any work: every planner of ``--planner`` is made (an outside one imported and checked
+    against the protocol, a registry one available here), else one line naming ``--planner``, the
+    value and why."""
+    from ..core.errors import SolverMissingError
+    from ..loop.plugins import PlannerLoadError
+    from ..studies.gap import gap_planners
+
+    for name in dict.fromkeys(args.planner or ()):
+        try:
+            gap_planners([name], args.time_limit)
+        except PlannerLoadError as exc:
+            raise CliError(f"--planner {name!r}: {exc.reason}") from None
+        except SolverMissingError as exc:
+            raise CliError(f"--planner {name!r}: {exc}") from None
+
+
 def _scip_settings(args: argparse.Namespace, methods: tuple[str, ...]) -> dict[str, Any]:
     """``--scip-settings`` (or the packaged file), read once and checked if SCIP runs."""
     from ..exact.solvers.options import check_scip_settings, read_scip_settings
@@ -133,7 +171,7 @@ def _run_gap(args: argparse.Namespace, win: Window, methods: tuple[str, ...], se
     try:
         return run_gap(win, methods, time_limit_s=args.time_limit, seed=args.seed,
                        settings={"scip": settings} if "scip" in methods else None, node_limit=args.node_limit,
-                       gap_tol=gap_tol,
+                       gap_tol=gap_tol, planners=args.planner or (),
                        progress=lambda what: say(what if what.startswith(" ") else f"running {what} ..."))
     except (SolverMissingError, ValueError) as exc:
         raise CliError(str(exc)) from None
@@ -152,7 +190,10 @@ def _report(report: GapReport, json_out: Path | None, say: Callable[[str], None]
         raise CliError(json_error)
     if json_out is not None:
         print(f"wrote {json_out}")
-    if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods):
+    from ..studies.gap import PlannerStatus
+
+    if any(m.termination is TerminationCondition.INTERRUPTED for m in report.methods) or \
+            any(p.status is PlannerStatus.INTERRUPTED for p in report.planners):
         say("minlp-track: interrupted (the table holds what was done)")
         return 130
     return 0
