@@ -16,6 +16,7 @@ from .options import (
     Commands,
     add_dask,
     add_gap_tol,
+    add_integration,
     add_node_limit,
     add_planner,
     add_planner_budget,
@@ -27,6 +28,7 @@ from .options import (
     add_uav_counts,
     check_uav_count,
     exact_time_limit,
+    integration_choice,
     made_planners,
     plan_time_limit,
 )
@@ -51,6 +53,7 @@ def add_parser(sub: Commands) -> None:
     p.add_argument("--horizon", type=values.horizons, help="horizon H, or several: 3,5 (default: scenario)")
     add_seed(p, "root seed: the experiment's runs (default 0)")
     add_scenario(p)
+    add_integration(p, "(default: discrete); the loop and the certified windows use it")
     budget = p.add_mutually_exclusive_group()
     add_node_limit(budget, f"boxes per window for the branch and bound (default {CENSUS_NODE_LIMIT:,}; "
                            "reproducible on every machine)")
@@ -107,13 +110,14 @@ def _spec(args: argparse.Namespace, sc: Scenario) -> CensusSpec:
     if args.compare and args.planner in args.compare:
         raise CliError(f"--compare {','.join(args.compare)}: names the flown --planner {args.planner}")
     limit = exact_time_limit(args, compare=args.compare or ())
+    rule, n = integration_choice(args)
     made_planners(args, args.compare or ())
     node_limit = CENSUS_NODE_LIMIT if args.time_limit is None and args.node_limit is None else args.node_limit
     try:
         return CensusSpec(args.uavs, args.runs, steps, args.every, args.horizon or (sc.time.horizon_steps,),
                           args.seed, node_limit, args.time_limit, args.gap_tol, args.planner,
                           tuple(args.compare or ()), args.starts, args.evaluations, args.save_above, limit,
-                          plan_time_limit(args, args.compare or ()))
+                          plan_time_limit(args, args.compare or ()), rule, n if rule == "kalman-bucy" else 4)
     except ValueError as exc:
         raise CliError(str(exc)) from None
 

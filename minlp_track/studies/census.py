@@ -22,6 +22,16 @@ UAV's window is taken as the loop built it, together with the flown planner's an
 Every number comes from the window's evaluator; a bound above a plan the evaluator accepts would
 be no bound, and such a window is recorded as failed, never as a gap.
 
+The covariance rule (``spec.integration``, ``census --integration``): the loop builds its windows
+under it (:class:`~minlp_track.loop.simulation.LoopOptions`), so every window carries it, and every
+plan, bound and gap is of that rule. Under the Kalman–Bucy rule (``kalman-bucy``, ``N`` =
+``integration_subintervals``) the branch and bound certifies as under the discrete one: the
+Riccati flow is monotone in its start and antitone in the information rate, so the box's
+dominating information taken at every measurement time of the window's sampling window (H·N
+steps of dt/N) bounds every plan's covariances (:mod:`minlp_track.exact.box_context`; without the
+tangent bound, which is of the discrete rule). It is the census's only certifier, so no census
+stores a bound its rule does not give.
+
 The file
 --------
 A NetCDF file (xarray, NetCDF 3) with dimensions ``horizon × uavs × run × step × owner`` for the
@@ -86,7 +96,10 @@ class CensusSpec:
     planner, or an outside one, ``module:attribute`` or an entry point's name; with ``starts``
     and ``evaluations``, and ``exact_time_limit_s`` per plan for an exact one). ``save_above``:
     windows whose certified gap exceeds it are saved as JSON. ``plan_time_limit_s``: the outside
-    planners' time limit per plan (None: none; :mod:`minlp_track.loop.plugins`).
+    planners' time limit per plan (None: none; :mod:`minlp_track.loop.plugins`). ``integration``
+    and ``integration_subintervals``: the windows' covariance rule (module docstring; the
+    sub-intervals are read only by ``kalman-bucy``); in the file's spec only when not the discrete
+    rule (the census files of before keep their spec, and resume).
     """
 
     uav_counts: tuple[int, ...]
@@ -105,8 +118,12 @@ class CensusSpec:
     save_above: float = 0.05
     exact_time_limit_s: float = 10.0
     plan_time_limit_s: float | None = None
+    integration: str = "discrete"
+    integration_subintervals: int = 4
 
     def __post_init__(self) -> None:
+        from ..problem.window import INTEGRATION_RULES, SUBINTERVALS_MAX
+
         checks = [
             (bool(self.uav_counts) and min(self.uav_counts) >= 1, "uav_counts", self.uav_counts,
              "need numbers of UAVs >= 1"),
@@ -131,6 +148,14 @@ class CensusSpec:
              "must be a finite number >= 0"),
             (math.isfinite(self.exact_time_limit_s) and self.exact_time_limit_s > 0, "exact_time_limit_s",
              self.exact_time_limit_s, "must be a finite number of seconds > 0"),
+            (self.integration in INTEGRATION_RULES, "integration", self.integration,
+             f"must be one of {', '.join(INTEGRATION_RULES)}"),
+            (type(self.integration_subintervals) is int
+             and 1 <= self.integration_subintervals <= SUBINTERVALS_MAX, "integration_subintervals",
+             self.integration_subintervals, f"must be an integer in 1..{SUBINTERVALS_MAX}"),
+            (self.integration == "kalman-bucy" or self.integration_subintervals == 4,
+             "integration_subintervals", self.integration_subintervals,
+             "read only by the kalman-bucy rule (the rule here is discrete)"),
         ]
         for ok, name, value, rule in checks:
             if not ok:
@@ -148,7 +173,23 @@ class CensusSpec:
         return tuple(range(0, self.steps, self.every))
 
     def to_json(self) -> str:
-        return spec_json(self)
+        """The spec as its file stores it (:func:`~minlp_track.studies.experiment.spec_json`),
+        without the covariance rule when it is the discrete one (the files of before it existed
+        keep their spec, and resume)."""
+        text = spec_json(self)
+        if self.integration != "discrete":
+            return text
+        data = json.loads(text)
+        for key in ("integration", "integration_subintervals"):
+            data.pop(key, None)
+        return json.dumps(data, sort_keys=True)
+
+    def loop_options(self, horizon: int) -> Any:
+        """The closed loop's options for windows of ``horizon`` steps under the spec's rule."""
+        from ..loop.simulation import LoopOptions
+
+        return LoopOptions(horizon_steps=horizon, integration=self.integration,
+                           integration_subintervals=self.integration_subintervals)
 
 
 def census_spec_from_json(text: str) -> CensusSpec:
@@ -174,7 +215,7 @@ def _planner(spec: CensusSpec, name: str) -> Any:
 def census_run(scenario_toml: str, spec_json: str, horizon: int, n_uavs: int, seed: int
                ) -> list[dict[str, Any]]:
     """Fly one run; per sampled step and UAV, its window (as a dict) and the flown planner's answer."""
-    from ..loop.simulation import LoopOptions, simulate
+    from ..loop.simulation import simulate
 
     spec = census_spec_from_json(spec_json)
     scenario = scenario_from_dict(tomllib.loads(scenario_toml), "<census scenario>")
@@ -195,7 +236,7 @@ def census_run(scenario_toml: str, spec_json: str, horizon: int, n_uavs: int, se
                 out.append({"step": k, "owner": i, "window": window.to_dict(), "plan": _plan_record(res)})
             return res
 
-    simulate(scenario, n_uavs, max(sampled) + 1, seed, _Recording(), LoopOptions(horizon_steps=horizon),
+    simulate(scenario, n_uavs, max(sampled) + 1, seed, _Recording(), spec.loop_options(horizon),
              random_starts=True, on_window=lambda k, i, w: at.append((k, i)))
     return out
 
@@ -780,6 +821,11 @@ def census_table(ds: Any) -> str:
     failed = int((ds["error"].values.astype(str) != "").sum())
     done = int(ds["done"].values.sum())
     lines.append("")
+    spec = census_spec_from_json(ds.attrs["census_spec"])
+    if spec.integration != "discrete":  # (the discrete rule's table is as it was)
+        n = spec.integration_subintervals
+        lines.append(f"Every window under the Kalman-Bucy rule ({n} sub-interval{'' if n == 1 else 's'} per "
+                     "step): its plans, bounds and gaps are of that rule.")
     lines.append(f"{done} windows certified, {failed} failed. Gaps are certified: upper bounds on the "
                  "distance to the optimum; 'proved worse' counts plans another method beat (lower bounds)")
     return "\n".join(lines)
