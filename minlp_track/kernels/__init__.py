@@ -6,17 +6,13 @@ The kernels are the implementation; the modules that define the maths (:mod:`min
 :mod:`~minlp_track.exact.branch_bound`) call them through their public numpy-array functions, and
 no numpy path of the same computation is kept beside them.
 
-Compilation happens at a kernel's first call and is cached on disk (``cache=True``: beside the
-package, or in numba's per-user cache where that is not writable; ``NUMBA_CACHE_DIR`` moves it),
-so only the first process on a machine pays it. A compilation that takes more than a second is
-announced once on stderr, so that a command never seems to hang. ``NUMBA_DISABLE_JIT=1`` runs the
-kernels as plain Python (slow; for debugging).
-
-For developers: numba's cache checks only the source file of the kernel it compiled, not the files
-of the helpers compiled into it (``window`` and ``box`` build on ``kalman``, ``geometry`` and
-``dynamics``). After editing a kernel module, delete the cache
-(``find minlp_track -name '*.nbi' -delete``) or set ``NUMBA_CACHE_DIR`` to a new directory, or a
-stale compiled helper may stay in use. A fresh install has no cache and is not affected.
+Compilation happens at a kernel's first call and is cached on disk, in a folder named by a digest
+of the kernels' sources (:mod:`minlp_track.kernels._jit`: under ``$NUMBA_CACHE_DIR/minlp-track/``,
+or ``~/.cache/minlp-track/`` without it), so only the first process on a machine pays it, and an
+edit of any kernel module — or of a helper compiled into another kernel, which numba's own check
+misses — starts a fresh cache instead of leaving stale machine code in use. A compilation that
+takes more than a second is announced once on stderr, so that a command never seems to hang.
+``NUMBA_DISABLE_JIT=1`` runs the kernels as plain Python (slow; for debugging).
 """
 
 from __future__ import annotations
