@@ -36,7 +36,10 @@ the shape of :math:`d_r`'s distribution, which here is far from normal: the pape
 end jumps by :math:`\texttt{large\_det}/J` when one track is lost, so :math:`d_r` takes a few
 discrete values. Its coverage is close to 95 % from about 20 pairs on and somewhat below it for
 few pairs (the percentile interval is too narrow by about a factor :math:`\sqrt{(n-1)/n}`).
-Identical planners give :math:`d_r = 0` for every run and an interval of zero width.
+Identical planners give :math:`d_r = 0` for every run and an interval of zero width. An end of
+the interval within :data:`ZERO_RTOL` times the largest :math:`|d_r|` of zero is zero: it is zero
+up to rounding (a resample whose differences sum to zero), and an interval ending there does not
+exclude zero.
 
 Beside it, the counts of runs better (:math:`d_r < 0`), worse (:math:`d_r > 0`) and tied: a
 distribution-free sanity check of the interval's direction (no Wilcoxon test is made of it).
@@ -62,6 +65,8 @@ METRIC_LABELS = {
     "mean_log10_metric": "mean log10 metric over the run",
     "plan_time_s": "time per plan (s)",
 }
+#: An end of the interval within this fraction of the largest difference of 0 is 0 (rounding).
+ZERO_RTOL = 1e-12
 #: Most resampled means kept in memory at once (the resampling runs in chunks of this many).
 CHUNK_VALUES = 4_000_000
 
@@ -137,9 +142,17 @@ def paired_difference(metric: str, first: NDArray[np.float64], other: NDArray[np
         raise ValueError(f"first and other: need two 1-d arrays of one shape, got {a.shape} and {b.shape}")
     both = np.isfinite(a) & np.isfinite(b)
     d = b[both] - a[both]
-    low, high = bootstrap_mean_interval(d, rng, resamples, level)
+    low, high = (_snap(v, d) for v in bootstrap_mean_interval(d, rng, resamples, level))
     return PairedDifference(metric, int(both.sum()), _mean(a[both]), _mean(b[both]), _mean(d), low, high,
                             int((d < 0).sum()), int((d > 0).sum()), int((d == 0).sum()))
+
+
+def _snap(v: float, d: NDArray[np.float64]) -> float:
+    """An end of the interval, 0 where it is 0 up to rounding: a mean of resampled differences
+    that sum to zero is ±1e-17 (lost tracks move in steps of 1/J), and whether the interval
+    excludes zero must not turn on its sign."""
+    scale = float(np.abs(d).max()) if len(d) else 0.0
+    return 0.0 if abs(v) <= ZERO_RTOL * scale else v
 
 
 def _mean(v: NDArray[np.float64]) -> float:

@@ -118,3 +118,16 @@ def test_run_summaries_follow_their_definitions():
     nothing = run_summaries(np.full((2, 3), nan), np.full((2, 1), nan), large)
     assert math.isnan(nothing["final_metric_m4"]) and nothing["lost_fraction"] == 1.0
     assert math.isnan(nothing["mean_log10_metric"]) and math.isnan(nothing["plan_time_s"])
+
+
+def test_an_interval_ending_at_zero_up_to_rounding_does_not_exclude_zero():
+    # lost-track fractions move in steps of 1/6: resampled means that sum to zero come out as
+    # +-1e-17 (here +2.8e-18 and -8.3e-18 before the snap: two measured 20-run differences), and
+    # whether the interval excludes zero must not be decided by the sign of a rounding error
+    for sixths in ([-3, -1, 1, 1, 0, -2, -1, -1, -1, -3, 0, 1, 0, -3, 0, 0, 2, -3, 1, -1],
+                   [-1, -1, 0, 0, -1, 1, -1, 0, 0, -3, 0, 0, -2, -3, 0, 0, 1, 2, -2, -1]):
+        other = np.array(sixths) / 6
+        raw = bootstrap_mean_interval(other, np.random.default_rng(0))
+        assert raw[1] != 0.0 and abs(raw[1]) < 1e-16  # the rounding error the snap removes
+        res = paired_difference("lost_fraction", np.zeros(20), other, np.random.default_rng(0))
+        assert res.high == 0.0 and res.low < 0 and not res.excludes_zero
