@@ -52,7 +52,7 @@ def planners_option(text: str) -> tuple[str, ...]:
 
 def add_parser(sub: Commands) -> None:
     p = sub.add_parser("compare", help="the closed loop flown by several planners on the same runs: "
-                                       "paired differences with 95 % intervals")
+                                       "paired differences with bootstrap intervals")
     p.add_argument("--planners", type=planners_option, required=True, metavar="P1,P2,...",
                    help="planners to compare, the first the reference (e.g. heuristic,aimed,polish; "
                         "outside planners as module:attribute)")
