@@ -368,15 +368,22 @@ class _OpenBoxes:
         bound is at least the least bound among them."""
         return self.floor < math.inf and (not self.size or float(self.keys[0]) >= self.floor)
 
-    def shed(self, keep: int, cutoff: float) -> None:
-        """Keep the ``keep`` open boxes of least bound (and, among those, only the ones below
-        ``cutoff``: the incumbent prunes the others), forget the rest — their least bound becomes
-        the ``floor`` the certified bound cannot pass — and store the kept ones afresh (the rows of
-        branched boxes, never reused, are reclaimed). Sorted by (bound, row), the kept boxes are a
-        heap of the same order as before."""
+    def shed(self, keep: int, cutoff: float, target: float = math.inf) -> None:
+        """Forget the open boxes whose bound is at least ``target`` (the bound at which the search
+        stops at its gap tolerance: they would never be branched), then all but the ``keep`` of
+        least bound, and those not below ``cutoff`` (the incumbent prunes them). The least bound
+        of the boxes forgotten below ``cutoff`` becomes the ``floor`` the certified bound cannot
+        pass (never below ``target`` where only the first rule forgot boxes). The kept ones are
+        stored afresh (the rows of branched boxes, never reused, are reclaimed); sorted by (bound,
+        row), they are a heap of the same order as before."""
         keys, rows = self.keys[:self.size], self.rows[:self.size]
         live = keys < cutoff
         keys, rows = keys[live], rows[live]
+        useless = keys >= target
+        if useless.any():
+            self.floor = min(self.floor, float(keys[useless].min()))
+            self.shed_count += int(useless.sum())
+            keys, rows = keys[~useless], rows[~useless]
         order = np.lexsort((rows, keys))
         if len(order) > keep:
             self.floor = min(self.floor, float(keys[order[keep]]))
@@ -423,12 +430,15 @@ class _OpenBoxes:
         return take, take_lb
 
 
-def _shed_if_full(boxes: _OpenBoxes, max_open: int, incumbent: float, root: float, bound: float) -> float:
-    """Shed a full open list (its better half kept: :meth:`_OpenBoxes.shed`); the certified bound
-    after it (``bound`` if nothing was shed)."""
+def _shed_if_full(boxes: _OpenBoxes, max_open: int, incumbent: float, root: float, bound: float,
+                  gap_tol: float) -> float:
+    """Shed a full open list (:meth:`_OpenBoxes.shed`: the boxes the search would never branch
+    before its gap tolerance stops it, then all but the better half); the certified bound after
+    it (``bound`` if nothing was shed)."""
     if len(boxes) < max_open:
         return bound
-    boxes.shed(max(max_open // 2, 1), incumbent)
+    target = incumbent - gap_tol * abs(incumbent) if math.isfinite(incumbent) else math.inf
+    boxes.shed(max(max_open // 2, 1), incumbent, target)
     return min(max(boxes.least(), root), incumbent)
 
 
@@ -571,7 +581,7 @@ def branch_and_bound(
                 trace.append((wall, incumbent.f, bound, len(boxes)))
                 if progress is not None:
                     progress(wall, incumbent.f, bound, len(boxes))
-            bound = _shed_if_full(boxes, max_open, incumbent.f, root, bound)
+            bound = _shed_if_full(boxes, max_open, incumbent.f, root, bound, gap_tol)
             stop = _stop_reason(boxes, incumbent.f, bound, wall, nodes, limits)
             if stop is not None:
                 termination = stop

@@ -49,6 +49,16 @@ def test_shed_keeps_the_best_boxes_and_the_floor_of_the_others(seed):
     assert boxes.least() == boxes.floor  # heap empty: the floor is what is left to certify
 
 
+def test_shed_forgets_first_the_boxes_the_gap_tolerance_never_branches():
+    boxes, _, keys = _filled(np.random.default_rng(4), 200)
+    target = float(np.quantile(keys, 0.8))
+    boxes.shed(190, math.inf, target)
+    beyond = keys >= target
+    assert boxes.size == int((~beyond).sum()) < 190
+    assert boxes.floor == float(keys[beyond].min()) >= target  # a gap limit can still be reached
+    assert boxes.keys[:boxes.size].max() < target
+
+
 def test_shed_below_the_limit_forgets_only_pruned_boxes():
     boxes, _, keys = _filled(np.random.default_rng(9), 50)
     boxes.shed(1000, float(np.median(keys)))
@@ -85,9 +95,9 @@ def test_a_shed_search_goes_on_and_its_bound_stays_certified(scenario, monkeypat
     bounds_at_shed: list[float] = []
     real = _OpenBoxes.shed
 
-    def shed(self: _OpenBoxes, keep: int, cutoff: float) -> None:
+    def shed(self: _OpenBoxes, keep: int, cutoff: float, target: float = math.inf) -> None:
         bounds_at_shed.append(self.least())
-        real(self, keep, cutoff)
+        real(self, keep, cutoff, target)
 
     monkeypatch.setattr(_OpenBoxes, "shed", shed)
     small, small_trace = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_open=300, max_nodes=6000)
@@ -98,3 +108,14 @@ def test_a_shed_search_goes_on_and_its_bound_stays_certified(scenario, monkeypat
     assert small.bound <= small.objective
     assert small.termination in (TerminationCondition.MEMORY_LIMIT, TerminationCondition.NODE_LIMIT)
     assert small_trace.rows[-1][2] == pytest.approx(small.bound)
+
+
+def test_a_shed_search_still_stops_at_its_gap_tolerance(scenario):
+    """Shedding never keeps a search from its gap tolerance: the boxes it forgets first are those
+    whose bound already meets it."""
+    w = synthetic_window(scenario, 1, 5, LoopOptions(horizon_steps=3))
+    free, _ = branch_and_bound(w, SAFETY_CAP_S, 3e-4, max_nodes=40_000)
+    tight, _ = branch_and_bound(w, SAFETY_CAP_S, 3e-4, max_open=300, max_nodes=40_000)
+    assert free.termination == tight.termination == TerminationCondition.GAP_LIMIT
+    assert "shed" in tight.message
+    assert tight.bound <= free.objective * (1 + 1e-12)
