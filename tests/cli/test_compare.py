@@ -170,3 +170,17 @@ def test_the_spec_checks_its_planners():
         CompareSpec(("heuristic", "aimed"), (1,), 1, 1, 0, plan_time_limit_s=1.0)
     spec = CompareSpec(("heuristic", "aimed"), (1, 2), 3, 4, 5, integration="kalman-bucy")
     assert compare_spec_from_json(spec.to_json()) == spec
+
+
+@pytest.mark.slow
+def test_a_local_dask_cluster_gives_the_serial_numbers(scenario, tmp_path):
+    pytest.importorskip("dask.distributed")
+    from minlp_track.studies.compare import run_compare
+    from minlp_track.world.scenario import default_scenario_text
+
+    spec = CompareSpec(("heuristic", "aimed"), (1,), 2, 2, 9, starts=2, evaluations=60)
+    serial = run_compare(scenario, default_scenario_text(), spec, tmp_path / "a.nc")
+    dask = run_compare(scenario, default_scenario_text(), spec, tmp_path / "b.nc", workers=1)
+    np.testing.assert_array_equal(serial["min_det"].values, dask["min_det"].values)
+    np.testing.assert_array_equal(serial["uav_xy_m"].values, dask["uav_xy_m"].values)
+    assert dask["done"].values.all()
