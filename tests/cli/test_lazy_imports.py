@@ -15,7 +15,17 @@ import pytest
 
 #: What no command may load unless it runs a method or a sweep that needs it.
 HEAVY = frozenset({"pyomo", "casadi", "dask", "distributed", "pyscipopt", "maingopy", "gurobipy"})
-COMMANDS = ("scenario", "simulate", "window", "gap", "export", "experiment", "census", "plot")
+def _commands() -> tuple[str, ...]:
+    """Every command the parser declares (a new one is covered without editing this file)."""
+    import argparse
+
+    from minlp_track.cli.parser import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return tuple(sub.choices)
+
+
+COMMANDS = _commands()
 
 
 def _loaded(argv: list[str], cwd: Path, prelude: str = "") -> tuple[int, set[str]]:
