@@ -430,15 +430,23 @@ class _OpenBoxes:
         return take, take_lb
 
 
+#: The share of a full open list that shedding keeps. The certified bound cannot pass the least
+#: bound of a shed box, so the more is kept the higher that floor: on the main job's window with
+#: 300,000 boxes open at most, the search reached its floor after 481,727 boxes keeping half,
+#: 686,655 keeping 80 % and 803,775 keeping 95 %, where its bound (0.0978773) was that of the
+#: search without a limit at the same node (0.0978774); each shedding sorts the open list once.
+SHED_KEEP = 0.9
+
+
 def _shed_if_full(boxes: _OpenBoxes, max_open: int, incumbent: float, root: float, bound: float,
                   gap_tol: float) -> float:
     """Shed a full open list (:meth:`_OpenBoxes.shed`: the boxes the search would never branch
-    before its gap tolerance stops it, then all but the better half); the certified bound after
-    it (``bound`` if nothing was shed)."""
+    before its gap tolerance stops it, then all but the :data:`SHED_KEEP` share of least bound);
+    the certified bound after it (``bound`` if nothing was shed)."""
     if len(boxes) < max_open:
         return bound
     target = incumbent - gap_tol * abs(incumbent) if math.isfinite(incumbent) else math.inf
-    boxes.shed(max(max_open // 2, 1), incumbent, target)
+    boxes.shed(max(min(int(max_open * SHED_KEEP), max_open - 1), 1), incumbent, target)
     return min(max(boxes.least(), root), incumbent)
 
 
@@ -502,9 +510,10 @@ def branch_and_bound(
         tens of seconds, announced on stderr — does not eat into it; the result's ``wall_s``
         includes everything), after ``max_nodes`` branched boxes (node limit: a bound that does not
         depend on the machine's speed), or on Ctrl-C (interrupted); whatever it had is returned.
-        ``max_open`` bounds the open list: when it holds that many boxes, the better half is kept
-        and the rest forgotten, the least bound among them a floor under which the certified bound
-        stays (:meth:`_OpenBoxes.shed`); the search goes on and stops at the memory limit only
+        ``max_open`` bounds the open list: when it holds that many boxes, those whose bound meets
+        the gap tolerance are forgotten, then all but the :data:`SHED_KEEP` share of least bound,
+        the least bound among them a floor under which the certified bound stays
+        (:meth:`_OpenBoxes.shed`); the search goes on and stops at the memory limit only
         when its bound has reached that floor. The store keeps 3 D + 2 numbers, 24 D + 16 bytes,
         for every box stored since the last shedding (D the number of controls; a branched box's
         row is reused only at a shedding), about two stored boxes per open one; with the store's

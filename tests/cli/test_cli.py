@@ -101,7 +101,8 @@ def test_the_aimed_planner_flies_simulate_and_experiment(tmp_path: Path, capsys)
     assert main(["experiment", "--uavs", "1", "--runs", "1", "--steps", "2", "--planner", "aimed",
                  "--evaluations", "100", "--out", str(tmp_path / "e.nc")]) == 0
     assert main(["simulate", "--planner", "aimed", "--exact-time-limit", "3", "--steps", "1"]) == 2
-    assert "--exact-time-limit: applies only with --planner polish or aimed-polish or bnb or scip" in capsys.readouterr().err
+    assert ("--exact-time-limit: applies only with --planner polish or aimed-polish or bnb or scip"
+            in capsys.readouterr().err)
 
 
 def test_simulate_refuses_bad_arguments(capsys):

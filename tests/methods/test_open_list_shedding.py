@@ -1,10 +1,11 @@
 """A full open list is shed, not a stop (issue 25: runs given more time get better bounds).
 
-When the branch and bound's open list reaches ``max_open`` boxes it keeps the better half and
-forgets the rest; the least bound of the forgotten boxes is a floor the certified bound never
-passes. These tests check the bookkeeping against a direct computation, that the certified bound
-stays below a known optimum, that a shed run goes on past the point where the search used to stop,
-and that an open list emptied after shedding is never reported optimal or infeasible.
+When the branch and bound's open list reaches ``max_open`` boxes it forgets the boxes whose bound
+meets the gap tolerance, then all but a share of least bound; the least bound of the forgotten
+boxes is a floor the certified bound never passes. These tests check the bookkeeping against a
+direct computation, that the certified bound stays below a known optimum, that a shed run goes on
+past the point where the search used to stop, that it still stops at its gap tolerance, and that
+an open list emptied after shedding is never reported optimal or infeasible.
 """
 
 from __future__ import annotations
