@@ -159,6 +159,39 @@ def test_the_worked_example_gives_the_pages_numbers(tmp_path, monkeypatch, capsy
     assert json.loads(ds.attrs["planner_source"])["randsearch:RandomSearch"]["version"] == "0.1"
 
 
+def _compare_example() -> tuple[list[str], list[str]]:
+    """docs/planners.md's compare command line for the worked example and the tables it shows."""
+    text = PAGE.read_text(encoding="utf-8")
+    command = next(line for line in text.splitlines()
+                   if line.startswith("minlp-track compare --planners heuristic,randsearch"))
+    shown = text.split(command, 1)[1].split("```text\n", 1)[1].split("```", 1)[0]
+    return shlex.split(command)[1:], shown.splitlines()
+
+
+def _without_plan_times(lines: list[str]) -> list[str]:
+    """A comparison's tables without the time-per-plan rows (times differ between machines)."""
+    return [line for line in lines if not line.startswith("| | | time per plan")]
+
+
+def test_the_worked_example_compares_in_the_loop_as_the_page_shows(tmp_path, monkeypatch, capsys):
+    import xarray as xr
+
+    code, _, _ = _worked_example()
+    argv, shown = _compare_example()
+    (tmp_path / "randsearch.py").write_text(code, encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", ".", str(tmp_path))])
+    try:
+        assert main(argv) == 0
+    finally:
+        sys.modules.pop("randsearch", None)
+    printed = capsys.readouterr().out.strip().splitlines()
+    assert _without_plan_times(printed) == _without_plan_times(shown)
+    assert sum(line.startswith("| | | time per plan") for line in printed) == 4
+    with xr.open_dataset(tmp_path / "randcompare.nc", engine="scipy") as ds:
+        assert json.loads(ds.attrs["planner_source"])["randsearch:RandomSearch"]["version"] == "0.1"
+
+
 def test_on_dask_the_workers_import_the_planner_and_a_worker_that_cannot_fails_the_run(
         outside, tmp_path, monkeypatch, capsys):
     """A local cluster's workers import the module from the current folder, as the command does; a
