@@ -74,7 +74,7 @@ from ..planning.base import PlanResult
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
 from .experiment import check_plan_time_limit, planner_source_json, spawn_run_seeds, spec_json
-from .results_files import LayoutError, check_layout, file_scenario_and_spec
+from .results_files import LayoutError, check_layout, file_scenario_and_spec, load_toolkit_file
 
 #: Attributes every census file carries.
 CENSUS_ATTRS = ("census_spec", "scenario_toml")
@@ -435,20 +435,7 @@ def _check_certified_windows(ds: Any, p: Path) -> None:
 
 def _load_census(p: Path) -> Any:
     """The NetCDF file at ``p``, loaded, if it carries the census's attributes (else a ValueError)."""
-    import xarray as xr
-
-    try:
-        with xr.open_dataset(p, engine="scipy") as src:
-            ds = src.load()
-    except Exception as exc:  # xarray/scipy raise many kinds for a file that is not NetCDF 3
-        first = str(exc).splitlines()[0] if str(exc) else ""
-        raise ValueError(f"{p}: not a census file (NetCDF written by minlp-track census): "
-                         f"{type(exc).__name__}: {first}") from None
-    missing = [a for a in CENSUS_ATTRS if a not in ds.attrs]
-    if missing:
-        raise ValueError(f"{p}: a NetCDF file, but not one of minlp-track census (no "
-                         f"{', '.join(missing)} attribute)")
-    return ds
+    return load_toolkit_file(p, CENSUS_ATTRS, "a census file", "census")
 
 
 def _sizes(scenario: Scenario, spec: CensusSpec) -> dict[str, int]:

@@ -49,7 +49,7 @@ from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
 from . import experiment as exp
 from .paired import LEVEL, METRICS, RESAMPLES, PairedDifference, paired_difference, run_summaries
-from .results_files import check_layout, file_scenario_and_spec
+from .results_files import check_layout, file_scenario_and_spec, load_toolkit_file
 
 #: Attributes every comparison file carries.
 COMPARE_ATTRS = ("compare_spec", "scenario_toml")
@@ -193,20 +193,7 @@ def _sizes(scenario: Scenario, spec: CompareSpec) -> dict[str, int]:
 
 def _load(path: Path) -> Any:
     """The NetCDF file at ``path``, loaded, if it carries a comparison's attributes (else a ValueError)."""
-    import xarray as xr
-
-    try:
-        with xr.open_dataset(path, engine="scipy") as src:
-            ds = src.load()
-    except Exception as exc:  # xarray/scipy raise many kinds for a file that is not NetCDF 3
-        first = str(exc).splitlines()[0] if str(exc) else ""
-        raise ValueError(f"{path}: not a comparison file (NetCDF written by minlp-track compare): "
-                         f"{type(exc).__name__}: {first}") from None
-    missing = [a for a in COMPARE_ATTRS if a not in ds.attrs]
-    if missing:
-        raise ValueError(f"{path}: a NetCDF file, but not one of minlp-track compare (no "
-                         f"{', '.join(missing)} attribute)")
-    return ds
+    return load_toolkit_file(path, COMPARE_ATTRS, "a comparison file", "compare")
 
 
 def open_compare(path: str | Path) -> Any:

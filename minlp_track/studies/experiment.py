@@ -48,7 +48,7 @@ from ..loop.dist import dask_client
 from ..loop.planners import is_outside, is_planner_name, make_planner, planner_rule, planner_source
 from ..world.entities import Scenario
 from ..world.scenario import scenario_from_dict
-from .results_files import check_layout, file_scenario_and_spec
+from .results_files import check_layout, file_scenario_and_spec, load_toolkit_file
 
 if TYPE_CHECKING:
     from ..loop.simulation import RunResult
@@ -273,19 +273,7 @@ def _open_results(path: Path) -> Any:
 def _load_results(path: Path) -> Any:
     """The NetCDF file at ``path``, loaded, if it carries the experiment's attributes (else a
     ValueError); a file written before GOSPA was recorded gets a NaN ``gospa_m``."""
-    import xarray as xr
-
-    try:
-        with xr.open_dataset(path, engine="scipy") as src:
-            ds = src.load()
-    except Exception as exc:  # xarray/scipy raise many kinds for a file that is not NetCDF 3
-        raise ValueError(f"{path}: not an experiment results file (NetCDF written by minlp-track "
-                         f"experiment): {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
-                         ) from None
-    missing = [a for a in RESULTS_ATTRS if a not in ds.attrs]
-    if missing:
-        raise ValueError(f"{path}: a NetCDF file, but not one of minlp-track experiment (no "
-                         f"{', '.join(missing)} attribute)")
+    ds = load_toolkit_file(path, RESULTS_ATTRS, "an experiment results file", "experiment")
     if "gospa_m" not in ds and "ospa_m" in ds:  # written before GOSPA was recorded: its runs lack it
         ds["gospa_m"] = xr_like_nan(ds["ospa_m"])
     return ds

@@ -22,7 +22,8 @@ import numpy as np
 if TYPE_CHECKING:
     from ..world.entities import Scenario
 
-__all__ = ["LayoutError", "check_layout", "file_scenario_and_spec", "layout_problem", "size_problem"]
+__all__ = ["LayoutError", "check_layout", "file_scenario_and_spec", "layout_problem", "load_toolkit_file",
+           "size_problem"]
 
 T = TypeVar("T")
 
@@ -34,6 +35,26 @@ class LayoutError(ValueError):
 #: Kinds of data that a NetCDF 3 round trip keeps: strings come back as objects (or bytes or
 #: unicode arrays), integers may narrow (int64 coordinates come back int32).
 _KINDS = {"O": "OSU", "U": "OSU", "S": "OSU", "i": "iu", "u": "iu", "f": "f", "b": "bi"}
+
+
+def load_toolkit_file(path: Path, attrs: tuple[str, ...], kind: str, command: str) -> Any:
+    """The NetCDF file at ``path``, loaded, if it carries the attributes ``attrs`` of the files of
+    ``minlp-track COMMAND`` (``kind``: "an experiment results file", "a census file", ...); a
+    ValueError naming the file otherwise: not NetCDF 3, or NetCDF without those attributes."""
+    import xarray as xr
+
+    try:
+        with xr.open_dataset(path, engine="scipy") as src:
+            ds = src.load()
+    except Exception as exc:  # xarray/scipy raise many kinds for a file that is not NetCDF 3
+        first = str(exc).splitlines()[0] if str(exc) else ""
+        raise ValueError(f"{path}: not {kind} (NetCDF written by minlp-track {command}): "
+                         f"{type(exc).__name__}: {first}") from None
+    missing = [a for a in attrs if a not in ds.attrs]
+    if missing:
+        raise ValueError(f"{path}: a NetCDF file, but not one of minlp-track {command} (no "
+                         f"{', '.join(missing)} attribute)")
+    return ds
 
 
 def size_problem(ds: Any, sizes: Mapping[str, int]) -> str | None:
