@@ -120,3 +120,25 @@ def test_a_shed_search_still_stops_at_its_gap_tolerance(scenario):
     assert free.termination == tight.termination == TerminationCondition.GAP_LIMIT
     assert "shed" in tight.message
     assert tight.bound <= free.objective * (1 + 1e-12)
+
+
+@pytest.mark.parametrize(("n_uavs", "step", "seed"), [(1, 3, 11), (2, 7, 12), (2, 15, 13), (3, 9, 14)])
+def test_a_shed_bound_is_below_every_sampled_feasible_plan(scenario, n_uavs, step, seed):
+    """Shedding as a pruning rule, on new windows (one to three UAVs, steps the other tests do not
+    use): the certified bound of a search with a tiny open list is below the objective of every
+    feasible plan among 3,000 random ones and below the unlimited search's plan."""
+    from minlp_track.problem.objective import evaluate
+
+    w = synthetic_window(scenario, n_uavs, step, LoopOptions(horizon_steps=2))
+    shed, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_open=40, max_nodes=1500)
+    free, _ = branch_and_bound(w, SAFETY_CAP_S, 0.0, max_nodes=1500)
+    lo, hi = (np.asarray(v, dtype=float) for v in w.control_bounds())
+    rng = np.random.default_rng(seed)
+    plans = lo + (hi - lo) * rng.uniform(size=(3000, *lo.shape))
+    ev = evaluate(w, plans)
+    feasible = np.asarray(ev.feasible)
+    assert feasible.any()
+    assert shed.bound <= float(np.min(np.asarray(ev.objective)[feasible])) * (1 + 1e-12)
+    if free.objective is not None:
+        assert shed.bound <= free.objective * (1 + 1e-12)
+    assert "shed" in shed.message  # (the rule was exercised)
