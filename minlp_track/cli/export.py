@@ -118,9 +118,10 @@ def _exportable_window(args: argparse.Namespace) -> Window:
 
 def _print_row(row: dict[str, str], name: str, out: Path) -> None:
     """The files written and the instance's row of the table."""
-    from ..studies.export import CERTIFIERS
+    from ..studies.export import CERTIFIERS, INSTANCE_FILES, SOLU, TABLE
 
-    print(f"wrote {out / (name + '.nl')}, {out / (name + '.gms')}, {out / (name + '.window.json')}")
+    written = [out / f"{name}{suffix}" for suffix in INSTANCE_FILES if (out / f"{name}{suffix}").is_file()]
+    print(f"wrote {', '.join(map(str, [*written, out / TABLE, out / SOLU]))}")
     print(f"{name}: {row['binaries']} binaries, {row['variables']} variables, {row['constraints']} "
           f"constraints; primal {row['primal'] or '-'}, certified dual {row['dual']} "
           f"(table: {out / 'bounds.csv'})")
