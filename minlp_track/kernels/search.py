@@ -9,6 +9,11 @@ Variables: ``z (n,)`` unconstrained; the plan's free controls (flat indices ``fr
 :math:`c = \ell + (u - \ell)(1 + \sin z)/2`, the pinned ones stay at ``lo``. Penalised value: the
 objective of a feasible plan, :math:`\mathrm{cap}\,(1 + \sum_i w_i v_i)` of an infeasible one
 (``weights`` per constraint, in the order of :data:`minlp_track.problem.objective.CONSTRAINTS`).
+
+Each kernel has a discrete entry and a continuous one (``_continuous``), sharing one body compiled
+per rule, as the evaluator's kernels do (:mod:`minlp_track.kernels.window`): the discrete entries
+pass no continuous scratch, so their compilation never reaches the continuous rule's recursion.
+The caller picks the entry by the window's rule (:mod:`minlp_track.planning.nelder_mead`).
 """
 
 from __future__ import annotations
@@ -23,8 +28,10 @@ from .window import (
     N_CONSTRAINTS,
     ConstraintData,
     EvalData,
+    SampleScratch,
     Scratch,
     objective_plan,
+    sample_scratch,
     scratch,
     violations_plan,
 )
@@ -64,12 +71,13 @@ def _penalised(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np
     return obj if ok else cap * (1.0 + weighted)
 
 
-@jit
-def penalised_batch(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np.float64],
-                    free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
-                    weights: NDArray[np.float64], cap: float) -> NDArray[np.float64]:
-    """Penalised values ``(N,)`` of the points ``z (N, n)``."""
-    s = scratch(1, n_u, n_h, ev.targets.shape[1], False, ev)
+@inline
+def _penalised_batch(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np.float64],
+                     free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
+                     weights: NDArray[np.float64], cap: float,
+                     samples: SampleScratch | None) -> NDArray[np.float64]:
+    """The body of :func:`penalised_batch` and :func:`penalised_batch_continuous`."""
+    s = scratch(1, n_u, n_h, ev.targets.shape[1], False, samples)
     flat = np.empty(lo.shape[0])
     plan = flat.reshape((n_u, n_h, 2))
     viol = np.empty(N_CONSTRAINTS)
@@ -77,6 +85,24 @@ def penalised_batch(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArr
     for i in range(z.shape[0]):
         out[i] = _penalised(z[i], lo, span, free, flat, plan, ev, cons, weights, cap, viol, s)
     return out
+
+
+@jit
+def penalised_batch(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np.float64],
+                    free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
+                    weights: NDArray[np.float64], cap: float) -> NDArray[np.float64]:
+    """Penalised values ``(N,)`` of the points ``z (N, n)`` under the discrete rule."""
+    return _penalised_batch(z, lo, span, free, n_u, n_h, ev, cons, weights, cap, None)
+
+
+@jit
+def penalised_batch_continuous(z: NDArray[np.float64], lo: NDArray[np.float64], span: NDArray[np.float64],
+                               free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData,
+                               cons: ConstraintData, weights: NDArray[np.float64],
+                               cap: float) -> NDArray[np.float64]:
+    """:func:`penalised_batch` under the continuous rule."""
+    return _penalised_batch(z, lo, span, free, n_u, n_h, ev, cons, weights, cap,
+                            sample_scratch(n_u, n_h, ev.targets.shape[1], ev))
 
 
 @inline
@@ -176,28 +202,19 @@ def _shrink(x: NDArray[np.float64], f: NDArray[np.float64], sig: float, p: Probl
     return f.shape[0] - 1
 
 
-@jit
-def nelder_mead_lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget: int, evaluations: int,
-                         xatol: float, fatol: float, lo: NDArray[np.float64], span: NDArray[np.float64],
-                         free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
-                         weights: NDArray[np.float64], cap: float, best_z: NDArray[np.float64],
-                         best_f: NDArray[np.float64]) -> int:
-    """Nelder–Mead on every simplex ``x (S, n+1, n)`` (values ``f (S, n+1)``) at once, in place,
-    until ``budget`` evaluations (``evaluations`` already spent) or every simplex has converged;
-    the best point seen goes to ``best_z``/``best_f[0]``. Returns the evaluations spent in all.
-
-    Each round, as in SciPy's method with the adaptive coefficients of Gao & Han (2012): order
-    every simplex; retire those smaller than ``xatol`` whose values differ by at most ``fatol``
-    relative; reflect the worst vertex of the others (the round's first batch of evaluations),
-    then expand or contract (a second batch, if the budget is not spent), and shrink the simplices
-    where neither helped (a third, likewise).
-    """
+@inline
+def _lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget: int, evaluations: int,
+              xatol: float, fatol: float, lo: NDArray[np.float64], span: NDArray[np.float64],
+              free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
+              weights: NDArray[np.float64], cap: float, best_z: NDArray[np.float64],
+              best_f: NDArray[np.float64], samples: SampleScratch | None) -> int:
+    """The body of :func:`nelder_mead_lockstep` and :func:`nelder_mead_lockstep_continuous`."""
     n_s, n = x.shape[0], x.shape[2]
     coef = (1.0, 1.0 + 2.0 / n, 0.75 - 1.0 / (2 * n))
     sig = 1.0 - 1.0 / n
     flat = np.empty(lo.shape[0])
     p = (lo, span, free, flat, flat.reshape((n_u, n_h, 2)), ev, cons, weights, cap,
-         np.empty(N_CONSTRAINTS), scratch(1, n_u, n_h, ev.targets.shape[1], False, ev))
+         np.empty(N_CONSTRAINTS), scratch(1, n_u, n_h, ev.targets.shape[1], False, samples))
     active = np.ones(n_s, dtype=np.bool_)
     shrink = np.zeros(n_s, dtype=np.bool_)
     xr = np.empty((n_s, n))
@@ -226,3 +243,35 @@ def nelder_mead_lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget:
             if reflected[q] and shrink[q] and evaluations + n <= budget:
                 evaluations += _shrink(x[q], f[q], sig, p, best_z, best_f)
     return evaluations
+
+
+@jit
+def nelder_mead_lockstep(x: NDArray[np.float64], f: NDArray[np.float64], budget: int, evaluations: int,
+                         xatol: float, fatol: float, lo: NDArray[np.float64], span: NDArray[np.float64],
+                         free: NDArray[np.int64], n_u: int, n_h: int, ev: EvalData, cons: ConstraintData,
+                         weights: NDArray[np.float64], cap: float, best_z: NDArray[np.float64],
+                         best_f: NDArray[np.float64]) -> int:
+    """Nelder–Mead on every simplex ``x (S, n+1, n)`` (values ``f (S, n+1)``) at once, in place,
+    until ``budget`` evaluations (``evaluations`` already spent) or every simplex has converged;
+    the best point seen goes to ``best_z``/``best_f[0]``. Returns the evaluations spent in all.
+
+    Each round, as in SciPy's method with the adaptive coefficients of Gao & Han (2012): order
+    every simplex; retire those smaller than ``xatol`` whose values differ by at most ``fatol``
+    relative; reflect the worst vertex of the others (the round's first batch of evaluations),
+    then expand or contract (a second batch, if the budget is not spent), and shrink the simplices
+    where neither helped (a third, likewise).
+    """
+    return _lockstep(x, f, budget, evaluations, xatol, fatol, lo, span, free, n_u, n_h, ev, cons, weights,
+                     cap, best_z, best_f, None)
+
+
+@jit
+def nelder_mead_lockstep_continuous(x: NDArray[np.float64], f: NDArray[np.float64], budget: int,
+                                    evaluations: int, xatol: float, fatol: float, lo: NDArray[np.float64],
+                                    span: NDArray[np.float64], free: NDArray[np.int64], n_u: int, n_h: int,
+                                    ev: EvalData, cons: ConstraintData, weights: NDArray[np.float64],
+                                    cap: float, best_z: NDArray[np.float64],
+                                    best_f: NDArray[np.float64]) -> int:
+    """:func:`nelder_mead_lockstep` under the continuous rule."""
+    return _lockstep(x, f, budget, evaluations, xatol, fatol, lo, span, free, n_u, n_h, ev, cons, weights,
+                     cap, best_z, best_f, sample_scratch(n_u, n_h, ev.targets.shape[1], ev))

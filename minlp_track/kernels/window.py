@@ -1,8 +1,18 @@
 r"""The compiled evaluator of a planning window: objective (1) and every constraint's violation for
 a batch of plans, each plan in one pass without temporaries. The equations, the integration rule
 and the violations' units are those of :mod:`minlp_track.problem.objective` (which wraps these kernels
-and is the package's one evaluator); :class:`WindowArrays` is the window flattened into the
-arrays they read.
+and is the package's one evaluator); :class:`EvalData` and :class:`ConstraintData` are the window
+flattened into the arrays they read.
+
+Each kernel has a discrete entry (``evaluate_plans``, ``objective_values``,
+``evaluate_with_violations``) and a continuous one (the same names with ``_continuous``): numba
+compiles every function a kernel's source reaches, whichever branch runs, so one kernel for both
+rules made every process compile the continuous rule's Riccati flow. The entries share one body
+each, compiled per rule: the continuous rule's scratch (:class:`SampleScratch`) is ``None`` in the
+discrete entries, and numba drops a branch on ``samples is None`` when ``samples`` is an argument
+typed None, so the discrete compilation never reaches :func:`sample_positions` or
+:func:`~minlp_track.kernels.kalman.propagate_continuous`. The caller picks the entry by the
+window's rule (:class:`minlp_track.problem.objective.WindowArrays`).
 """
 
 from __future__ import annotations
@@ -130,22 +140,24 @@ class ConstraintData(NamedTuple):
 def objective_plan(controls: NDArray[np.float64], d: EvalData, xy: NDArray[np.float64],
                    th: NDArray[np.float64], psi: NDArray[np.bool_], det: NDArray[np.float64],
                    cov: NDArray[np.float64], info: NDArray[np.float64], p: NDArray[np.float64],
-                   tmp: NDArray[np.float64], s: SampleScratch) -> float:
+                   tmp: NDArray[np.float64], s: SampleScratch | None) -> float:
     """Objective (1) of one plan ``controls (U, H, 2)``, filling its trajectory, ψ, determinants
     and covariances (``info``, ``p``, ``tmp``, ``s``: scratch). ψ is the sight at the steps' ends
-    under either rule; the continuous rule also reads the sub-intervals' (``s.spsi``)."""
+    under either rule; the continuous rule (``s`` not None) also reads the sub-intervals'
+    (``s.spsi``). With ``s`` None (the discrete rule) numba compiles the discrete branch alone
+    (module docstring)."""
     for u in range(controls.shape[0]):
         rollout_row(d.xy0[u, 0], d.xy0[u, 1], d.th0[u], controls[u, :, 0], controls[u, :, 1], d.dt,
                     xy[u], th[u])
     sight_information(xy, d.alt, d.targets, d.normal, d.offset, d.plucker, d.start, d.box, d.segment,
                       d.comm_r2, d.range_max, d.radar, psi, info)
-    if d.continuous:
+    if s is None:
+        propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
+    else:
         sample_positions(controls, xy, th, d.dt, d.n_sub, s.sxy)
         sight_information(s.sxy, d.alt, d.sample_targets, d.normal, d.offset, d.plucker, d.start, d.box,
                           d.segment, d.comm_r2, d.range_max, d.radar, s.spsi, s.sinfo)
         propagate_continuous(d.p0, d.q, d.dt, d.n_sub, d.phi_h, d.qd_h, s.sinfo, cov, p, s.work)
-    else:
-        propagate_one(d.p0, d.phi, d.qd, info, cov, p, tmp)
     return objective_one(cov, d.gamma, d.dt, d.full, det)
 
 
@@ -168,7 +180,7 @@ def sample_positions(controls: NDArray[np.float64], xy: NDArray[np.float64], th:
 
 class SampleScratch(NamedTuple):
     """The continuous rule's scratch: positions, sight and information at its measurement times,
-    and the Riccati flow's (empty under the discrete rule)."""
+    and the Riccati flow's."""
 
     sxy: NDArray[np.float64]
     spsi: NDArray[np.bool_]
@@ -178,7 +190,8 @@ class SampleScratch(NamedTuple):
 
 @inline
 def sample_scratch(n_u: int, n_h: int, n_j: int, d: EvalData) -> SampleScratch:
-    n_s = n_h * d.n_sub if d.continuous else 0
+    """The continuous rule's scratch for ``d.n_sub`` sub-intervals per step."""
+    n_s = n_h * d.n_sub
     return SampleScratch(np.empty((n_u, n_s + 1, 2)), np.empty((n_u, n_s, n_j), dtype=np.bool_),
                          np.empty((n_s, n_j, 2, 2)), np.empty((6, 8, 8)))
 
@@ -194,27 +207,27 @@ class Scratch(NamedTuple):
     info: NDArray[np.float64]
     p: NDArray[np.float64]
     tmp: NDArray[np.float64]
-    samples: SampleScratch
+    samples: SampleScratch | None  # None under the discrete rule
 
 
 @inline
-def scratch(n_b: int, n_u: int, n_h: int, n_j: int, keep: bool, d: EvalData) -> Scratch:
-    """Outputs for ``n_b`` plans (covariances for one only unless ``keep``) and scratch."""
+def scratch(n_b: int, n_u: int, n_h: int, n_j: int, keep: bool, samples: SampleScratch | None) -> Scratch:
+    """Outputs for ``n_b`` plans (covariances for one only unless ``keep``) and scratch, with the
+    continuous rule's ``samples`` (None: the discrete rule)."""
     return Scratch(np.empty((n_b, n_u, n_h + 1, 2)), np.empty((n_b, n_u, n_h + 1)),
                     np.empty((n_b, n_u, n_h, n_j), dtype=np.bool_), np.empty((n_b, n_h, n_j)),
                     np.empty((n_b if keep else 1, n_h, n_j, 4, 4)), np.empty((n_h, n_j, 2, 2)),
-                    np.empty((4, 4)), np.empty((4, 4)), sample_scratch(n_u, n_h, n_j, d))
+                    np.empty((4, 4)), np.empty((4, 4)), samples)
 
 
-@jit
-def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tuple[
+@inline
+def _evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool,
+                    samples: SampleScratch | None) -> tuple[
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
         NDArray[np.float64], NDArray[np.float64]]:
-    """Objective (1) of plans ``controls (B, U, H, 2)``, with the trajectories ``(B, U, H+1, 2)``,
-    headings ``(B, U, H+1)``, ψ ``(B, U, H, J)``, determinants ``(B, H, J)`` and covariances
-    ``(B, H, J, 4, 4)`` — the last only with ``keep`` (else one plan's, overwritten)."""
+    """The body of :func:`evaluate_plans` and :func:`evaluate_plans_continuous`."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(n_b, n_u, n_h, d.targets.shape[1], keep, d)
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], keep, samples)
     obj = np.empty(n_b)
     for b in range(n_b):
         obj[b] = objective_plan(controls[b], d, s.xy[b], s.th[b], s.psi[b], s.det[b],
@@ -223,10 +236,31 @@ def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tu
 
 
 @jit
-def objective_values(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.float64]:
-    """Objective (1) ``(B,)`` of plans ``controls (B, U, H, 2)`` alone."""
+def evaluate_plans(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+        NDArray[np.float64], NDArray[np.float64]]:
+    """Objective (1) of plans ``controls (B, U, H, 2)`` under the discrete rule, with the
+    trajectories ``(B, U, H+1, 2)``, headings ``(B, U, H+1)``, ψ ``(B, U, H, J)``, determinants
+    ``(B, H, J)`` and covariances ``(B, H, J, 4, 4)`` — the last only with ``keep`` (else one
+    plan's, overwritten)."""
+    return _evaluate_plans(controls, d, keep, None)
+
+
+@jit
+def evaluate_plans_continuous(controls: NDArray[np.float64], d: EvalData, keep: bool) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+        NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`evaluate_plans` under the continuous rule."""
+    return _evaluate_plans(controls, d, keep,
+                           sample_scratch(controls.shape[1], controls.shape[2], d.targets.shape[1], d))
+
+
+@inline
+def _objective_values(controls: NDArray[np.float64], d: EvalData,
+                      samples: SampleScratch | None) -> NDArray[np.float64]:
+    """The body of :func:`objective_values` and :func:`objective_values_continuous`."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(1, n_u, n_h, d.targets.shape[1], False, d)
+    s = scratch(1, n_u, n_h, d.targets.shape[1], False, samples)
     obj = np.empty(n_b)
     for b in range(n_b):
         obj[b] = objective_plan(controls[b], d, s.xy[0], s.th[0], s.psi[0], s.det[0], s.cov[0], s.info,
@@ -235,12 +269,26 @@ def objective_values(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.f
 
 
 @jit
-def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: ConstraintData) -> tuple[
+def objective_values(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.float64]:
+    """Objective (1) ``(B,)`` of plans ``controls (B, U, H, 2)`` alone, under the discrete rule."""
+    return _objective_values(controls, d, None)
+
+
+@jit
+def objective_values_continuous(controls: NDArray[np.float64], d: EvalData) -> NDArray[np.float64]:
+    """:func:`objective_values` under the continuous rule."""
+    return _objective_values(controls, d,
+                             sample_scratch(controls.shape[1], controls.shape[2], d.targets.shape[1], d))
+
+
+@inline
+def _evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: ConstraintData,
+                              samples: SampleScratch | None) -> tuple[
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
         NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """:func:`evaluate_plans` (covariances kept) and the ``(B, 8)`` violations, in one call."""
+    """The body of :func:`evaluate_with_violations` and its continuous entry."""
     n_b, n_u, n_h = controls.shape[0], controls.shape[1], controls.shape[2]
-    s = scratch(n_b, n_u, n_h, d.targets.shape[1], True, d)
+    s = scratch(n_b, n_u, n_h, d.targets.shape[1], True, samples)
     obj = np.empty(n_b)
     viol = np.empty((n_b, N_CONSTRAINTS))
     for b in range(n_b):
@@ -248,6 +296,26 @@ def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: Cons
                                 s.info, s.p, s.tmp, s.samples)
         violations_plan(controls[b], s.xy[b], s.th[b], c, viol[b])
     return obj, s.xy, s.th, s.psi, s.det, s.cov, viol
+
+
+@jit
+def evaluate_with_violations(controls: NDArray[np.float64], d: EvalData, c: ConstraintData) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`evaluate_plans` (covariances kept) and the ``(B, 8)`` violations, in one call, under
+    the discrete rule."""
+    return _evaluate_with_violations(controls, d, c, None)
+
+
+@jit
+def evaluate_with_violations_continuous(controls: NDArray[np.float64], d: EvalData,
+                                        c: ConstraintData) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_],
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`evaluate_with_violations` under the continuous rule."""
+    return _evaluate_with_violations(controls, d, c,
+                                     sample_scratch(controls.shape[1], controls.shape[2], d.targets.shape[1],
+                                                    d))
 
 
 @inline

@@ -195,10 +195,15 @@ class SearchObjective:
         self._problem = (np.ascontiguousarray(enc.lo.ravel()), enc.span, enc.free_index,
                          window.n_uavs, window.horizon_steps, arrays.ev, arrays.cons, self._weights,
                          float(cap))
+        # the kernels of the window's rule (a discrete run never compiles the continuous ones)
+        if window.continuous:
+            self._batch = kplan.penalised_batch_continuous
+            self._lockstep = kplan.nelder_mead_lockstep_continuous
+        else:
+            self._batch, self._lockstep = kplan.penalised_batch, kplan.nelder_mead_lockstep
 
     def __call__(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
-        f: NDArray[np.float64] = kplan.penalised_batch(np.ascontiguousarray(z, dtype=float),
-                                                       *self._problem)
+        f: NDArray[np.float64] = self._batch(np.ascontiguousarray(z, dtype=float), *self._problem)
         self.evaluations += len(z)
         if len(f):
             k = int(np.argmin(f))
@@ -210,10 +215,10 @@ class SearchObjective:
                 xatol: float, fatol: float) -> None:
         """Nelder–Mead on every simplex ``(S, n+1, n)`` (values ``(S, n+1)``) in lock step, in
         place, until ``budget`` evaluations in all or convergence
-        (:func:`minlp_track.kernels.search.nelder_mead_lockstep`)."""
+        (:func:`minlp_track.kernels.search.nelder_mead_lockstep` or its continuous entry)."""
         best_f = np.array([self.best_f])
         best_z = self.best_z.copy()
-        self.evaluations = int(kplan.nelder_mead_lockstep(
+        self.evaluations = int(self._lockstep(
             simplex, values, int(budget), int(self.evaluations), float(xatol), float(fatol),
             *self._problem, best_z, best_f))
         self.best_f, self.best_z = float(best_f[0]), best_z

@@ -149,7 +149,8 @@ class WindowArrays:
 
     ev: kwin.EvalData
     cons: kwin.ConstraintData
-    objective_kernel: Callable[..., Any]  # evaluate_plans(controls, ev, keep), types resolved
+    # the window's rule's entries (those named ``*_continuous`` under the continuous rule), types resolved
+    objective_kernel: Callable[..., Any]  # evaluate_plans(controls, ev, keep)
     full_kernel: Callable[..., Any]  # evaluate_with_violations(controls, ev, cons)
     values_kernel: Callable[..., Any]  # objective_values(controls, ev)
 
@@ -159,9 +160,13 @@ class WindowArrays:
         if cached is None:
             ev, cons = _eval_data(window), _constraint_data(window)
             c = np.empty((0, window.n_uavs, window.horizon_steps, 2))  # the type of every batch
-            cached = _ARRAYS[window] = cls(ev, cons, entry_point(kwin.evaluate_plans, c, ev, True),
-                                           entry_point(kwin.evaluate_with_violations, c, ev, cons),
-                                           entry_point(kwin.objective_values, c, ev))
+            # the kernels of the window's rule: a discrete run never compiles the continuous ones
+            kernels = ((kwin.evaluate_plans_continuous, kwin.evaluate_with_violations_continuous,
+                        kwin.objective_values_continuous) if window.continuous else
+                       (kwin.evaluate_plans, kwin.evaluate_with_violations, kwin.objective_values))
+            plans, full, values = kernels
+            cached = _ARRAYS[window] = cls(ev, cons, entry_point(plans, c, ev, True),
+                                           entry_point(full, c, ev, cons), entry_point(values, c, ev))
         return cached
 
     def evaluate(self, controls: NDArray[np.float64], keep: bool) -> tuple[
