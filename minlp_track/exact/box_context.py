@@ -124,14 +124,17 @@ class BoxContext:
 
     def bounds(self, lo: NDArray[np.float64], hi: NDArray[np.float64], cutoff: float = math.inf) -> tuple[
             NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
-        """:func:`minlp_track.kernels.box.box_bounds` on boxes ``(N, U, H, 2)`` (contiguous): bounds,
-        infeasibility and split scores; the tangent bound is skipped for boxes whose first bound
-        reaches ``cutoff``."""
+        """:func:`minlp_track.kernels.box.box_bounds` (or, under the continuous rule,
+        :func:`~minlp_track.kernels.box.box_bounds_continuous`) on boxes ``(N, U, H, 2)``
+        (contiguous): bounds, infeasibility and split scores; the tangent bound is skipped for
+        boxes whose first bound reaches ``cutoff``."""
         w, sh = self.window, self.shadows
         screens = (self.inside_mask, self.inside_pad, self.loiter_mask, self.loiter_limits,
                    w.area_m is not None, self.area, w.separation_min_m - FEASIBILITY_TOL, FEASIBILITY_TOL)
-        return kbox.box_bounds(lo, hi, float(w.dt_s), self.xy0, self.heading0, self.altitude,
-                               self.targets, self.radar, self.range_max, bool(w.comm_limited),
-                               self.comm_r2, self.dz_uav2, screens, self.footprints,
-                               (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman,
-                               w.determinant == "full", self.tangent, cutoff, self.sampling)
+        args = (lo, hi, float(w.dt_s), self.xy0, self.heading0, self.altitude, self.targets, self.radar,
+                self.range_max, bool(w.comm_limited), self.comm_r2, self.dz_uav2, screens, self.footprints,
+                (sh.start, sh.wedge, sh.front), sh.triangles, self.kalman, w.determinant == "full")
+        # the kernel of the window's rule: a discrete run never compiles the continuous one
+        if w.continuous:
+            return kbox.box_bounds_continuous(*args, cutoff, self.sampling[1:])
+        return kbox.box_bounds(*args, self.tangent, cutoff)

@@ -13,7 +13,7 @@ bounds are the ones the numpy code computed, with two exceptions at the level of
 chord's sinc is the evaluator's :math:`\sin u/u` (:func:`minlp_track.kernels.dynamics.sinc`;
 numpy's ``sinc(u/π)`` differs in the last bit for 1 % of arguments), and a sum of heading changes
 is a running sum (numpy summed pairwise from eight terms on). The shortcuts — a box takes over
-what it shares with the box before it (:func:`box_bounds`), the shadow test refuses directions
+what it shares with the box before it (:func:`_box_bounds`), the shadow test refuses directions
 far outside a wedge before computing angles (:func:`disc_hidden`), the inside test looks at the
 half-planes before the distance (:func:`first_bad_step`) — change no result.
 
@@ -566,6 +566,97 @@ def continuous_kalman(p0: NDArray[np.float64], q: float, dt: float, n_sub: int,
             cov[k, j] = p
 
 
+@inline
+def _box_rule(b: int, shared: int, lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float,
+              xy0: NDArray[np.float64], th0: NDArray[np.float64], centres: NDArray[np.float64],
+              radii: NDArray[np.float64], targets: NDArray[np.float64], alt: NDArray[np.float64],
+              rc: NDArray[np.float64], range_max: NDArray[np.float64], comm_limited: bool,
+              comm_r2: float, dz_uav2: NDArray[np.float64], shadows: tuple[Any, ...],
+              triangles: tuple[NDArray[np.float64], ...], talk: NDArray[np.bool_],
+              work_mu: NDArray[np.float64], info: NDArray[np.float64], changed: NDArray[np.int64],
+              vis: NDArray[np.bool_], xr: NDArray[np.float64], mbar: NDArray[np.float64],
+              p0: NDArray[np.float64], phi: NDArray[np.float64], qd: NDArray[np.float64],
+              cov: NDArray[np.float64], p: NDArray[np.float64], tmp: NDArray[np.float64],
+              cont: tuple[Any, ...] | None) -> None:
+    """Box b's dominating information and the covariances ``cov`` of the bound's recursion
+    (``shared`` leading steps shared with box b - 1): the discrete rule's with ``cont`` None, else
+    the continuous rule's, ``cont = (n, q, phi_h, qd_h, f_lo, f_hi, f_centres, f_radii, f_info,
+    f_vis, f_xr, f_mbar, work)`` (its sub-intervals and scratch, :func:`box_bounds_continuous`)."""
+    start, wedge, front = shadows
+    sv, se, sl, sn, so = triangles
+    if cont is None:
+        box_information(shared, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2,
+                        dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu, info, changed,
+                        vis, xr, mbar)
+        if b == 0:
+            changed[:] = 0
+        resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
+    else:
+        n_sub, q, phi_h, qd_h, f_lo, f_hi, f_centres, f_radii, f_info, f_vis, f_xr, f_mbar, work = cont
+        sub_boxes(lo, hi, b, n_sub, f_lo, f_hi)
+        box_discs(f_lo, f_hi, 0, xy0, th0, dt / n_sub, f_centres, f_radii)
+        box_information(shared * n_sub, f_centres, f_radii, targets, alt, rc, range_max, comm_limited,
+                        comm_r2, dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu,
+                        f_info, changed, f_vis, f_xr, f_mbar)
+        if b == 0:
+            changed[:] = 0
+        continuous_kalman(p0, q, dt, n_sub, phi_h, qd_h, f_info, changed, cov, p, work)
+
+
+@inline
+def _box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0: NDArray[np.float64],
+                th0: NDArray[np.float64], alt: NDArray[np.float64], targets: NDArray[np.float64],
+                rc: NDArray[np.float64], range_max: NDArray[np.float64], comm_limited: bool,
+                comm_r2: float, dz_uav2: NDArray[np.float64], screens: tuple[Any, ...],
+                footprints: tuple[NDArray[np.float64], ...], shadows: tuple[Any, ...],
+                triangles: tuple[NDArray[np.float64], ...], kalman: tuple[NDArray[np.float64], ...],
+                full: bool, tangent: bool, cutoff: float, cont: tuple[Any, ...] | None) -> tuple[
+                    NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
+    """The body of :func:`box_bounds` (``cont`` None) and :func:`box_bounds_continuous`; the rule's
+    part of each box is :func:`_box_rule`."""
+    p0, phi, qd, gamma = kalman
+    mask, pad, loiter_mask, limits, has_area, area, sep_lim, tol = screens
+    fv, fe, fl, fn, fo = footprints
+    n_b, n_u, n_h = lo.shape[0], lo.shape[1], lo.shape[2]
+    n_j = targets.shape[1]
+    lb = np.empty(n_b)
+    infeasible = np.empty(n_b, dtype=np.bool_)
+    centres = np.empty((n_u, n_h, 2))
+    radii = np.empty((n_u, n_h))
+    info = np.zeros((n_h, n_j, 2, 2))
+    cov = np.empty((n_h, n_j, 4, 4))
+    det = np.empty((n_h, n_j))
+    changed = np.empty(n_j, dtype=np.int64)
+    talk = np.empty(n_u, dtype=np.bool_)
+    work_mu = np.empty((2, _MU.shape[0]))
+    p = np.empty((4, 4))
+    tmp = np.empty((4, 4))
+    vis = np.zeros((n_u, n_h, n_j), dtype=np.bool_)
+    xr = np.zeros((n_u, n_h, n_j, 2))
+    mbar = np.zeros((n_u, n_h, n_j, 3))
+    scratch = tangent_scratch(n_u, n_h, n_j)
+    scores = np.zeros((n_b, n_u, n_h, 2))
+    bad = n_h  # the first step at which the previous box failed a screen of point 5 (H: none)
+    for b in range(n_b):
+        shared = 0 if b == 0 else shared_steps(lo, hi, b, b - 1)
+        box_discs(lo, hi, b, xy0, th0, dt, centres, radii)
+        if bad >= shared:
+            bad = first_bad_step(shared, centres, radii, mask, pad, fv, fe, fl, fn, fo, has_area, area,
+                                 sep_lim, tol)
+        infeasible[b] = bad < n_h or loiter_impossible(lo, hi, b, centres, radii, th0, dt, limits,
+                                                       loiter_mask, fv, fe, fl, fn, fo, tol)
+        _box_rule(b, shared, lo, hi, dt, xy0, th0, centres, radii, targets, alt, rc, range_max,
+                  comm_limited, comm_r2, dz_uav2, shadows, triangles, talk, work_mu, info, changed, vis,
+                  xr, mbar, p0, phi, qd, cov, p, tmp, cont)
+        lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
+        if tangent and cont is None and not infeasible[b] and lb[b] < cutoff:
+            second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc,
+                                   kalman, full, scratch, scores[b])
+            if second > lb[b]:  # a NaN never wins
+                lb[b] = second
+    return lb, infeasible, scores.reshape((n_b, n_u * n_h * 2))
+
+
 @jit
 def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0: NDArray[np.float64],
                th0: NDArray[np.float64], alt: NDArray[np.float64], targets: NDArray[np.float64],
@@ -573,7 +664,7 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
                comm_r2: float, dz_uav2: NDArray[np.float64], screens: tuple[Any, ...],
                footprints: tuple[NDArray[np.float64], ...], shadows: tuple[Any, ...],
                triangles: tuple[NDArray[np.float64], ...], kalman: tuple[NDArray[np.float64], ...],
-               full: bool, tangent: bool, cutoff: float, sampling: tuple[Any, ...]) -> tuple[
+               full: bool, tangent: bool, cutoff: float) -> tuple[
                    NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
     """Lower bounds ``(N,)`` on the objective over the boxes ``lo, hi (N, U, H, 2)`` and which
     boxes provably hold no feasible plan ``(N,)``: per box its discs, the screens, the dominating
@@ -594,79 +685,42 @@ def box_bounds(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float, xy0:
     :mod:`minlp_track.kernels.tangent`, and its per-control shares of the spread go to the third
     output ``(N, U H 2)`` (zeros where it was not computed).
 
-    ``sampling = (continuous, n, q, phi_h, qd_h)``: under the continuous rule (``continuous``) the
+    Of the discrete rule; :func:`box_bounds_continuous` is the continuous rule's entry (the
+    caller picks by the window's rule: :meth:`minlp_track.exact.box_context.BoxContext.bounds`).
+    Both run :func:`_box_bounds`, compiled per rule: this entry passes no continuous scratch, so
+    its compilation never reaches :func:`sub_boxes`, :func:`continuous_kalman` or the Riccati
+    flow (numba compiles every function a kernel's source reaches, whichever branch runs, but
+    drops a branch on ``cont is None`` when ``cont`` is an argument typed None)."""
+    return _box_bounds(lo, hi, dt, xy0, th0, alt, targets, rc, range_max, comm_limited, comm_r2, dz_uav2,
+                       screens, footprints, shadows, triangles, kalman, full, tangent, cutoff, None)
+
+
+@jit
+def box_bounds_continuous(lo: NDArray[np.float64], hi: NDArray[np.float64], dt: float,
+                          xy0: NDArray[np.float64], th0: NDArray[np.float64], alt: NDArray[np.float64],
+                          targets: NDArray[np.float64], rc: NDArray[np.float64],
+                          range_max: NDArray[np.float64], comm_limited: bool, comm_r2: float,
+                          dz_uav2: NDArray[np.float64], screens: tuple[Any, ...],
+                          footprints: tuple[NDArray[np.float64], ...], shadows: tuple[Any, ...],
+                          triangles: tuple[NDArray[np.float64], ...],
+                          kalman: tuple[NDArray[np.float64], ...], full: bool, cutoff: float,
+                          sampling: tuple[Any, ...]) -> tuple[
+                              NDArray[np.float64], NDArray[np.bool_], NDArray[np.float64]]:
+    """:func:`box_bounds` under the continuous rule, ``sampling = (n, q, phi_h, qd_h)``: the
     information is bounded at the rule's measurement times, the ends of the ``n`` sub-intervals
     of every step — ``targets`` and the shadows are then those of the sampling window
-    (:meth:`minlp_track.problem.window.Window.sampling_window`), whose discs hold the positions there —
-    and the recursion is :func:`continuous_kalman` (no tangent bound: it is of the discrete
-    rule)."""
-    p0, phi, qd, gamma = kalman
-    continuous, n_sub, q, phi_h, qd_h = sampling
-    mask, pad, loiter_mask, limits, has_area, area, sep_lim, tol = screens
-    fv, fe, fl, fn, fo = footprints
-    start, wedge, front = shadows
-    sv, se, sl, sn, so = triangles
-    n_b, n_u, n_h = lo.shape[0], lo.shape[1], lo.shape[2]
-    n_j = targets.shape[1]
-    lb = np.empty(n_b)
-    infeasible = np.empty(n_b, dtype=np.bool_)
-    centres = np.empty((n_u, n_h, 2))
-    radii = np.empty((n_u, n_h))
-    info = np.zeros((n_h, n_j, 2, 2))
-    cov = np.empty((n_h, n_j, 4, 4))
-    det = np.empty((n_h, n_j))
-    changed = np.empty(n_j, dtype=np.int64)
-    talk = np.empty(n_u, dtype=np.bool_)
-    work_mu = np.empty((2, _MU.shape[0]))
-    p = np.empty((4, 4))
-    tmp = np.empty((4, 4))
-    vis = np.zeros((n_u, n_h, n_j), dtype=np.bool_)
-    xr = np.zeros((n_u, n_h, n_j, 2))
-    mbar = np.zeros((n_u, n_h, n_j, 3))
-    scratch = tangent_scratch(n_u, n_h, n_j)
-    scores = np.zeros((n_b, n_u, n_h, 2))
-    n_s = n_h * n_sub if continuous else 0  # the continuous rule's samples, their discs and information
-    f_lo = np.empty((1, n_u, n_s, 2))
-    f_hi = np.empty((1, n_u, n_s, 2))
-    f_centres = np.empty((n_u, n_s, 2))
-    f_radii = np.empty((n_u, n_s))
-    f_info = np.zeros((n_s, n_j, 2, 2))
-    f_vis = np.zeros((n_u, n_s, n_j), dtype=np.bool_)
-    f_xr = np.zeros((n_u, n_s, n_j, 2))
-    f_mbar = np.zeros((n_u, n_s, n_j, 3))
-    work = np.empty((6, 8, 8))
-    bad = n_h  # the first step at which the previous box failed a screen of point 5 (H: none)
-    for b in range(n_b):
-        shared = 0 if b == 0 else shared_steps(lo, hi, b, b - 1)
-        box_discs(lo, hi, b, xy0, th0, dt, centres, radii)
-        if bad >= shared:
-            bad = first_bad_step(shared, centres, radii, mask, pad, fv, fe, fl, fn, fo, has_area, area,
-                                 sep_lim, tol)
-        infeasible[b] = bad < n_h or loiter_impossible(lo, hi, b, centres, radii, th0, dt, limits,
-                                                       loiter_mask, fv, fe, fl, fn, fo, tol)
-        if continuous:
-            sub_boxes(lo, hi, b, n_sub, f_lo, f_hi)
-            box_discs(f_lo, f_hi, 0, xy0, th0, dt / n_sub, f_centres, f_radii)
-            box_information(shared * n_sub, f_centres, f_radii, targets, alt, rc, range_max, comm_limited,
-                            comm_r2, dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu,
-                            f_info, changed, f_vis, f_xr, f_mbar)
-            if b == 0:
-                changed[:] = 0
-            continuous_kalman(p0, q, dt, n_sub, phi_h, qd_h, f_info, changed, cov, p, work)
-        else:
-            box_information(shared, centres, radii, targets, alt, rc, range_max, comm_limited, comm_r2,
-                            dz_uav2, start, wedge, front, sv, se, sl, sn, so, talk, work_mu, info, changed,
-                            vis, xr, mbar)
-            if b == 0:
-                changed[:] = 0
-            resume_kalman(p0, phi, qd, info, changed, cov, p, tmp)
-        lb[b] = _np_max(objective_one(cov, gamma, dt, full, det), 0.0)
-        if tangent and not continuous and not infeasible[b] and lb[b] < cutoff:
-            second = tangent_bound(lo, hi, b, centres, radii, vis, xr, mbar, targets, alt, xy0, th0, dt, rc,
-                                   kalman, full, scratch, scores[b])
-            if second > lb[b]:  # a NaN never wins
-                lb[b] = second
-    return lb, infeasible, scores.reshape((n_b, n_u * n_h * 2))
+    (:meth:`minlp_track.problem.window.Window.sampling_window`), whose discs hold the positions
+    there — and the recursion is :func:`continuous_kalman`; no tangent bound (it is of the
+    discrete rule: the third output is zeros)."""
+    n_sub, q, phi_h, qd_h = sampling
+    n_u, n_h, n_j = lo.shape[1], lo.shape[2], targets.shape[1]
+    n_s = n_h * n_sub  # the continuous rule's samples, their discs and information
+    cont = (n_sub, q, phi_h, qd_h, np.empty((1, n_u, n_s, 2)), np.empty((1, n_u, n_s, 2)),
+            np.empty((n_u, n_s, 2)), np.empty((n_u, n_s)), np.zeros((n_s, n_j, 2, 2)),
+            np.zeros((n_u, n_s, n_j), dtype=np.bool_), np.zeros((n_u, n_s, n_j, 2)),
+            np.zeros((n_u, n_s, n_j, 3)), np.empty((6, 8, 8)))
+    return _box_bounds(lo, hi, dt, xy0, th0, alt, targets, rc, range_max, comm_limited, comm_r2, dz_uav2,
+                       screens, footprints, shadows, triangles, kalman, full, False, cutoff, cont)
 
 
 @jit
