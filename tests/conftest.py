@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import copy
+import signal
 import tomllib
 from collections.abc import Callable
 from dataclasses import replace
@@ -22,6 +23,19 @@ settings.register_profile(
     derandomize=True,
 )
 settings.load_profile("ci")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """The tests of signals stop commands the way a terminal does, so the suite starts from a
+    terminal's signal dispositions: a runner that starts it in the background (a non-interactive
+    shell ignores SIGINT in its background jobs) or under ``nohup`` (SIGHUP ignored) would pass the
+    ignoring on to every child command, which then rightly keeps ignoring it (the CLI leaves an
+    ignored signal ignored), and those tests would fail for the way the suite was started."""
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    for sig in (signal.SIGHUP, signal.SIGTERM):
+        if signal.getsignal(sig) is signal.SIG_IGN:
+            signal.signal(sig, signal.SIG_DFL)
 
 
 @pytest.fixture(scope="session")
