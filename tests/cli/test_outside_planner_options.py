@@ -143,16 +143,22 @@ def _without_times(lines: list[str]) -> list[str]:
     return [line.rsplit("|", 2)[0] if line.startswith("| 3 |") else line for line in lines]
 
 
-def test_the_worked_example_gives_the_pages_numbers(tmp_path, monkeypatch, capsys):
-    code, argv, shown = _worked_example()
-    (tmp_path / "randsearch.py").write_text(code, encoding="utf-8")
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", ".", str(tmp_path))])
+def _run_page_command(code: str, argv: list[str], folder: Path, monkeypatch, capsys) -> list[str]:
+    """The page's command, run in ``folder`` beside the page's planner (``randsearch.py``) as a
+    user runs it; the lines it printed."""
+    (folder / "randsearch.py").write_text(code, encoding="utf-8")
+    monkeypatch.chdir(folder)
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", ".", str(folder))])
     try:
         assert main(argv) == 0
     finally:
         sys.modules.pop("randsearch", None)
-    printed = capsys.readouterr().out.strip().splitlines()
+    return capsys.readouterr().out.strip().splitlines()
+
+
+def test_the_worked_example_gives_the_pages_numbers(tmp_path, monkeypatch, capsys):
+    code, argv, shown = _worked_example()
+    printed = _run_page_command(code, argv, tmp_path, monkeypatch, capsys)
     assert _without_times(printed) == _without_times(shown)
     ds = open_census(tmp_path / "randsearch.nc")
     assert _recheck(ds) == 12
@@ -178,14 +184,7 @@ def test_the_worked_example_compares_in_the_loop_as_the_page_shows(tmp_path, mon
 
     code, _, _ = _worked_example()
     argv, shown = _compare_example()
-    (tmp_path / "randsearch.py").write_text(code, encoding="utf-8")
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", ".", str(tmp_path))])
-    try:
-        assert main(argv) == 0
-    finally:
-        sys.modules.pop("randsearch", None)
-    printed = capsys.readouterr().out.strip().splitlines()
+    printed = _run_page_command(code, argv, tmp_path, monkeypatch, capsys)
     assert _without_plan_times(printed) == _without_plan_times(shown)
     assert sum(line.startswith("| | | time per plan") for line in printed) == 4
     with xr.open_dataset(tmp_path / "randcompare.nc", engine="scipy") as ds:
