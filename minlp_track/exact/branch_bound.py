@@ -340,9 +340,9 @@ class _OpenBoxes:
     ``heapq`` algorithm, so the same order). ``pending`` is the least bound of boxes taken off
     the heap whose children are not yet stored (so the certified bound never skips them).
 
-    When the open list is full, :meth:`shed` keeps its best half and forgets the rest; ``floor``
-    is the least bound of the boxes forgotten while the incumbent did not prune them, so the
-    certified bound is the least of the heap's top, ``pending`` and ``floor``: the search goes on
+    When the open list is full, :meth:`shed` forgets part of it; ``floor`` is the least bound of
+    the boxes forgotten while the incumbent did not prune them, so the certified bound is the
+    least of the heap's top, ``pending`` and ``floor`` (:meth:`least`): the search goes on
     raising it until it reaches the floor (:meth:`floor_reached`)."""
 
     def __init__(self, lo: NDArray[np.float64], hi: NDArray[np.float64], capacity: int = 1024) -> None:
@@ -447,15 +447,21 @@ def _shed_if_full(boxes: _OpenBoxes, max_open: int, incumbent: float, root: floa
         return bound
     target = incumbent - gap_tol * abs(incumbent) if math.isfinite(incumbent) else math.inf
     boxes.shed(max(min(int(max_open * SHED_KEEP), max_open - 1), 1), incumbent, target)
+    return _certified(boxes, root, incumbent)
+
+
+def _certified(boxes: _OpenBoxes, root: float, incumbent: float) -> float:
+    """The search's certified bound: the open boxes' least (the shed ones' floor included) or the
+    hull bound ``root``, whichever is larger, never above the incumbent."""
     return min(max(boxes.least(), root), incumbent)
 
 
 def _stop_reason(boxes: _OpenBoxes, incumbent: float, bound: float, wall: float, nodes: int,
-                 limits: tuple[float, float, int | None, int]) -> TerminationCondition | None:
-    """Why the search stops now (None: go on); ``limits`` = (time, gap, nodes, open boxes). A
-    full open list is shed (:meth:`_OpenBoxes.shed`), not a stop; the memory limit is reached
-    when the bound cannot rise above the shed boxes' floor any more."""
-    time_limit_s, gap_tol, max_nodes, _ = limits
+                 limits: tuple[float, float, int | None]) -> TerminationCondition | None:
+    """Why the search stops now (None: go on); ``limits`` = (time, gap, nodes). A full open list
+    is shed (:meth:`_OpenBoxes.shed`), not a stop; the memory limit is reached when the bound
+    cannot rise above the shed boxes' floor any more."""
+    time_limit_s, gap_tol, max_nodes = limits
     gap = relative_gap(incumbent, bound) if math.isfinite(incumbent) else None
     if not len(boxes) and boxes.floor >= incumbent:  # nothing open, nothing shed that could beat it
         return TerminationCondition.OPTIMAL if math.isfinite(incumbent) else TerminationCondition.INFEASIBLE
@@ -574,7 +580,7 @@ def branch_and_bound(
     costs = PseudoCosts(ctx)
     local = _LocalSearch(window)
     trace: list[tuple[float, float, float, int]] = []
-    limits = (time_limit_s, gap_tol, max_nodes, max_open)
+    limits = (time_limit_s, gap_tol, max_nodes)
     termination = TerminationCondition.TIME_LIMIT
     last_report = -math.inf
     t0 = time.perf_counter()  # the search's clock: after the set-up and the root's bound (module docstring)
@@ -584,7 +590,7 @@ def branch_and_bound(
             root = _hull_root(window, warm_start, incumbent, boxes, hull_nodes, hull_iterations)
         while True:
             wall = time.perf_counter() - t0
-            bound = min(max(boxes.least(), root), incumbent.f)
+            bound = _certified(boxes, root, incumbent.f)
             if wall - last_report >= 1.0 or not len(boxes):
                 last_report = wall
                 trace.append((wall, incumbent.f, bound, len(boxes)))
@@ -611,7 +617,7 @@ def branch_and_bound(
             raise
         termination = TerminationCondition.INTERRUPTED
     wall = time.perf_counter() - t0
-    bound = min(max(boxes.least(), root), incumbent.f)
+    bound = _certified(boxes, root, incumbent.f)
     trace.append((wall, incumbent.f, bound, len(boxes)))
     result = _result(window, termination, incumbent, bound, time.perf_counter() - t_start, nodes, boxes,
                      gap_tol)

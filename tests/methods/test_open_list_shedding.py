@@ -72,7 +72,7 @@ def test_an_open_list_emptied_after_shedding_is_not_a_proof():
     boxes.shed(5, math.inf)
     while len(boxes):
         boxes.take(64, math.inf)
-    limits = (SAFETY_CAP_S, 0.0, None, 10)
+    limits = (SAFETY_CAP_S, 0.0, None)
     assert _stop_reason(boxes, math.inf, boxes.least(), 0.0, 0, limits) is TerminationCondition.MEMORY_LIMIT
     assert _stop_reason(boxes, boxes.floor + 1.0, boxes.floor, 0.0, 0, limits) \
         is TerminationCondition.MEMORY_LIMIT
